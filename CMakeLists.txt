@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(rescue_sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RESCUE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RESCUE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RESCUE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(RESCUE_WITH_MPI "Build MPI campaign support when MPI is found" ON)
+option(RESCUE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(RESCUE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The version string and git commit go into every run's provenance.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE RESCUE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT RESCUE_GIT_COMMIT)
+  set(RESCUE_GIT_COMMIT "unknown")
+endif()
+
+# Includes are spelled from the project root: #include "core/expm.hpp".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(graph)
+add_subdirectory(events)
+add_subdirectory(detectors)
+add_subdirectory(experiments)
+add_subdirectory(tools)
+
+if(RESCUE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(RESCUE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,10 @@
+add_library(rescue_core
+  graph_types.cpp
+  signal.cpp
+  plant.cpp
+  expm.cpp
+  cascade.cpp
+  propagator.cpp
+  roots.cpp
+)
+target_link_libraries(rescue_core PUBLIC Eigen3::Eigen Boost::headers)

@@ -1,0 +1,120 @@
+#include "core/propagator.hpp"
+
+#include <bit>
+#include <cstring>
+#include <list>
+#include <unordered_map>
+
+#include "core/expm.hpp"
+
+namespace rescue::core {
+namespace {
+
+std::uint64_t content_hash(const Eigen::MatrixXd& m) {
+  std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(m.rows());
+  const auto* bytes = reinterpret_cast<const unsigned char*>(m.data());
+  for (std::size_t k = 0; k < sizeof(double) * m.size(); ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+  return h;
+}
+
+class DensePropagator final : public Propagator {
+ public:
+  explicit DensePropagator(std::size_t budget) : budget_(budget) {}
+
+  void advance(const CascadeModel& model, std::uint64_t revision, double h,
+               CascadeState& state) override {
+    if (!current_ || revision != revision_) select(model, revision);
+    const std::uint64_t key = std::bit_cast<std::uint64_t>(h);
+    auto it = current_->phi.find(key);
+    if (it == current_->phi.end()) {
+      make_room(current_->m.size() * sizeof(double));
+      it = current_->phi.emplace(key, expm(current_->m, h)).first;
+      bytes_ += current_->m.size() * sizeof(double);
+    }
+    Eigen::VectorXd z = pack(model, state);
+    unpack(model, it->second * z, state);
+  }
+  std::string_view name() const override { return "dense"; }
+
+ private:
+  struct Entry {
+    Eigen::MatrixXd m;
+    std::unordered_map<std::uint64_t, Eigen::MatrixXd> phi;  // by bits of h
+  };
+
+  void select(const CascadeModel& model, std::uint64_t revision) {
+    Eigen::MatrixXd m = Eigen::MatrixXd(joint_matrix(model));
+    const std::uint64_t h = content_hash(m);
+    revision_ = revision;
+    for (auto range = cache_.equal_range(h); range.first != range.second; ++range.first)
+      if (range.first->second.m.rows() == m.rows() && range.first->second.m == m) {
+        current_ = &range.first->second;
+        return;
+      }
+    make_room(m.size() * sizeof(double));
+    bytes_ += m.size() * sizeof(double);
+    current_ = &cache_.emplace(h, Entry{std::move(m), {}})->second;
+  }
+
+  // Whole-cache reset when over budget: simple, and a run's recurring configurations
+  // are few, so they are quickly rebuilt.
+  void make_room(std::size_t need) {
+    if (bytes_ + need <= budget_ || cache_.empty()) return;
+    Entry keep;
+    const bool have = current_ != nullptr;
+    if (have) keep.m = current_->m;
+    cache_.clear();
+    bytes_ = 0;
+    current_ = nullptr;
+    if (have) {
+      const std::uint64_t h = content_hash(keep.m);
+      bytes_ += keep.m.size() * sizeof(double);
+      current_ = &cache_.emplace(h, std::move(keep))->second;
+    }
+  }
+
+  std::size_t budget_, bytes_ = 0;
+  std::unordered_multimap<std::uint64_t, Entry> cache_;
+  Entry* current_ = nullptr;
+  std::uint64_t revision_ = 0;
+};
+
+class SparsePropagator final : public Propagator {
+ public:
+  void advance(const CascadeModel& model, std::uint64_t revision, double h,
+               CascadeState& state) override {
+    if (!assembled_ || revision != revision_) {
+      m_ = joint_matrix(model);
+      revision_ = revision;
+      assembled_ = true;
+    }
+    unpack(model, expmv(m_, h, pack(model, state)), state);
+  }
+  std::string_view name() const override { return "sparse"; }
+
+ private:
+  Eigen::SparseMatrix<double> m_;
+  std::uint64_t revision_ = 0;
+  bool assembled_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes) {
+  return std::make_unique<DensePropagator>(cache_bytes);
+}
+std::unique_ptr<Propagator> make_sparse_propagator() { return std::make_unique<SparsePropagator>(); }
+
+std::unique_ptr<Propagator> make_propagator(PropagationMethod method) {
+  switch (method) {
+    case PropagationMethod::dense:
+      return make_dense_propagator();
+    case PropagationMethod::sparse:
+      return make_sparse_propagator();
+    case PropagationMethod::automatic:
+      break;
+  }
+  return make_dense_propagator();
+}
+
+}  // namespace rescue::core

@@ -1,0 +1,31 @@
+#pragma once
+// Exact propagation of the cascade between two events.
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "core/cascade.hpp"
+
+namespace rescue::core {
+
+class Propagator {
+ public:
+  virtual ~Propagator() = default;
+  // Advances `state` by h > 0 seconds. `revision` changes exactly when `model` does,
+  // so per-model work (assembly, exponentials) is done once per revision.
+  virtual void advance(const CascadeModel& model, std::uint64_t revision, double h,
+                       CascadeState& state) = 0;
+  virtual std::string_view name() const = 0;
+};
+
+// exp(h M) of the joint matrix, cached by matrix content and step, so a configuration
+// that recurs (a DoS window that ends, a mode that returns) reuses its exponentials.
+std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes = std::size_t{1} << 30);
+
+// exp(h M) z by expmv on the sparse joint matrix; no dense matrix is formed.
+std::unique_ptr<Propagator> make_sparse_propagator();
+
+enum class PropagationMethod { automatic, dense, sparse };
+std::unique_ptr<Propagator> make_propagator(PropagationMethod method);
+
+}  // namespace rescue::core

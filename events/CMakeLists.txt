@@ -1,0 +1,7 @@
+add_library(rescue_events
+  spec.cpp
+  network.cpp
+  simulator.cpp
+  schedules.cpp
+)
+target_link_libraries(rescue_events PUBLIC rescue_core OpenSSL::Crypto)

@@ -1,0 +1,253 @@
+#include "events/schedules.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/roots.hpp"
+
+namespace rescue::events {
+namespace {
+
+enum Tag : std::int64_t { kStart = 0, kEnd = 1, kSwitch = 2, kCrossing = 3, kSegment = 4 };
+
+double physical_position(const Context& c, const Eigen::VectorXd& plant, int i) {
+  return plant[c.layout().position(i)] + c.spec().formation[i];
+}
+
+}  // namespace
+
+// ---- topology -------------------------------------------------------------
+
+void TopologySchedule::start(Context& c) {
+  const auto& t = c.spec().topology;
+  if (t.kind == TopologySpec::Kind::proximity) {
+    core::EdgeList edges;
+    const int n = c.spec().agents();
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (std::abs(physical_position(c, c.state().plant, i) -
+                     physical_position(c, c.state().plant, j)) < t.radius)
+          edges.emplace_back(i, j);
+    c.network().set_base(edges);
+    c.record({0, "topology", {}, edges, {}, {{"radius", t.radius}}});
+    return;
+  }
+  mode_index_ = 0;
+  if (t.kind == TopologySpec::Kind::switches) {
+    while (mode_index_ < t.switches.size() && t.switches[mode_index_].first == 0) ++mode_index_;
+    const int first = mode_index_ > 0 ? t.switches[mode_index_ - 1].second : 0;
+    c.network().set_base(t.modes[first]);
+    c.record({0, "mode_switch", {}, {}, {{"mode", first}}, {}});
+  } else {
+    c.network().set_base(t.modes[0]);
+    c.record({0, "mode_switch", {}, {}, {{"mode", 0}}, {}});
+  }
+  schedule_next(c, 0, mode_index_);
+}
+
+void TopologySchedule::schedule_next(Context& c, Time now, std::size_t index) {
+  const auto& t = c.spec().topology;
+  if (t.kind == TopologySpec::Kind::periodic) {
+    if (t.modes.size() > 1) c.schedule(now + t.dwell[index % t.modes.size()], Phase::network, *this, kSwitch);
+  } else if (index < t.switches.size()) {
+    c.schedule(t.switches[index].first, Phase::network, *this, kSwitch);
+  }
+}
+
+void TopologySchedule::handle(const Event& e, Context& c) {
+  const auto& t = c.spec().topology;
+  if (e.tag == kCrossing) {
+    const core::Edge link(e.a, e.b);
+    const bool on = !std::binary_search(c.network().base().begin(), c.network().base().end(), link);
+    c.network().set_link(link, on);
+    c.record({e.time, on ? "link_up" : "link_down", {}, {link}, {}, {}});
+    return;
+  }
+  int mode;
+  if (t.kind == TopologySpec::Kind::periodic) {
+    mode_index_ = (mode_index_ + 1) % t.modes.size();
+    mode = static_cast<int>(mode_index_);
+  } else {
+    mode = t.switches[mode_index_].second;
+    ++mode_index_;
+  }
+  c.network().set_base(t.modes[mode]);
+  c.record({e.time, "mode_switch", {}, {}, {{"mode", mode}}, {}});
+  schedule_next(c, e.time, mode_index_);
+}
+
+// Proximity: scan (t0, t1) in steps of at most crossing_step for a pair whose
+// distance crosses the radius, then refine on the closed-form trajectory.
+std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t0, Time t1) {
+  const auto& t = c.spec().topology;
+  if (t.kind != TopologySpec::Kind::proximity) return std::nullopt;
+  const int n = c.spec().agents();
+  const core::CascadeModel& model = c.model();
+  const core::CascadeState& state = c.state();
+  auto plant_at = [&](double tau) { return core::evaluate(model, state, tau, core::kPlantOnly); };
+  const core::EdgeList& base = c.network().base();
+  // g < 0 while the pair keeps its current link state; crossing: g reaches 0.
+  auto g_of = [&](const Eigen::VectorXd& z, int i, int j, bool on) {
+    const double d = std::abs(physical_position(c, z, i) - physical_position(c, z, j)) - t.radius;
+    return on ? d : -d;
+  };
+  const Time step = std::max<Time>(1, c.spec().crossing_step);
+  Eigen::VectorXd z_prev = state.plant;
+  Time prev = t0;
+  while (prev < t1) {
+    const Time next = std::min(t1, prev + step);
+    Eigen::VectorXd z_next = plant_at(to_seconds(next - t0));
+    std::optional<Witness> best;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const bool on = std::binary_search(base.begin(), base.end(), core::Edge(i, j));
+        const double g0 = g_of(z_prev, i, j, on), g1 = g_of(z_next, i, j, on);
+        if (g1 < 0 || g0 >= 0) continue;  // no crossing here (g0 >= 0: just toggled)
+        auto g = [&](double tau) { return g_of(plant_at(tau), i, j, on); };
+        const double root = core::bracketed_root(g, to_seconds(prev - t0), to_seconds(next - t0),
+                                                 g0, g1, 1e-10);
+        Time at = std::max(prev + 1, t0 + from_seconds(root));
+        if (at >= t1) continue;
+        if (!best || at < best->time) best = Witness{at, kCrossing, i, j};
+      }
+    if (best) return best;
+    z_prev = std::move(z_next);
+    prev = next;
+  }
+  return std::nullopt;
+}
+
+// ---- DoS ------------------------------------------------------------------
+
+void DosSchedule::start(Context& c) {
+  windows_ = dos_windows(c.spec());
+  for (std::size_t k = 0; k < windows_.size(); ++k) {
+    c.schedule(windows_[k].start, Phase::network, *this, kStart, static_cast<int>(k));
+    c.schedule(windows_[k].end, Phase::network, *this, kEnd, static_cast<int>(k));
+  }
+}
+
+void DosSchedule::handle(const Event& e, Context& c) {
+  const DosWindow& w = windows_[e.a];
+  if (e.tag == kStart) {
+    c.network().dos_begin(w.links);
+    c.record({e.time, "dos_start", {}, w.links, {{"window", e.a}}, {}});
+  } else {
+    c.network().dos_end(w.links);
+    c.record({e.time, "dos_end", {}, w.links, {{"window", e.a}}, {}});
+  }
+}
+
+// ---- packet loss ------------------------------------------------------------
+
+void PacketLossSchedule::start(Context& c) {
+  if (c.spec().packet_loss.kind != PacketLossSpec::Kind::none) c.schedule(0, Phase::network, *this);
+}
+
+bool PacketLossSchedule::lost_in_slot(const Context& c, core::Edge e, std::int64_t slot) {
+  const auto& spec = c.spec().packet_loss;
+  auto draw = [&](std::int64_t k, std::uint64_t what) {
+    RandomStream r(c.spec().seed, {static_cast<std::uint64_t>(Stream::packet_loss),
+                                   static_cast<std::uint64_t>(e.i), static_cast<std::uint64_t>(e.j),
+                                   static_cast<std::uint64_t>(k), what});
+    return r.uniform();
+  };
+  if (spec.kind == PacketLossSpec::Kind::bernoulli) return draw(slot, 0) < spec.p;
+  Chain& ch = chains_[e];
+  for (std::int64_t k = ch.slot + 1; k <= slot; ++k) {
+    if (k > 0) ch.bad = ch.bad ? !(draw(k, 1) < spec.p_bad_good) : (draw(k, 1) < spec.p_good_bad);
+    ch.slot = k;
+  }
+  return draw(slot, 2) < (ch.bad ? spec.loss_bad : spec.loss_good);
+}
+
+void PacketLossSchedule::handle(const Event& e, Context& c) {
+  const auto& spec = c.spec().packet_loss;
+  const std::int64_t slot = e.time / spec.slot;
+  const core::EdgeList candidates = c.spec().topology.kind == TopologySpec::Kind::proximity
+                                        ? c.network().base()
+                                        : union_of_modes(c.spec().topology);
+  core::EdgeList lost;
+  for (const auto& link : candidates)
+    if (lost_in_slot(c, link, slot)) lost.push_back(link);
+  if (lost != lost_) {
+    lost_ = lost;
+    c.network().set_lost(lost);
+    c.record({e.time, "packet_loss", {}, lost, {{"slot", slot}}, {}});
+  }
+  c.schedule((slot + 1) * spec.slot, Phase::network, *this);
+}
+
+// ---- attacks ----------------------------------------------------------------
+
+void AttackSchedule::start(Context& c) {
+  const auto& attacks = c.spec().attacks;
+  captured_position_.assign(attacks.size(), 0.0);
+  for (std::size_t k = 0; k < attacks.size(); ++k) {
+    const AttackSpec& a = attacks[k];
+    c.schedule(a.start, Phase::attack, *this, kStart, static_cast<int>(k));
+    std::vector<double> bps;
+    if (const auto* s = std::get_if<core::Signal>(&a.law)) {
+      bps = core::breakpoints(*s);
+    } else {
+      const auto& f = std::get<Feedback>(a.law);
+      for (const auto* s : {&f.position, &f.velocity, &f.feedforward}) {
+        auto b = core::breakpoints(*s);
+        bps.insert(bps.end(), b.begin(), b.end());
+      }
+      std::sort(bps.begin(), bps.end());
+      bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
+    }
+    for (double s : bps) c.schedule(a.start + from_seconds(s), Phase::attack, *this, kSegment, static_cast<int>(k));
+  }
+}
+
+core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) const {
+  const AttackSpec& a = c.spec().attacks[k];
+  core::AttackInput in{a.agent, a.mode, {}, 0, 0};
+  if (const auto* sig = std::get_if<core::Signal>(&a.law)) {
+    in.exo = core::exosystem_at(*sig, s);
+    return in;
+  }
+  const auto& f = std::get<Feedback>(a.law);
+  core::Signal anchor{core::Polynomial{{captured_position_[k]}}};
+  in.exo = core::weighted_sum({{1.0, core::exosystem_at(f.feedforward, s)},
+                               {f.kp, core::exosystem_at(f.position, s)},
+                               {f.kv, core::exosystem_at(f.velocity, s)},
+                               {f.kp, core::exosystem_at(anchor, s)}});
+  in.kp = f.kp;
+  in.kv = f.kv;
+  return in;
+}
+
+void AttackSchedule::handle(const Event& e, Context& c) {
+  const AttackSpec& a = c.spec().attacks[e.a];
+  if (e.tag == kStart) captured_position_[e.a] = c.position(a.agent);
+  c.set_attack(e.a, input_at(c, e.a, to_seconds(e.time - a.start)));
+  c.record({e.time, e.tag == kStart ? "attack_start" : "attack_segment", {a.agent}, {}, {{"attack", e.a}}, {}});
+}
+
+// ---- state sampling -----------------------------------------------------------
+
+void StateSampler::start(Context& c) { c.schedule(0, Phase::record, *this); }
+
+void StateSampler::handle(const Event& e, Context& c) {
+  if (c.trace()) c.trace()->sample(c);
+  c.schedule(e.time + dt_, Phase::record, *this);
+}
+
+void StateSampler::finish(Context& c) {
+  if (c.trace()) c.trace()->sample(c);
+}
+
+std::vector<std::unique_ptr<Participant>> make_schedules(const SimulationSpec& spec) {
+  std::vector<std::unique_ptr<Participant>> out;
+  out.push_back(std::make_unique<TopologySchedule>());
+  if (!spec.dos.windows.empty() || spec.dos.bernoulli) out.push_back(std::make_unique<DosSchedule>());
+  if (spec.packet_loss.kind != PacketLossSpec::Kind::none)
+    out.push_back(std::make_unique<PacketLossSchedule>());
+  if (!spec.attacks.empty()) out.push_back(std::make_unique<AttackSchedule>());
+  return out;
+}
+
+}  // namespace rescue::events

@@ -1,0 +1,207 @@
+#include "events/simulator.hpp"
+
+#include <openssl/evp.h>
+
+#include <cstdio>
+#include <cstring>
+
+namespace rescue::events {
+namespace {
+
+std::vector<const core::AttackInput*> pointers(const std::vector<std::optional<core::AttackInput>>& a) {
+  std::vector<const core::AttackInput*> out;
+  for (const auto& x : a) out.push_back(x ? &*x : nullptr);
+  return out;
+}
+
+EVP_MD_CTX* md(const std::shared_ptr<void>& p) { return static_cast<EVP_MD_CTX*>(p.get()); }
+
+void hash_bytes(EVP_MD_CTX* ctx, const void* data, std::size_t n) { EVP_DigestUpdate(ctx, data, n); }
+void hash_i64(EVP_MD_CTX* ctx, std::int64_t v) {
+  unsigned char b[8];
+  for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>((static_cast<std::uint64_t>(v) >> (8 * k)) & 0xff);
+  hash_bytes(ctx, b, 8);
+}
+
+}  // namespace
+
+Context::Context(std::shared_ptr<const SimulationSpec> spec)
+    : spec_(std::move(spec)),
+      network_(spec_->agents()),
+      attacks_(spec_->attacks.size()),
+      layout_(spec_->protocol, pointers(attacks_)) {
+  const int n = spec_->agents();
+  state_.plant = Eigen::VectorXd::Zero(layout_.dim());
+  for (int i = 0; i < n; ++i) {
+    state_.plant[layout_.position(i)] = spec_->position[i] - spec_->formation[i];
+    state_.plant[layout_.velocity(i)] = spec_->velocity[i];
+  }
+  digest_ = std::shared_ptr<void>(EVP_MD_CTX_new(), [](void* p) { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(p)); });
+  EVP_DigestInit_ex(md(digest_), EVP_sha256(), nullptr);
+}
+
+void Context::schedule(Time time, Phase phase, Participant& owner, std::int64_t tag, int a, int b) {
+  queue_.push(Event{time, phase, 0, &owner, tag, a, b});
+}
+
+void Context::record(AppliedEvent event) {
+  EVP_MD_CTX* h = md(digest_);
+  hash_i64(h, event.time);
+  hash_bytes(h, event.type.data(), event.type.size() + 1);
+  hash_i64(h, static_cast<std::int64_t>(event.agents.size()));
+  for (int a : event.agents) hash_i64(h, a);
+  hash_i64(h, static_cast<std::int64_t>(event.links.size()));
+  for (const auto& e : event.links) {
+    hash_i64(h, e.i);
+    hash_i64(h, e.j);
+  }
+  for (const auto& [k, v] : event.ids) {
+    hash_bytes(h, k.data(), k.size() + 1);
+    hash_i64(h, v);
+  }
+  ++counts_[event.type];
+  ++total_events_;
+  last_event_ = event.type;
+  if (trace_) trace_->applied(event, *this);
+}
+
+std::string Context::fingerprint() const {
+  EVP_MD_CTX* copy = EVP_MD_CTX_new();
+  EVP_MD_CTX_copy_ex(copy, md(digest_));
+  unsigned char out[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_DigestFinal_ex(copy, out, &len);
+  EVP_MD_CTX_free(copy);
+  std::string hex;
+  char buf[3];
+  for (unsigned k = 0; k < len; ++k) {
+    std::snprintf(buf, sizeof buf, "%02x", out[k]);
+    hex += buf;
+  }
+  return hex;
+}
+
+void Context::set_attack(int k, core::AttackInput input) {
+  const core::PlantLayout old = layout_;
+  std::vector<Eigen::VectorXd> exo(attacks_.size());
+  for (std::size_t q = 0; q < attacks_.size(); ++q)
+    if (attacks_[q]) exo[q] = state_.plant.segment(old.exo(static_cast<int>(q)), attacks_[q]->exo.dim());
+  exo[k] = input.exo.initial;
+  attacks_[k] = std::move(input);
+  layout_ = core::PlantLayout(spec_->protocol, pointers(attacks_));
+  Eigen::VectorXd next = Eigen::VectorXd::Zero(layout_.dim());
+  const int base = (spec_->protocol.sampled ? 3 : 2) * spec_->agents();
+  next.head(base) = state_.plant.head(base);
+  for (std::size_t q = 0; q < attacks_.size(); ++q)
+    if (attacks_[q]) next.segment(layout_.exo(static_cast<int>(q)), exo[q].size()) = exo[q];
+  state_.plant = std::move(next);
+  plant_dirty_ = true;
+}
+
+const core::AttackInput* Context::attack(int k) const { return attacks_[k] ? &*attacks_[k] : nullptr; }
+
+int Context::add_block() {
+  blocks_.emplace_back();
+  state_.blocks.emplace_back();
+  blocks_dirty_ = true;
+  return static_cast<int>(blocks_.size()) - 1;
+}
+
+void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model, Eigen::VectorXd state) {
+  blocks_[id] = std::move(model);
+  state_.blocks[id] = std::move(state);
+  blocks_dirty_ = true;
+}
+
+void Context::set_block_model(int id, std::shared_ptr<const core::DrivenBlock> model) {
+  blocks_[id] = std::move(model);
+  blocks_dirty_ = true;
+}
+
+const core::CascadeModel& Context::model() {
+  if (plant_dirty_) {
+    model_.plant = std::make_shared<const Eigen::SparseMatrix<double>>(
+        core::plant_matrix(spec_->protocol, network_.edges(), pointers(attacks_)));
+  }
+  if (plant_dirty_ || blocks_dirty_) {
+    model_.blocks = blocks_;
+    ++revision_;
+    plant_dirty_ = blocks_dirty_ = false;
+  }
+  return model_;
+}
+
+Simulator::Simulator(std::shared_ptr<const SimulationSpec> spec, std::unique_ptr<core::Propagator> propagator)
+    : context_(std::move(spec)), propagator_(std::move(propagator)) {}
+
+void Simulator::run() {
+  Context& c = context_;
+  for (Participant* p : participants_) p->start(c);
+  c.schedule(0, Phase::network, bootstrap_);
+  const Time horizon = c.spec().horizon;
+  for (;;) {
+    Time next = c.queue_.empty() ? horizon : std::min(c.queue_.top().time, horizon);
+    std::optional<Participant::Witness> first;
+    Participant* owner = nullptr;
+    if (next > c.now_) {
+      for (Participant* p : participants_) {
+        auto w = p->witness(c, c.now_, next);
+        if (w && w->time > c.now_ && w->time < next && (!first || w->time < first->time)) {
+          first = w;
+          owner = p;
+        }
+      }
+    }
+    if (first) {
+      c.schedule(first->time, Phase::network, *owner, first->tag, first->a, first->b);
+      next = first->time;
+    }
+    if (next > c.now_) advance_to(next);
+    if (next >= horizon) break;
+    apply_instant(next);
+  }
+  for (Participant* p : participants_) p->finish(c);
+}
+
+void Simulator::advance_to(Time t) {
+  Context& c = context_;
+  const core::CascadeModel& model = c.model();
+  c.segment_.start = c.now_;
+  c.segment_.end = t;
+  c.segment_.model = model;
+  c.segment_.state = c.state_;
+  propagator_->advance(model, c.revision_, to_seconds(t - c.now_), c.state_);
+  bool finite = c.state_.plant.allFinite();
+  for (const auto& b : c.state_.blocks) finite = finite && b.allFinite();
+  if (!finite) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "non-finite state at t = %.9g s (after event '%s' at t = %.9g s)",
+                  to_seconds(t), c.last_event_.c_str(), to_seconds(c.now_));
+    throw NumericalError(msg);
+  }
+  c.now_ = t;
+}
+
+void Simulator::apply_instant(Time t) {
+  Context& c = context_;
+  bool any = false;
+  Phase phase = Phase::network;
+  while (!c.queue_.empty() && c.queue_.top().time == t) {
+    Event e = c.queue_.pop();
+    if (any && e.phase != phase) end_phase(phase);
+    any = true;
+    phase = e.phase;
+    e.owner->handle(e, c);
+  }
+  if (any) end_phase(phase);
+}
+
+void Simulator::end_phase(Phase phase) {
+  if (phase != Phase::network && phase != Phase::isolation) return;
+  Context& c = context_;
+  if (!c.network_.commit()) return;
+  c.mark_plant_dirty();
+  for (Participant* p : participants_) p->network_changed(c);
+}
+
+}  // namespace rescue::events

@@ -1,0 +1,165 @@
+#pragma once
+// The simulator loop and a run's mutable state (Drake's Simulator / Context split):
+// the SimulationSpec is immutable; everything that changes lives in a Context.
+//
+//   loop { next event time (or an earlier witness crossing); advance plant and
+//          driven blocks in closed form to it; apply that instant's events in
+//          phase order, committing network changes once per phase }
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/cascade.hpp"
+#include "core/plant.hpp"
+#include "core/propagator.hpp"
+#include "events/event_queue.hpp"
+#include "events/network.hpp"
+#include "events/random.hpp"
+#include "events/spec.hpp"
+
+namespace rescue::events {
+
+class Context;
+
+// What an applied event changed. `agents`, `links` and `ids` enter the run's
+// fingerprint; `values` (floating point) only the trace.
+struct AppliedEvent {
+  Time time = 0;
+  std::string type;
+  std::vector<int> agents;
+  core::EdgeList links;
+  std::vector<std::pair<std::string, std::int64_t>> ids;
+  std::vector<std::pair<std::string, double>> values;
+};
+
+// Something that schedules events and handles them (a schedule, a detector...).
+class Participant {
+ public:
+  virtual ~Participant() = default;
+  virtual void start(Context&) {}                     // t = 0, before any event
+  virtual void handle(const Event&, Context&) {}      // one of its events is due
+  virtual void network_changed(Context&) {}           // after each committed change
+  virtual void finish(Context&) {}                    // at the horizon
+
+  // A crossing that must become an event: the first instant in (t0, t1) where one
+  // of its witness functions changes sign on the closed-form trajectory.
+  struct Witness {
+    Time time;
+    std::int64_t tag;
+    int a, b;
+  };
+  virtual std::optional<Witness> witness(Context&, Time /*t0*/, Time /*t1*/) { return {}; }
+};
+
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void applied(const AppliedEvent&, const Context&) {}
+  virtual void sample(const Context&) {}  // the state on a regular grid
+};
+
+// A propagated interval, kept so detectors can root-find inside it.
+struct Segment {
+  Time start = 0, end = 0;
+  core::CascadeModel model;
+  core::CascadeState state;  // at `start`
+};
+
+// A run failed numerically (non-finite state): stops the run, names time and event.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Context {
+ public:
+  explicit Context(std::shared_ptr<const SimulationSpec> spec);
+
+  Time now() const { return now_; }
+  const SimulationSpec& spec() const { return *spec_; }
+
+  void schedule(Time time, Phase phase, Participant& owner, std::int64_t tag = 0, int a = -1,
+                int b = -1);
+  void record(AppliedEvent event);
+
+  NetworkState& network() { return network_; }
+  const NetworkState& network() const { return network_; }
+
+  // Plant state: p~ = p - p*, v, held inputs, attack exosystem states.
+  const core::PlantLayout& layout() const { return layout_; }
+  double position(int i) const { return state_.plant[layout_.position(i)]; }
+  double velocity(int i) const { return state_.plant[layout_.velocity(i)]; }
+  void set_held(int i, double u) { state_.plant[layout_.held(i)] = u; }
+  // Activates (or replaces) attack slot k; its exosystem state starts at input.exo.initial.
+  void set_attack(int k, core::AttackInput input);
+  const core::AttackInput* attack(int k) const;
+
+  // Driven blocks (observers): a slot per block, its model and state.
+  int add_block();
+  void set_block(int id, std::shared_ptr<const core::DrivenBlock> model, Eigen::VectorXd state);
+  void set_block_model(int id, std::shared_ptr<const core::DrivenBlock> model);  // keeps state
+  const Eigen::VectorXd& block_state(int id) const { return state_.blocks[id]; }
+  const core::DrivenBlock* block_model(int id) const { return blocks_[id].get(); }
+
+  // The model now (assembled when something changed) and the revision that names it.
+  const core::CascadeModel& model();
+  std::uint64_t revision() const { return revision_; }
+  const core::CascadeState& state() const { return state_; }
+  const Segment& last_segment() const { return segment_; }
+
+  const std::map<std::string, std::int64_t>& event_counts() const { return counts_; }
+  std::int64_t total_events() const { return total_events_; }
+  std::string fingerprint() const;  // SHA-256 hex of the applied event sequence
+  void set_trace(TraceSink* sink) { trace_ = sink; }
+  TraceSink* trace() const { return trace_; }
+
+ private:
+  friend class Simulator;
+  void mark_plant_dirty() { plant_dirty_ = true; }
+
+  std::shared_ptr<const SimulationSpec> spec_;
+  Time now_ = 0;
+  EventQueue queue_;
+  NetworkState network_;
+  std::vector<std::optional<core::AttackInput>> attacks_;
+  core::PlantLayout layout_;
+  std::vector<std::shared_ptr<const core::DrivenBlock>> blocks_;
+  core::CascadeState state_;
+  core::CascadeModel model_;
+  bool plant_dirty_ = true, blocks_dirty_ = true;
+  std::uint64_t revision_ = 0;
+  Segment segment_;
+  std::map<std::string, std::int64_t> counts_;
+  std::int64_t total_events_ = 0;
+  std::shared_ptr<void> digest_;  // OpenSSL EVP_MD_CTX
+  TraceSink* trace_ = nullptr;
+  std::string last_event_ = "start";
+};
+
+class Simulator {
+ public:
+  Simulator(std::shared_ptr<const SimulationSpec> spec, std::unique_ptr<core::Propagator> propagator);
+  void add(Participant& participant) { participants_.push_back(&participant); }
+  void set_trace(TraceSink* sink) { context_.set_trace(sink); }
+
+  // Runs [0, horizon); the final state is the state at the horizon.
+  void run();
+  Context& context() { return context_; }
+  const Context& context() const { return context_; }
+  const core::Propagator& propagator() const { return *propagator_; }
+
+ private:
+  void advance_to(Time t);
+  void apply_instant(Time t);
+  void end_phase(Phase phase);
+
+  Context context_;
+  std::unique_ptr<core::Propagator> propagator_;
+  std::vector<Participant*> participants_;
+  Participant bootstrap_;  // owns the t = 0 commit that initialises the network
+};
+
+}  // namespace rescue::events

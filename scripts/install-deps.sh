@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, whatever the build, tests and plots need
+# and is not already installed. Safe to run again: it does nothing when all is there.
+set -euo pipefail
+packages=(
+  build-essential cmake git pkg-config
+  libeigen3-dev libboost-graph-dev libboost-math-dev libspdlog-dev nlohmann-json3-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libsqlite3-dev
+  libopenmpi-dev openmpi-bin python3 python3-matplotlib python3-numpy
+)
+if [ "${RESCUE_WITH_ANCHORS:-0}" = 1 ]; then packages+=(coinor-cbc python3-networkx); fi
+if [ "${RESCUE_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then exit 0; fi
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=""
+if [ "$(id -u)" != 0 ]; then sudo_cmd=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo_cmd apt-get update -qq
+$sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

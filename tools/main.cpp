@@ -1,0 +1,40 @@
+// rescue: command-line front end of rescue-sim. Thin: parse, call, print.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/input_error.hpp"
+#include "tools/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "rescue-sim: exact event-driven simulation of resilient multi-robot consensus\n"
+      "(Bahrami & Jafarnejadsani, RESCUE) with DoS, packet loss and adversaries."};
+  app.require_subcommand(1);
+  std::string level = "warn";
+  app.add_option("--log-level", level, "Log verbosity on stderr: trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  app.set_version_flag("--version", std::string("rescue-sim ") + RESCUE_VERSION);
+  app.parse_complete_callback([&] {
+    auto logger = spdlog::stderr_color_st("rescue");
+    spdlog::set_default_logger(logger);
+    spdlog::set_level(spdlog::level::from_str(level));
+  });
+  rescue::tools::add_run_command(app);
+  rescue::tools::add_graph_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const rescue::core::InputError& e) {
+    std::fprintf(stderr, "rescue: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rescue: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
