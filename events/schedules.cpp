@@ -147,7 +147,7 @@ void PacketLossSchedule::start(Context& c) {
 bool PacketLossSchedule::lost_in_slot(const Context& c, core::Edge e, std::int64_t slot) {
   const auto& spec = c.spec().packet_loss;
   auto draw = [&](std::int64_t k, std::uint64_t what) {
-    RandomStream r(c.spec().seed, {static_cast<std::uint64_t>(Stream::packet_loss),
+    core::RandomStream r(c.spec().seed, {static_cast<std::uint64_t>(core::Stream::packet_loss),
                                    static_cast<std::uint64_t>(e.i), static_cast<std::uint64_t>(e.j),
                                    static_cast<std::uint64_t>(k), what});
     return r.uniform();

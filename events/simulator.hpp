@@ -17,7 +17,7 @@
 #include "core/propagator.hpp"
 #include "events/event_queue.hpp"
 #include "events/network.hpp"
-#include "events/random.hpp"
+#include "core/random.hpp"
 #include "events/spec.hpp"
 
 namespace rescue::events {

@@ -1,6 +1,6 @@
 #include "events/spec.hpp"
 
-#include "events/random.hpp"
+#include "core/random.hpp"
 
 namespace rescue::events {
 
@@ -13,7 +13,7 @@ bool SimulationSpec::malicious(int i) const {
 std::vector<DosWindow> dos_windows(const SimulationSpec& spec) {
   if (!spec.dos.bernoulli) return spec.dos.windows;
   const auto& b = *spec.dos.bernoulli;
-  RandomStream rng(spec.seed, {static_cast<std::uint64_t>(Stream::dos_trials)});
+  core::RandomStream rng(spec.seed, {static_cast<std::uint64_t>(core::Stream::dos_trials)});
   std::vector<DosWindow> out;
   auto slot_start = [&](int k) {
     return static_cast<Time>((static_cast<__int128>(spec.horizon) * k) / b.trials);

@@ -7,7 +7,7 @@
 #include <initializer_list>
 #include <numbers>
 
-namespace rescue::events {
+namespace rescue::core {
 
 inline constexpr std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -54,4 +54,4 @@ class RandomStream {
   std::uint64_t key_, counter_ = 0;
 };
 
-}  // namespace rescue::events
+}  // namespace rescue::core

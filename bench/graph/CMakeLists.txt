@@ -1,0 +1,1 @@
+# graph benchmarks (issue 3)

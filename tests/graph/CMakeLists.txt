@@ -1,0 +1,2 @@
+rescue_test(graph_tests placeholder_test.cpp)
+target_link_libraries(graph_tests PRIVATE rescue_graph)
