@@ -1,4 +1,5 @@
 add_library(rescue_detectors
-  placeholder.cpp
+  spec.cpp
+  defence.cpp
 )
 target_link_libraries(rescue_detectors PUBLIC rescue_events rescue_graph)

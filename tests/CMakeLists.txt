@@ -11,3 +11,13 @@ rescue_test(core_tests core_test.cpp)
 target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)
+
+rescue_test(events_tests events_test.cpp)
+target_link_libraries(events_tests PRIVATE rescue_events)
+
+rescue_test(experiments_tests experiments_test.cpp)
+target_link_libraries(experiments_tests PRIVATE rescue_experiments)
+
+rescue_test(e2e_tests e2e_test.cpp)
+target_link_libraries(e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+add_dependencies(e2e_tests rescue)

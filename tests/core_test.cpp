@@ -1,16 +1,125 @@
+// core/: signals and their exosystems, expm and expmv, the plant matrix, root finding.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/expm.hpp"
+#include "core/plant.hpp"
+#include "core/random.hpp"
+#include "core/roots.hpp"
 #include "core/signal.hpp"
 
 using namespace rescue::core;
 
-TEST(Expmv, MatchesDenseExpm) {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Random(12, 12);
-  Eigen::VectorXd b = Eigen::VectorXd::Random(12);
-  Eigen::VectorXd dense = expm(a, 0.7) * b;
-  Eigen::VectorXd sparse = expmv(a.sparseView(), 0.7, b);
-  EXPECT_LT((dense - sparse).norm(), 1e-13 * dense.norm());
+namespace {
+
+// Output of an exosystem at sigma, through a dense expm (the exosystem is small).
+double exo_output(const Exosystem& e, double sigma) { return e.output * (expm(e.S, sigma) * e.initial); }
+
+Signal poly(std::vector<double> c) { return Signal{Polynomial{std::move(c)}}; }
+
+}  // namespace
+
+TEST(Signal, EvaluateMatchesDefinitions) {
+  EXPECT_DOUBLE_EQ(evaluate(poly({1, 2, 3}), 2.0), 1 + 4 + 12);
+  EXPECT_NEAR(evaluate(Signal{Sinusoid{2, 0.25, 0.5}}, 1.0), 2 * std::sin(std::numbers::pi / 2 + 0.5), 1e-15);
+  EXPECT_NEAR(evaluate(Signal{Exponential{0.5, -2}}, 1.5), 0.5 * std::exp(-3.0), 1e-16);
+  Samples s{{0, 1, 3}, {0, 2, -2}};
+  EXPECT_DOUBLE_EQ(evaluate(Signal{s}, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(evaluate(Signal{s}, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(evaluate(Signal{s}, 9.0), -2.0);
+}
+
+TEST(Signal, ExosystemReproducesEverySignalKindFromAnyShift) {
+  const std::vector<Signal> signals = {
+      poly({0.7}),
+      poly({0.1, 0.3}),
+      poly({1, -2, 0.5, 0.25}),
+      Signal{Sinusoid{1.5, 0.3, 0.2}},
+      Signal{Exponential{0.001, 1.0}},
+      Signal{Sum{{poly({1, 1}), Signal{Sinusoid{2, 1, 0}}}}},
+      Signal{Product{{poly({0, 1}), Signal{Sinusoid{1, 0.5, 0.3}}}}},
+      Signal{Product{{Signal{Exponential{1, -0.5}}, Signal{Sinusoid{1, 0.2, 0}}, poly({2, 1})}}},
+  };
+  for (const auto& sig : signals)
+    for (double s0 : {0.0, 0.37, 2.5})
+      for (double sigma : {0.0, 0.01, 0.8, 3.0}) {
+        const double want = evaluate(sig, s0 + sigma);
+        EXPECT_NEAR(exo_output(exosystem_at(sig, s0), sigma), want, 1e-12 * (1 + std::abs(want)))
+            << "s0=" << s0 << " sigma=" << sigma;
+      }
+}
+
+TEST(Signal, SamplesSegmentsAreRampsBetweenBreakpoints) {
+  const Signal s{Samples{{0.5, 1.0, 2.0}, {1.0, 3.0, 2.0}}};
+  EXPECT_EQ(breakpoints(s), (std::vector<double>{0.5, 1.0, 2.0}));
+  // Inside [1, 2) the segment exosystem is exact until the next breakpoint.
+  const Exosystem e = exosystem_at(s, 1.2);
+  for (double sigma : {0.0, 0.3, 0.79}) EXPECT_NEAR(exo_output(e, sigma), evaluate(s, 1.2 + sigma), 1e-14);
+  // Before the first sample the value is held.
+  EXPECT_NEAR(exo_output(exosystem_at(s, 0.0), 0.4), 1.0, 1e-15);
+}
+
+TEST(Expm, ActionMatchesDenseExponential) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Random(30, 30);
+  a.diagonal().array() -= 3.0;
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(30);
+  for (double t : {1e-4, 0.01, 0.5, 4.0}) {
+    const Eigen::VectorXd dense = expm(a, t) * b;
+    const Eigen::VectorXd action = expmv(a.sparseView(), t, b);
+    EXPECT_LT((dense - action).norm(), 1e-12 * dense.norm()) << "t=" << t;
+  }
+}
+
+TEST(Expm, ScalarAndNilpotentCasesAreExact) {
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(3, 3);
+  n(0, 1) = n(1, 2) = 1;  // exp(tN) = I + tN + t^2 N^2 / 2
+  const Eigen::MatrixXd e = expm(n, 2.0);
+  EXPECT_DOUBLE_EQ(e(0, 2), 2.0);
+  EXPECT_DOUBLE_EQ(e(0, 1), 2.0);
+  const Eigen::VectorXd b = Eigen::Vector3d(1, 2, 3);
+  EXPECT_NEAR((expmv(n.sparseView(), 2.0, b) - e * b).norm(), 0, 1e-14);
+  EXPECT_EQ(taylor_plan(0).degree, 0);
+}
+
+TEST(Plant, MatrixHasConsensusRowsAndReplacedAttackerRows) {
+  Protocol pr{3, 2.0, 5.0, false};
+  AttackInput a{2, AttackMode::replace, exosystem_at(poly({0, 1}), 0), 0, 0};
+  const Eigen::MatrixXd m(plant_matrix(pr, {Edge(0, 1), Edge(1, 2)}, {&a}));
+  ASSERT_EQ(m.rows(), 8);  // 3 p + 3 v + 2 exo
+  EXPECT_EQ(m(0, 3), 1.0);
+  EXPECT_EQ(m(4, 1), -4.0);  // agent 1: -alpha * degree
+  EXPECT_EQ(m(4, 0), 2.0);
+  EXPECT_EQ(m(4, 4), -5.0);
+  EXPECT_EQ(m.row(5).segment(0, 6).norm(), 0.0);  // replaced: no consensus, no damping
+  EXPECT_EQ(m(5, 6), 1.0);                       // driven by the ramp's value state
+  EXPECT_EQ(m(6, 7), 1.0);
+}
+
+TEST(Roots, FirstSignChangeIsTheEarliestCrossing) {
+  auto f = [](double t) { return std::sin(3 * t) - 0.5; };  // roots at asin(0.5)/3 and (pi - asin 0.5)/3
+  auto r = first_sign_change(f, 0.0, 2.0, 16, 1e-13);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(*r, std::asin(0.5) / 3, 1e-12);
+  EXPECT_FALSE(first_sign_change([](double) { return 1.0; }, 0, 1, 4, 1e-12));
+}
+
+TEST(Random, StreamsArePureFunctionsOfSeedAndPath) {
+  RandomStream a(7, {1, 2}), b(7, {1, 2}), c(7, {1, 3});
+  for (int k = 0; k < 100; ++k) {
+    const auto x = a.bits();
+    EXPECT_EQ(x, b.bits());
+    EXPECT_NE(x, c.bits());
+  }
+  RandomStream u(11, {4});
+  double mean = 0, var = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double z = u.normal();
+    mean += z / n;
+    var += z * z / n;
+  }
+  EXPECT_NEAR(mean, 0, 0.01);
+  EXPECT_NEAR(var, 1, 0.01);
 }

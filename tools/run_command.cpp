@@ -1,7 +1,75 @@
+// rescue run SCENARIO.json: one simulation, summary JSON on stdout.
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "core/input_error.hpp"
+#include "experiments/atomic_file.hpp"
+#include "experiments/run.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {
+namespace {
 
-void add_run_command(CLI::App& app) { app.add_subcommand("run", "Run one scenario"); }
+struct RunArgs {
+  std::string scenario, out_dir, trace, samples, propagation = "auto";
+  double sample_dt = 0;
+};
+
+void run(const RunArgs& a) {
+  const experiments::Scenario sc = experiments::load_scenario(a.scenario);
+  if (!a.samples.empty() && !(a.sample_dt > 0))
+    throw core::InputError("", "--sample-dt", "expected a positive sampling interval in seconds with --samples");
+  if (a.samples.empty() && a.sample_dt > 0)
+    throw core::InputError("", "--samples", "expected a CSV file name with --sample-dt");
+  experiments::RunOptions options;
+  options.propagation = a.propagation == "dense"    ? core::PropagationMethod::dense
+                        : a.propagation == "sparse" ? core::PropagationMethod::sparse
+                                                    : core::PropagationMethod::automatic;
+  std::optional<experiments::AtomicFile> trace, samples;
+  if (!a.trace.empty()) options.trace = &trace.emplace(a.trace).stream();
+  if (!a.samples.empty()) {
+    options.samples = &samples.emplace(a.samples).stream();
+    options.sample_dt = events::from_seconds(a.sample_dt);
+    if (options.sample_dt <= 0) throw core::InputError("", "--sample-dt", "expected at least 1 ns");
+  }
+  spdlog::info("running {} ({} agents, horizon {} s)", sc.name, sc.simulation->agents(),
+               events::to_seconds(sc.simulation->horizon));
+  const auto summary = experiments::run_scenario(sc, options);
+  if (trace) trace->commit();
+  if (samples) samples->commit();
+  const std::string text = summary.dump(2) + "\n";
+  if (!a.out_dir.empty()) {
+    std::filesystem::create_directories(a.out_dir);
+    experiments::write_file_atomically((std::filesystem::path(a.out_dir) / "summary.json").string(), text);
+  }
+  std::cout << text;
+  spdlog::info("done in {:.3f} s, {} events", summary["wall_time_s"].get<double>(),
+               summary["events"]["total"].get<long>());
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand(
+      "run",
+      "Run one scenario exactly (closed-form between events) and print its summary JSON on stdout.\n"
+      "Exit status: 0 done, 1 the run failed numerically, 2 bad input (one line on stderr).");
+  cmd->add_option("scenario", args->scenario, "Scenario JSON file (see DESIGN.md section 5 / README)")
+      ->required();
+  cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)");
+  cmd->add_option("--trace", args->trace, "Write one JSON line per applied event to FILE (README: Trace)");
+  cmd->add_option("--samples", args->samples, "Write the state every --sample-dt seconds to FILE.csv");
+  cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");
+  cmd->add_option("--propagation", args->propagation,
+                  "Closed-form propagation: dense (cached expm), sparse (expm action), auto")
+      ->check(CLI::IsMember({"auto", "dense", "sparse"}))
+      ->capture_default_str();
+  cmd->callback([args] { run(*args); });
+}
 
 }  // namespace rescue::tools

@@ -1,0 +1,33 @@
+#pragma once
+// What the cooperative agents run: observers with residual tests and isolation
+// (Algorithm 1), or the DP-MSR baseline. A Defence is an events::Participant.
+#include <memory>
+#include <vector>
+
+#include "detectors/spec.hpp"
+#include "events/simulator.hpp"
+
+namespace rescue::detectors {
+
+struct Detection {
+  events::Time time = 0;     // sample instant at which the test failed
+  double crossing_time = 0;  // first |r| = eps in the preceding interval (seconds)
+  int detector = 0, suspect = 0;
+};
+
+struct Isolation {
+  events::Time time = 0;
+  core::Edge link;
+};
+
+class Defence : public events::Participant {
+ public:
+  // First detection per (detector, suspect) pair, by time.
+  virtual const std::vector<Detection>& detections() const = 0;
+  virtual const std::vector<Isolation>& isolations() const = 0;
+};
+
+// The defence a detector spec asks for; null for kind "none".
+std::unique_ptr<Defence> make_defence(const DetectorSpec& detector, const events::SimulationSpec& spec);
+
+}  // namespace rescue::detectors

@@ -1,0 +1,64 @@
+#pragma once
+// Strict reading of JSON input files: every value is read through a JsonReader
+// that knows its file and JSON path (network.modes[1].edges[3]), so every error
+// names where it is and what was expected. Unknown keys are errors.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+
+namespace rescue::experiments {
+
+// Input limits (documented in the README): refuse before exhausting memory.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 64u << 20;
+inline constexpr int kMaxJsonDepth = 64;
+
+// Reads a file (size checked first) and parses it as JSON, rejecting duplicate keys
+// and nesting deeper than kMaxJsonDepth. Throws core::InputError.
+nlohmann::json read_json_file(const std::string& path, std::string* raw_text = nullptr);
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+std::string read_text_file(const std::string& path, std::uintmax_t max_bytes = kMaxInputFileBytes);
+
+class JsonReader {
+ public:
+  JsonReader(const nlohmann::json& value, std::string file, std::string path = "")
+      : v_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+  const nlohmann::json& json() const { return *v_; }
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+  // Objects.
+  void expect_object() const;
+  void allow_only(std::initializer_list<const char*> keys) const;  // unknown key: error
+  bool has(const char* key) const;
+  JsonReader at(const char* key) const;  // required
+  std::optional<JsonReader> find(const char* key) const;
+
+  // Arrays.
+  std::size_t size() const;  // precondition-checked: is an array
+  std::size_t size(std::size_t min, std::size_t max) const;
+  JsonReader operator[](std::size_t k) const;
+
+  // Scalars (finite numbers only).
+  double number() const;
+  double number(double lo, double hi) const;  // closed range
+  double positive(double hi) const;           // (0, hi]
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
+  std::uint64_t unsigned_integer() const;
+  std::string string() const;
+  std::string one_of(std::initializer_list<const char*> choices) const;
+  bool boolean() const;
+
+  [[noreturn]] void fail(const std::string& expected) const;
+
+ private:
+  std::string child(const std::string& key) const;
+  std::string got() const;
+  const nlohmann::json* v_;
+  std::string file_, path_;
+};
+
+}  // namespace rescue::experiments

@@ -1,0 +1,42 @@
+#pragma once
+// A scenario file (DESIGN.md section 5) loaded into an immutable, validated
+// Scenario. Any mistake is a core::InputError naming the file and JSON path.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "detectors/spec.hpp"
+#include "events/spec.hpp"
+
+namespace rescue::experiments {
+
+// Documented input limits (README, "Input limits").
+inline constexpr int kMaxAgents = 100'000;
+inline constexpr std::size_t kMaxEdges = 10'000'000;
+inline constexpr double kMaxHorizon = 1e6;          // seconds
+inline constexpr double kMaxMagnitude = 1e12;       // positions, velocities, signal parameters
+inline constexpr double kMaxScheduledEvents = 2e8;  // samples, slots, switches over the horizon
+
+struct Scenario {
+  std::string name;
+  std::string file;                  // where it came from ("" for an inline scenario)
+  std::string sha256;                // of the file's bytes (or of the inline JSON text)
+  nlohmann::json source;             // as parsed
+  std::shared_ptr<const events::SimulationSpec> simulation;
+  detectors::DetectorSpec detector;
+
+  std::vector<int> adversaries() const;  // ascending agent ids with an attack
+};
+
+Scenario load_scenario(const std::string& path);
+
+// `file` names the source in errors; relative paths inside resolve against `base_dir`.
+Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
+                        const std::filesystem::path& base_dir);
+
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace rescue::experiments

@@ -1,0 +1,21 @@
+#pragma once
+// Trace outputs: JSON Lines of applied events and CSV state samples (README, "Trace").
+#include <ostream>
+
+#include "events/simulator.hpp"
+
+namespace rescue::experiments {
+
+class TraceWriter final : public events::TraceSink {
+ public:
+  TraceWriter(std::ostream* jsonl, std::ostream* csv);
+  void applied(const events::AppliedEvent& e, const events::Context& c) override;
+  void sample(const events::Context& c) override;
+
+ private:
+  std::ostream* jsonl_;
+  std::ostream* csv_;
+  bool header_written_ = false;
+};
+
+}  // namespace rescue::experiments
