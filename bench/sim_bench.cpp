@@ -15,10 +15,18 @@ void run_file(benchmark::State& state, const char* name) {
   }
 }
 
-void BM_Example1Free(benchmark::State& s) { run_file(s, "example1_free.json"); }
-void BM_Example1(benchmark::State& s) { run_file(s, "example1.json"); }
-void BM_Example1DpMsr(benchmark::State& s) { run_file(s, "example1_dpmsr.json"); }
-void BM_Example2(benchmark::State& s) { run_file(s, "example2.json"); }
+void BM_Example1Free(benchmark::State& s) {
+  run_file(s, "example1_free.json");
+}
+void BM_Example1(benchmark::State& s) {
+  run_file(s, "example1.json");
+}
+void BM_Example1DpMsr(benchmark::State& s) {
+  run_file(s, "example1_dpmsr.json");
+}
+void BM_Example2(benchmark::State& s) {
+  run_file(s, "example2.json");
+}
 
 }  // namespace
 

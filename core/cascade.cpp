@@ -4,7 +4,9 @@
 
 namespace rescue::core {
 namespace {
-bool selected(int block, int select) { return select == kAllBlocks || select == block; }
+bool selected(int block, int select) {
+  return select == kAllBlocks || select == block;
+}
 }  // namespace
 
 int CascadeModel::dim() const {

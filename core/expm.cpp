@@ -9,75 +9,110 @@
 namespace rescue::core {
 namespace {
 
-// theta_m for u = 2^-53 (Al-Mohy & Higham 2011, Table 3.1 / Higham & Al-Mohy 2010, Table A.3).
+// theta_m for u = 2^-53 (Al-Mohy & Higham 2011, Table 3.1; Higham & Al-Mohy 2010, Table A.3).
 struct Theta {
   int m;
   double theta;
 };
 constexpr std::array<Theta, 35> kTheta{{
-    {1, 2.29e-16}, {2, 2.58e-8}, {3, 1.39e-5}, {4, 3.40e-4}, {5, 2.40e-3},  {6, 9.07e-3},
-    {7, 2.38e-2},  {8, 5.00e-2}, {9, 8.96e-2}, {10, 1.44e-1}, {11, 2.14e-1}, {12, 3.00e-1},
+    {1, 2.29e-16}, {2, 2.58e-8},  {3, 1.39e-5},  {4, 3.40e-4},  {5, 2.40e-3},  {6, 9.07e-3},
+    {7, 2.38e-2},  {8, 5.00e-2},  {9, 8.96e-2},  {10, 1.44e-1}, {11, 2.14e-1}, {12, 3.00e-1},
     {13, 4.00e-1}, {14, 5.14e-1}, {15, 6.41e-1}, {16, 7.81e-1}, {17, 9.31e-1}, {18, 1.09},
-    {19, 1.26},    {20, 1.44},   {21, 1.62},   {22, 1.82},   {23, 2.01},   {24, 2.22},
-    {25, 2.43},    {26, 2.64},   {27, 2.86},   {28, 3.08},   {29, 3.31},   {30, 3.54},
-    {35, 4.7},     {40, 6.0},    {45, 7.2},    {50, 8.5},    {55, 9.9},
+    {19, 1.26},    {20, 1.44},    {21, 1.62},    {22, 1.82},    {23, 2.01},    {24, 2.22},
+    {25, 2.43},    {26, 2.64},    {27, 2.86},    {28, 3.08},    {29, 3.31},    {30, 3.54},
+    {35, 4.7},     {40, 6.0},     {45, 7.2},     {50, 8.5},     {55, 9.9},
 }};
+constexpr int kPMax = 8;
 
-double norm1(const Eigen::SparseMatrix<double>& a) {
-  double best = 0;
-  for (int k = 0; k < a.outerSize(); ++k) {
-    // Column sums need column-major storage; SparseMatrix<double> is column-major by default.
-    double s = 0;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, k); it; ++it) s += std::abs(it.value());
-    best = std::max(best, s);
+// || |A|^p ||_1 for p = 1..kPMax+1, by p products of the row vector 1^T with |A|.
+std::array<double, kPMax + 2> abs_power_norms(const Eigen::SparseMatrix<double>& a) {
+  Eigen::SparseMatrix<double> abs_t = a.cwiseAbs().transpose();
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(a.rows());
+  std::array<double, kPMax + 2> out{};
+  for (int p = 1; p <= kPMax + 1; ++p) {
+    w = abs_t * w;
+    out[p] = w.size() ? w.maxCoeff() : 0.0;
   }
-  return best;
+  return out;
 }
 
-}  // namespace
-
-Eigen::MatrixXd expm(const Eigen::MatrixXd& a, double t) { return (a * t).exp(); }
-
-TaylorPlan taylor_plan(double norm) {
-  if (norm == 0) return {0, 1};
-  TaylorPlan best{0, 0};
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (const auto& [m, theta] : kTheta) {
-    const double s = std::ceil(norm / theta);
-    if (m * s < best_cost) {
-      best_cost = m * s;
-      best = {m, static_cast<int>(std::max(1.0, s))};
-    }
-  }
-  return best;
-}
-
-Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b) {
+template <class Sparse, class Dense>
+Dense action(const Sparse& a, double t, const Dense& b) {
   const int n = static_cast<int>(a.rows());
   if (n == 0 || t == 0) return b;
   // Shift by mu = trace/n (Al-Mohy & Higham, section 3.1) to reduce the norm.
-  double mu = 0;
-  for (int i = 0; i < n; ++i) mu += a.coeff(i, i);
-  mu /= n;
-  Eigen::SparseMatrix<double> shifted = a;
-  for (int i = 0; i < n; ++i) shifted.coeffRef(i, i) -= mu;
-  const TaylorPlan plan = taylor_plan(std::abs(t) * norm1(shifted));
+  const double mu = a.diagonal().sum() / n;
+  Sparse identity(n, n);
+  identity.setIdentity();
+  const Sparse shifted = a - mu * identity;
+  const TaylorPlan plan = taylor_plan(Eigen::SparseMatrix<double>(shifted), t);
   const double tol = std::ldexp(1.0, -53);
   const double eta = std::exp(t * mu / plan.steps);
-  Eigen::VectorXd f = b, v = b;
+  Dense f = b, v = b;
   for (int step = 0; step < plan.steps; ++step) {
-    double c1 = v.lpNorm<Eigen::Infinity>();
+    double c1 = v.template lpNorm<Eigen::Infinity>();
     for (int j = 1; j <= plan.degree; ++j) {
       v = (t / (plan.steps * j)) * (shifted * v);
-      const double c2 = v.lpNorm<Eigen::Infinity>();
+      const double c2 = v.template lpNorm<Eigen::Infinity>();
       f += v;
-      if (c1 + c2 <= tol * f.lpNorm<Eigen::Infinity>()) break;
+      if (c1 + c2 <= tol * f.template lpNorm<Eigen::Infinity>()) break;
       c1 = c2;
     }
     f *= eta;
     v = f;
   }
   return f;
+}
+
+}  // namespace
+
+Eigen::MatrixXd expm(const Eigen::MatrixXd& a, double t) {
+  return (a * t).exp();
+}
+
+TaylorPlan taylor_plan(double norm) {
+  if (norm == 0) return {0, 1};
+  TaylorPlan best{0, 0};
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const auto& [m, theta] : kTheta) {
+    const double s = std::max(1.0, std::ceil(norm / theta));
+    if (m * s < best_cost) {
+      best_cost = m * s;
+      best = {m, static_cast<int>(s)};
+    }
+  }
+  return best;
+}
+
+TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t) {
+  const auto norms = abs_power_norms(a);
+  const double at = std::abs(t);
+  if (norms[1] * at == 0) return {0, 1};
+  TaylorPlan best = taylor_plan(norms[1] * at);
+  double best_cost = static_cast<double>(best.degree) * best.steps;
+  auto d = [&](int p) { return at * std::pow(norms[p], 1.0 / p); };
+  for (int p = 2; p <= kPMax; ++p) {
+    const double alpha = std::max(d(p), d(p + 1));
+    for (const auto& [m, theta] : kTheta) {
+      if (p * (p - 1) > m + 1) continue;
+      const double s = std::max(1.0, std::ceil(alpha / theta));
+      if (m * s < best_cost) {
+        best_cost = m * s;
+        best = {m, static_cast<int>(s)};
+      }
+    }
+  }
+  return best;
+}
+
+Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b) {
+  return action(a, t, b);
+}
+Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b) {
+  // Row-major operands: each nonzero a_ik becomes one vectorised row update.
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = a;
+  return action(rows, t, RowMatrix(b));
 }
 
 }  // namespace rescue::core

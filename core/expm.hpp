@@ -1,5 +1,5 @@
 #pragma once
-// Matrix exponential and its action on a vector.
+// Matrix exponential and its action on vectors.
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
@@ -8,15 +8,18 @@ namespace rescue::core {
 // exp(t A) for a dense A: Eigen's MatrixFunctions (Pade scaling and squaring, Higham 2005).
 Eigen::MatrixXd expm(const Eigen::MatrixXd& a, double t = 1.0);
 
-// exp(t A) b without forming exp(t A): truncated Taylor series with scaling chosen
-// for double precision (Al-Mohy & Higham 2011, "Computing the action of the matrix
-// exponential", Algorithm 3.2, with the 1-norm bound in place of the norm estimates).
+// exp(t A) B without forming exp(t A): truncated Taylor series with the degree and
+// scaling chosen for double precision from bounds on ||A^p||^(1/p) (Al-Mohy & Higham
+// 2011, "Computing the action of the matrix exponential", Algorithm 3.2, with the
+// upper bounds || |A|^p ||_1 in place of the 1-norm estimates). B may have many columns.
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b);
+Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b);
 
-// Smallest (m, s) cost pair of the algorithm for a given ||t A||_1 (exposed for tests/benchmarks).
+// Taylor degree m and number of steps s of the algorithm for t A (exposed for tests).
 struct TaylorPlan {
   int degree = 0, steps = 1;
 };
-TaylorPlan taylor_plan(double norm1);
+TaylorPlan taylor_plan(double norm1);                                    // from ||t A||_1 alone
+TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t);  // with the ||A^p|| bounds
 
 }  // namespace rescue::core

@@ -41,7 +41,7 @@ class PlantLayout {
   int agents() const { return n_; }
   int position(int i) const { return i; }
   int velocity(int i) const { return n_ + i; }
-  int held(int i) const { return 2 * n_ + i; }  // precondition: sampled protocol
+  int held(int i) const { return 2 * n_ + i; }     // precondition: sampled protocol
   int exo(int k) const { return exo_offset_[k]; }  // k-th active attack's exo block
   int dim() const { return dim_; }
 

@@ -103,7 +103,36 @@ class SparsePropagator final : public Propagator {
 std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes) {
   return std::make_unique<DensePropagator>(cache_bytes);
 }
-std::unique_ptr<Propagator> make_sparse_propagator() { return std::make_unique<SparsePropagator>(); }
+std::unique_ptr<Propagator> make_sparse_propagator() {
+  return std::make_unique<SparsePropagator>();
+}
+
+namespace {
+
+// Chooses per configuration: the dense joint exponential for small systems, the
+// cascade above kDenseLimit states.
+class AutomaticPropagator final : public Propagator {
+ public:
+  void advance(const CascadeModel& model, std::uint64_t revision, double h,
+               CascadeState& state) override {
+    if (revision != revision_ || !chosen_) {
+      revision_ = revision;
+      chosen_ = model.dim() <= kDenseLimit ? dense_.get() : cascade_.get();
+      used_cascade_ = used_cascade_ || chosen_ == cascade_.get();
+    }
+    chosen_->advance(model, revision, h, state);
+  }
+  std::string_view name() const override { return used_cascade_ ? "cascade" : "dense"; }
+
+ private:
+  std::unique_ptr<Propagator> dense_ = make_dense_propagator(),
+                              cascade_ = make_cascade_propagator();
+  Propagator* chosen_ = nullptr;
+  std::uint64_t revision_ = 0;
+  bool used_cascade_ = false;
+};
+
+}  // namespace
 
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method) {
   switch (method) {
@@ -111,10 +140,12 @@ std::unique_ptr<Propagator> make_propagator(PropagationMethod method) {
       return make_dense_propagator();
     case PropagationMethod::sparse:
       return make_sparse_propagator();
+    case PropagationMethod::cascade:
+      return make_cascade_propagator();
     case PropagationMethod::automatic:
       break;
   }
-  return make_dense_propagator();
+  return std::make_unique<AutomaticPropagator>();
 }
 
 }  // namespace rescue::core

@@ -25,7 +25,13 @@ std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes = std:
 // exp(h M) z by expmv on the sparse joint matrix; no dense matrix is formed.
 std::unique_ptr<Propagator> make_sparse_propagator();
 
-enum class PropagationMethod { automatic, dense, sparse };
+// Keeps the plant -> blocks cascade: per (configuration, step) one expm action on
+// [I; 0] and small per-block exponentials; per step plant and block products only.
+std::unique_ptr<Propagator> make_cascade_propagator(std::size_t cache_bytes = std::size_t{2} << 30);
+
+// automatic: dense for joint systems up to kDenseLimit states, cascade above.
+enum class PropagationMethod { automatic, dense, sparse, cascade };
+inline constexpr int kDenseLimit = 200;
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method);
 
 }  // namespace rescue::core

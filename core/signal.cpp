@@ -68,31 +68,31 @@ Exosystem kronecker(const Exosystem& a, const Exosystem& b) {
 }  // namespace
 
 double evaluate(const Signal& signal, double s) {
-  return std::visit(
-      Overloaded{
-          [&](const Polynomial& p) {
-            double v = 0;
-            for (auto it = p.coefficients.rbegin(); it != p.coefficients.rend(); ++it)
-              v = v * s + *it;
-            return v;
-          },
-          [&](const Sinusoid& q) {
-            return q.amplitude * std::sin(2 * std::numbers::pi * q.frequency * s + q.phase);
-          },
-          [&](const Exponential& x) { return x.amplitude * std::exp(x.rate * s); },
-          [&](const Sum& x) {
-            double v = 0;
-            for (const auto& t : x.terms) v += evaluate(t, s);
-            return v;
-          },
-          [&](const Product& x) {
-            double v = 1;
-            for (const auto& f : x.factors) v *= evaluate(f, s);
-            return v;
-          },
-          [&](const Samples& x) { return samples_value(x, s); },
-      },
-      signal.kind);
+  return std::visit(Overloaded{
+                        [&](const Polynomial& p) {
+                          double v = 0;
+                          for (auto it = p.coefficients.rbegin(); it != p.coefficients.rend(); ++it)
+                            v = v * s + *it;
+                          return v;
+                        },
+                        [&](const Sinusoid& q) {
+                          return q.amplitude *
+                                 std::sin(2 * std::numbers::pi * q.frequency * s + q.phase);
+                        },
+                        [&](const Exponential& x) { return x.amplitude * std::exp(x.rate * s); },
+                        [&](const Sum& x) {
+                          double v = 0;
+                          for (const auto& t : x.terms) v += evaluate(t, s);
+                          return v;
+                        },
+                        [&](const Product& x) {
+                          double v = 1;
+                          for (const auto& f : x.factors) v *= evaluate(f, s);
+                          return v;
+                        },
+                        [&](const Samples& x) { return samples_value(x, s); },
+                    },
+                    signal.kind);
 }
 
 Exosystem exosystem_at(const Signal& signal, double s0) {

@@ -28,6 +28,7 @@ class Defence : public events::Participant {
 };
 
 // The defence a detector spec asks for; null for kind "none".
-std::unique_ptr<Defence> make_defence(const DetectorSpec& detector, const events::SimulationSpec& spec);
+std::unique_ptr<Defence> make_defence(const DetectorSpec& detector,
+                                      const events::SimulationSpec& spec);
 
 }  // namespace rescue::detectors

@@ -9,8 +9,8 @@ struct Threshold {
   enum class Kind { constant, exponential };
   enum class Since { start, reset };  // t0 of the exponential: run start or last re-initialisation
   Kind kind = Kind::constant;
-  double value = 0.95;                 // constant
-  double k = 0, rate = 0, floor = 0;   // k exp(-rate (t - t0)) + floor
+  double value = 0.95;                // constant
+  double k = 0, rate = 0, floor = 0;  // k exp(-rate (t - t0)) + floor
   Since since = Since::start;
 
   double at(double t, double t0) const;

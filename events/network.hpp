@@ -14,7 +14,7 @@ class NetworkState {
   explicit NetworkState(int agents) : n_(agents), adj_(agents) {}
 
   void set_base(core::EdgeList edges);
-  void set_link(core::Edge e, bool on);  // proximity: one base link appears or goes
+  void set_link(core::Edge e, bool on);         // proximity: one base link appears or goes
   void dos_begin(const core::EdgeList& links);  // empty list: every link
   void dos_end(const core::EdgeList& links);
   void set_lost(core::EdgeList lost);

@@ -48,7 +48,8 @@ void TopologySchedule::start(Context& c) {
 void TopologySchedule::schedule_next(Context& c, Time now, std::size_t index) {
   const auto& t = c.spec().topology;
   if (t.kind == TopologySpec::Kind::periodic) {
-    if (t.modes.size() > 1) c.schedule(now + t.dwell[index % t.modes.size()], Phase::network, *this, kSwitch);
+    if (t.modes.size() > 1)
+      c.schedule(now + t.dwell[index % t.modes.size()], Phase::network, *this, kSwitch);
   } else if (index < t.switches.size()) {
     c.schedule(t.switches[index].first, Phase::network, *this, kSwitch);
   }
@@ -104,8 +105,8 @@ std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t
         const double g0 = g_of(z_prev, i, j, on), g1 = g_of(z_next, i, j, on);
         if (g1 < 0 || g0 >= 0) continue;  // no crossing here (g0 >= 0: just toggled)
         auto g = [&](double tau) { return g_of(plant_at(tau), i, j, on); };
-        const double root = core::bracketed_root(g, to_seconds(prev - t0), to_seconds(next - t0),
-                                                 g0, g1, 1e-10);
+        const double root =
+            core::bracketed_root(g, to_seconds(prev - t0), to_seconds(next - t0), g0, g1, 1e-10);
         Time at = std::max(prev + 1, t0 + from_seconds(root));
         if (at >= t1) continue;
         if (!best || at < best->time) best = Witness{at, kCrossing, i, j};
@@ -147,9 +148,10 @@ void PacketLossSchedule::start(Context& c) {
 bool PacketLossSchedule::lost_in_slot(const Context& c, core::Edge e, std::int64_t slot) {
   const auto& spec = c.spec().packet_loss;
   auto draw = [&](std::int64_t k, std::uint64_t what) {
-    core::RandomStream r(c.spec().seed, {static_cast<std::uint64_t>(core::Stream::packet_loss),
-                                   static_cast<std::uint64_t>(e.i), static_cast<std::uint64_t>(e.j),
-                                   static_cast<std::uint64_t>(k), what});
+    core::RandomStream r(
+        c.spec().seed,
+        {static_cast<std::uint64_t>(core::Stream::packet_loss), static_cast<std::uint64_t>(e.i),
+         static_cast<std::uint64_t>(e.j), static_cast<std::uint64_t>(k), what});
     return r.uniform();
   };
   if (spec.kind == PacketLossSpec::Kind::bernoulli) return draw(slot, 0) < spec.p;
@@ -198,7 +200,8 @@ void AttackSchedule::start(Context& c) {
       std::sort(bps.begin(), bps.end());
       bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
     }
-    for (double s : bps) c.schedule(a.start + from_seconds(s), Phase::attack, *this, kSegment, static_cast<int>(k));
+    for (double s : bps)
+      c.schedule(a.start + from_seconds(s), Phase::attack, *this, kSegment, static_cast<int>(k));
   }
 }
 
@@ -224,12 +227,19 @@ void AttackSchedule::handle(const Event& e, Context& c) {
   const AttackSpec& a = c.spec().attacks[e.a];
   if (e.tag == kStart) captured_position_[e.a] = c.position(a.agent);
   c.set_attack(e.a, input_at(c, e.a, to_seconds(e.time - a.start)));
-  c.record({e.time, e.tag == kStart ? "attack_start" : "attack_segment", {a.agent}, {}, {{"attack", e.a}}, {}});
+  c.record({e.time,
+            e.tag == kStart ? "attack_start" : "attack_segment",
+            {a.agent},
+            {},
+            {{"attack", e.a}},
+            {}});
 }
 
 // ---- state sampling -----------------------------------------------------------
 
-void StateSampler::start(Context& c) { c.schedule(0, Phase::record, *this); }
+void StateSampler::start(Context& c) {
+  c.schedule(0, Phase::record, *this);
+}
 
 void StateSampler::handle(const Event& e, Context& c) {
   if (c.trace()) c.trace()->sample(c);
@@ -243,7 +253,8 @@ void StateSampler::finish(Context& c) {
 std::vector<std::unique_ptr<Participant>> make_schedules(const SimulationSpec& spec) {
   std::vector<std::unique_ptr<Participant>> out;
   out.push_back(std::make_unique<TopologySchedule>());
-  if (!spec.dos.windows.empty() || spec.dos.bernoulli) out.push_back(std::make_unique<DosSchedule>());
+  if (!spec.dos.windows.empty() || spec.dos.bernoulli)
+    out.push_back(std::make_unique<DosSchedule>());
   if (spec.packet_loss.kind != PacketLossSpec::Kind::none)
     out.push_back(std::make_unique<PacketLossSchedule>());
   if (!spec.attacks.empty()) out.push_back(std::make_unique<AttackSchedule>());

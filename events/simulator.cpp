@@ -8,18 +8,24 @@
 namespace rescue::events {
 namespace {
 
-std::vector<const core::AttackInput*> pointers(const std::vector<std::optional<core::AttackInput>>& a) {
+std::vector<const core::AttackInput*> pointers(
+    const std::vector<std::optional<core::AttackInput>>& a) {
   std::vector<const core::AttackInput*> out;
   for (const auto& x : a) out.push_back(x ? &*x : nullptr);
   return out;
 }
 
-EVP_MD_CTX* md(const std::shared_ptr<void>& p) { return static_cast<EVP_MD_CTX*>(p.get()); }
+EVP_MD_CTX* md(const std::shared_ptr<void>& p) {
+  return static_cast<EVP_MD_CTX*>(p.get());
+}
 
-void hash_bytes(EVP_MD_CTX* ctx, const void* data, std::size_t n) { EVP_DigestUpdate(ctx, data, n); }
+void hash_bytes(EVP_MD_CTX* ctx, const void* data, std::size_t n) {
+  EVP_DigestUpdate(ctx, data, n);
+}
 void hash_i64(EVP_MD_CTX* ctx, std::int64_t v) {
   unsigned char b[8];
-  for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>((static_cast<std::uint64_t>(v) >> (8 * k)) & 0xff);
+  for (int k = 0; k < 8; ++k)
+    b[k] = static_cast<unsigned char>((static_cast<std::uint64_t>(v) >> (8 * k)) & 0xff);
   hash_bytes(ctx, b, 8);
 }
 
@@ -36,7 +42,8 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec)
     state_.plant[layout_.position(i)] = spec_->position[i] - spec_->formation[i];
     state_.plant[layout_.velocity(i)] = spec_->velocity[i];
   }
-  digest_ = std::shared_ptr<void>(EVP_MD_CTX_new(), [](void* p) { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(p)); });
+  digest_ = std::shared_ptr<void>(EVP_MD_CTX_new(),
+                                  [](void* p) { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(p)); });
   EVP_DigestInit_ex(md(digest_), EVP_sha256(), nullptr);
 }
 
@@ -85,7 +92,8 @@ void Context::set_attack(int k, core::AttackInput input) {
   const core::PlantLayout old = layout_;
   std::vector<Eigen::VectorXd> exo(attacks_.size());
   for (std::size_t q = 0; q < attacks_.size(); ++q)
-    if (attacks_[q]) exo[q] = state_.plant.segment(old.exo(static_cast<int>(q)), attacks_[q]->exo.dim());
+    if (attacks_[q])
+      exo[q] = state_.plant.segment(old.exo(static_cast<int>(q)), attacks_[q]->exo.dim());
   exo[k] = input.exo.initial;
   attacks_[k] = std::move(input);
   layout_ = core::PlantLayout(spec_->protocol, pointers(attacks_));
@@ -98,7 +106,9 @@ void Context::set_attack(int k, core::AttackInput input) {
   plant_dirty_ = true;
 }
 
-const core::AttackInput* Context::attack(int k) const { return attacks_[k] ? &*attacks_[k] : nullptr; }
+const core::AttackInput* Context::attack(int k) const {
+  return attacks_[k] ? &*attacks_[k] : nullptr;
+}
 
 int Context::add_block() {
   blocks_.emplace_back();
@@ -107,7 +117,8 @@ int Context::add_block() {
   return static_cast<int>(blocks_.size()) - 1;
 }
 
-void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model, Eigen::VectorXd state) {
+void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
+                        Eigen::VectorXd state) {
   blocks_[id] = std::move(model);
   state_.blocks[id] = std::move(state);
   blocks_dirty_ = true;
@@ -131,7 +142,8 @@ const core::CascadeModel& Context::model() {
   return model_;
 }
 
-Simulator::Simulator(std::shared_ptr<const SimulationSpec> spec, std::unique_ptr<core::Propagator> propagator)
+Simulator::Simulator(std::shared_ptr<const SimulationSpec> spec,
+                     std::unique_ptr<core::Propagator> propagator)
     : context_(std::move(spec)), propagator_(std::move(propagator)) {}
 
 void Simulator::run() {
@@ -166,17 +178,27 @@ void Simulator::run() {
 void Simulator::advance_to(Time t) {
   Context& c = context_;
   const core::CascadeModel& model = c.model();
-  c.segment_.start = c.now_;
-  c.segment_.end = t;
-  c.segment_.model = model;
-  c.segment_.state = c.state_;
+  if (c.recent_.size() < Context::kRecentSegments) {
+    c.recent_.emplace_back();
+  } else {
+    c.recent_.push_back(std::move(c.recent_.front()));  // reuse the oldest slot's storage
+    c.recent_.pop_front();
+  }
+  Segment& seg = c.recent_.back();
+  seg.start = c.now_;
+  seg.end = t;
+  seg.model = model;
+  seg.state.plant = c.state_.plant;
+  seg.state.blocks.resize(c.state_.blocks.size());
+  for (std::size_t b = 0; b < c.state_.blocks.size(); ++b) seg.state.blocks[b] = c.state_.blocks[b];
   propagator_->advance(model, c.revision_, to_seconds(t - c.now_), c.state_);
   bool finite = c.state_.plant.allFinite();
   for (const auto& b : c.state_.blocks) finite = finite && b.allFinite();
   if (!finite) {
     char msg[160];
-    std::snprintf(msg, sizeof msg, "non-finite state at t = %.9g s (after event '%s' at t = %.9g s)",
-                  to_seconds(t), c.last_event_.c_str(), to_seconds(c.now_));
+    std::snprintf(msg, sizeof msg,
+                  "non-finite state at t = %.9g s (after event '%s' at t = %.9g s)", to_seconds(t),
+                  c.last_event_.c_str(), to_seconds(c.now_));
     throw NumericalError(msg);
   }
   c.now_ = t;

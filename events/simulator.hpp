@@ -5,6 +5,7 @@
 //   loop { next event time (or an earlier witness crossing); advance plant and
 //          driven blocks in closed form to it; apply that instant's events in
 //          phase order, committing network changes once per phase }
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -15,9 +16,9 @@
 #include "core/cascade.hpp"
 #include "core/plant.hpp"
 #include "core/propagator.hpp"
+#include "core/random.hpp"
 #include "events/event_queue.hpp"
 #include "events/network.hpp"
-#include "core/random.hpp"
 #include "events/spec.hpp"
 
 namespace rescue::events {
@@ -39,10 +40,10 @@ struct AppliedEvent {
 class Participant {
  public:
   virtual ~Participant() = default;
-  virtual void start(Context&) {}                     // t = 0, before any event
-  virtual void handle(const Event&, Context&) {}      // one of its events is due
-  virtual void network_changed(Context&) {}           // after each committed change
-  virtual void finish(Context&) {}                    // at the horizon
+  virtual void start(Context&) {}                 // t = 0, before any event
+  virtual void handle(const Event&, Context&) {}  // one of its events is due
+  virtual void network_changed(Context&) {}       // after each committed change
+  virtual void finish(Context&) {}                // at the horizon
 
   // A crossing that must become an event: the first instant in (t0, t1) where one
   // of its witness functions changes sign on the closed-form trajectory.
@@ -108,7 +109,10 @@ class Context {
   const core::CascadeModel& model();
   std::uint64_t revision() const { return revision_; }
   const core::CascadeState& state() const { return state_; }
-  const Segment& last_segment() const { return segment_; }
+  // The most recent propagated intervals, oldest first (at most kRecentSegments).
+  static constexpr std::size_t kRecentSegments = 8;
+  const std::deque<Segment>& recent_segments() const { return recent_; }
+  const Segment& last_segment() const { return recent_.back(); }
 
   const std::map<std::string, std::int64_t>& event_counts() const { return counts_; }
   std::int64_t total_events() const { return total_events_; }
@@ -131,7 +135,7 @@ class Context {
   core::CascadeModel model_;
   bool plant_dirty_ = true, blocks_dirty_ = true;
   std::uint64_t revision_ = 0;
-  Segment segment_;
+  std::deque<Segment> recent_;
   std::map<std::string, std::int64_t> counts_;
   std::int64_t total_events_ = 0;
   std::shared_ptr<void> digest_;  // OpenSSL EVP_MD_CTX
@@ -141,7 +145,8 @@ class Context {
 
 class Simulator {
  public:
-  Simulator(std::shared_ptr<const SimulationSpec> spec, std::unique_ptr<core::Propagator> propagator);
+  Simulator(std::shared_ptr<const SimulationSpec> spec,
+            std::unique_ptr<core::Propagator> propagator);
   void add(Participant& participant) { participants_.push_back(&participant); }
   void set_trace(TraceSink* sink) { context_.set_trace(sink); }
 

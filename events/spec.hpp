@@ -14,7 +14,8 @@
 
 namespace rescue::events {
 
-// Tracking attack: u = feedforward(s) - kp (p_i - p_i(start) - position(s)) - kv (v_i - velocity(s)).
+// Tracking attack: u = feedforward(s) - kp (p_i - p_i(start) - position(s)) - kv (v_i -
+// velocity(s)).
 struct Feedback {
   double kp = 0, kv = 0;
   core::Signal position, velocity, feedforward;
@@ -31,9 +32,9 @@ struct TopologySpec {
   enum class Kind { periodic, switches, proximity };
   Kind kind = Kind::periodic;
   std::vector<core::EdgeList> modes;
-  std::vector<Time> dwell;                    // periodic: dwell[m] of mode m
+  std::vector<Time> dwell;                     // periodic: dwell[m] of mode m
   std::vector<std::pair<Time, int>> switches;  // explicit: ascending (time, mode); mode 0 before
-  double radius = 0;                          // proximity: link iff |p_i - p_j| < radius
+  double radius = 0;                           // proximity: link iff |p_i - p_j| < radius
 };
 
 struct DosWindow {
@@ -54,9 +55,9 @@ struct DosSpec {
 struct PacketLossSpec {
   enum class Kind { none, bernoulli, gilbert_elliott };
   Kind kind = Kind::none;
-  double p = 0;                               // bernoulli
-  double p_good_bad = 0, p_bad_good = 0;      // gilbert_elliott transitions per slot
-  double loss_good = 0, loss_bad = 1;         // gilbert_elliott loss probabilities
+  double p = 0;                           // bernoulli
+  double p_good_bad = 0, p_bad_good = 0;  // gilbert_elliott transitions per slot
+  double loss_good = 0, loss_bad = 1;     // gilbert_elliott loss probabilities
   Time slot = 0;
 };
 

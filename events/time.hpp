@@ -11,7 +11,11 @@ inline constexpr Time kSecond = 1'000'000'000;
 inline constexpr double kMaxSeconds = 9.0e9;  // |t| bound that fits int64 nanoseconds
 
 // Nearest nanosecond. Precondition: finite, |seconds| <= kMaxSeconds.
-inline Time from_seconds(double seconds) { return std::llround(seconds * 1e9); }
-inline double to_seconds(Time t) { return static_cast<double>(t) * 1e-9; }
+inline Time from_seconds(double seconds) {
+  return std::llround(seconds * 1e9);
+}
+inline double to_seconds(Time t) {
+  return static_cast<double>(t) / 1e9;
+}  // exact ns / 1e9, rounded once
 
 }  // namespace rescue::events

@@ -24,7 +24,8 @@ class PathTracker {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start:
         if (depth > kMaxJsonDepth)
-          throw core::InputError(file_, path(), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+          throw core::InputError(
+              file_, path(), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
         frames_.push_back({event == json::parse_event_t::array_start, 0, "", {}});
         break;
       case json::parse_event_t::key: {
@@ -98,8 +99,9 @@ std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw core::InputError(path, "", "cannot read: " + ec.message());
   if (size > max_bytes)
-    throw core::InputError(path, "", "file of " + std::to_string(size) + " bytes exceeds the limit of " +
-                                         std::to_string(max_bytes) + " bytes");
+    throw core::InputError(path, "",
+                           "file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                               std::to_string(max_bytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError(path, "", "cannot open for reading");
   std::ostringstream s;
@@ -110,12 +112,23 @@ std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
 json parse_json_text(const std::string& text, const std::string& file) {
   PathTracker tracker(file);
   try {
-    return json::parse(text, std::ref(tracker), /*allow_exceptions=*/true, /*ignore_comments=*/false);
+    return json::parse(text, std::ref(tracker), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     auto colon = what.find("syntax error");
-    throw core::InputError(file, line_column(text, e.byte > 0 ? e.byte - 1 : 0),
-                           "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+    throw core::InputError(
+        file, line_column(text, e.byte > 0 ? e.byte - 1 : 0),
+        "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const json::out_of_range& e) {  // e.g. 1e400: a number no double can hold
+    std::string what = e.what();
+    auto msg = what.find(']');
+    throw core::InputError(
+        file, "",
+        "invalid JSON: " + (msg == std::string::npos ? what : what.substr(msg + 2)) +
+            " (numbers must be finite doubles)");
+  } catch (const json::exception& e) {
+    throw core::InputError(file, "", std::string("invalid JSON: ") + e.what());
   }
 }
 
@@ -132,8 +145,12 @@ void JsonReader::fail(const std::string& expected) const {
   throw core::InputError(file_, path_.empty() ? "(top level)" : path_, expected);
 }
 
-std::string JsonReader::child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-std::string JsonReader::got() const { return ", got " + short_dump(*v_); }
+std::string JsonReader::child(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+std::string JsonReader::got() const {
+  return ", got " + short_dump(*v_);
+}
 
 void JsonReader::expect_object() const {
   if (!v_->is_object()) fail("expected an object" + got());
@@ -151,7 +168,9 @@ void JsonReader::allow_only(std::initializer_list<const char*> keys) const {
   }
 }
 
-bool JsonReader::has(const char* key) const { return v_->is_object() && v_->contains(key); }
+bool JsonReader::has(const char* key) const {
+  return v_->is_object() && v_->contains(key);
+}
 
 JsonReader JsonReader::at(const char* key) const {
   expect_object();
@@ -175,9 +194,10 @@ std::size_t JsonReader::size() const {
 std::size_t JsonReader::size(std::size_t min, std::size_t max) const {
   const std::size_t n = size();
   if (n < min || n > max) {
-    if (min == max) fail("expected an array of " + std::to_string(min) + " elements, got " + std::to_string(n));
-    fail("expected an array of " + std::to_string(min) + " to " + std::to_string(max) + " elements, got " +
-         std::to_string(n));
+    if (min == max)
+      fail("expected an array of " + std::to_string(min) + " elements, got " + std::to_string(n));
+    fail("expected an array of " + std::to_string(min) + " to " + std::to_string(max) +
+         " elements, got " + std::to_string(n));
   }
   return n;
 }
@@ -218,7 +238,8 @@ std::int64_t JsonReader::integer(std::int64_t lo, std::int64_t hi) const {
   if (v_->is_number_unsigned() && v_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
     fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + got());
   const std::int64_t x = v_->get<std::int64_t>();
-  if (x < lo || x > hi) fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + got());
+  if (x < lo || x > hi)
+    fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + got());
   return x;
 }
 

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
+#include "core/input_error.hpp"
 #include "detectors/defence.hpp"
+#include "detectors/observers.hpp"
 #include "events/schedules.hpp"
 #include "experiments/trace.hpp"
 
@@ -11,8 +14,12 @@ namespace rescue::experiments {
 
 extern const char* const kGitCommit;  // generated at build time (cmake/git_version.cmake)
 
-const char* version() { return RESCUE_VERSION; }
-const char* git_commit() { return kGitCommit; }
+const char* version() {
+  return RESCUE_VERSION;
+}
+const char* git_commit() {
+  return kGitCommit;
+}
 
 namespace {
 
@@ -20,15 +27,20 @@ using nlohmann::ordered_json;
 
 const char* detector_name(detectors::DetectorSpec::Kind k) {
   switch (k) {
-    case detectors::DetectorSpec::Kind::two_hop: return "two_hop";
-    case detectors::DetectorSpec::Kind::one_hop: return "one_hop";
-    case detectors::DetectorSpec::Kind::dp_msr: return "dp_msr";
-    case detectors::DetectorSpec::Kind::none: break;
+    case detectors::DetectorSpec::Kind::two_hop:
+      return "two_hop";
+    case detectors::DetectorSpec::Kind::one_hop:
+      return "one_hop";
+    case detectors::DetectorSpec::Kind::dp_msr:
+      return "dp_msr";
+    case detectors::DetectorSpec::Kind::none:
+      break;
   }
   return "none";
 }
 
-ordered_json outcome(const Scenario& sc, const events::Context& c, const detectors::Defence* defence) {
+ordered_json outcome(const Scenario& sc, const events::Context& c,
+                     const detectors::Defence* defence) {
   const auto& spec = *sc.simulation;
   const int n = spec.agents();
   ordered_json j;
@@ -43,7 +55,8 @@ ordered_json outcome(const Scenario& sc, const events::Context& c, const detecto
       if (!spec.malicious(d.suspect)) ++false_alarms;
     }
     for (const auto& iso : defence->isolations())
-      isolated.push_back({{"time", events::to_seconds(iso.time)}, {"link", {iso.link.i, iso.link.j}}});
+      isolated.push_back(
+          {{"time", events::to_seconds(iso.time)}, {"link", {iso.link.i, iso.link.j}}});
   }
   ordered_json missed = ordered_json::array();
   const auto& cut = c.network().isolated();
@@ -70,6 +83,17 @@ ordered_json outcome(const Scenario& sc, const events::Context& c, const detecto
   return j;
 }
 
+detectors::ResidualSink residual_writer(std::ostream& out, std::vector<int> agents) {
+  std::sort(agents.begin(), agents.end());
+  return [&out, agents](events::Time t, int i, int j, double r, double eps) {
+    if (!agents.empty() && !std::binary_search(agents.begin(), agents.end(), i)) return;
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j, r,
+                  eps);
+    out << line;
+  };
+}
+
 }  // namespace
 
 nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& options) {
@@ -87,7 +111,16 @@ nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& option
     sim.add(*sampler);
   }
   if (options.trace || options.samples) sim.set_trace(&writer);
-  sim.run();
+  if (auto* observers = dynamic_cast<detectors::ObserverDefence*>(defence.get());
+      observers && options.residuals) {
+    *options.residuals << "t,detector,neighbour,residual,threshold\n";
+    observers->set_residual_sink(residual_writer(*options.residuals, options.residual_agents));
+  }
+  try {
+    sim.run();
+  } catch (const detectors::GainError& e) {
+    throw core::InputError(sc.file, "detector.hv", e.what());
+  }
 
   const events::Context& c = sim.context();
   const int n = spec.agents();
@@ -112,7 +145,8 @@ nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& option
   j["fingerprint"] = c.fingerprint();
   j["propagation"] = std::string(sim.propagator().name());
   j["provenance"] = {{"version", version()}, {"git", git_commit()}, {"scenario_sha256", sc.sha256}};
-  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  j["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <vector>
 
 #include "core/propagator.hpp"
 #include "experiments/scenario.hpp"
@@ -15,6 +16,8 @@ struct RunOptions {
   std::ostream* trace = nullptr;    // JSON Lines, one object per applied event
   std::ostream* samples = nullptr;  // CSV of the state every sample_dt, and at the horizon
   events::Time sample_dt = 0;
+  std::ostream* residuals = nullptr;  // CSV t,detector,neighbour,residual,threshold at every test
+  std::vector<int> residual_agents;   // detectors whose residuals are written (empty: all)
 };
 
 // The summary object (keys of DESIGN.md section 3). Throws events::NumericalError

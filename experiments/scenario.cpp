@@ -34,8 +34,9 @@ Threshold read_threshold(const JsonReader& r) {
   t.k = r.at("k").number(0, kMaxMagnitude);
   t.rate = r.at("rate").number(0, kMaxMagnitude);
   t.floor = r.at("floor").positive(kMaxMagnitude);
-  if (auto s = r.find("since")) t.since = s->one_of({"start", "reset"}) == "start" ? Threshold::Since::start
-                                                                                   : Threshold::Since::reset;
+  if (auto s = r.find("since"))
+    t.since = s->one_of({"start", "reset"}) == "start" ? Threshold::Since::start
+                                                       : Threshold::Since::reset;
   return t;
 }
 
@@ -65,7 +66,8 @@ DetectorSpec read_detector(const JsonReader& r, double horizon, int agents) {
   if (auto iso = r.find("isolate")) d.isolate = iso->boolean();
   if (auto noise = r.find("noise")) {
     noise->allow_only({"kind", "std"});
-    const std::string nk = noise->has("kind") ? noise->at("kind").one_of({"none", "gaussian"}) : "gaussian";
+    const std::string nk =
+        noise->has("kind") ? noise->at("kind").one_of({"none", "gaussian"}) : "gaussian";
     if (nk == "none") {
       noise->allow_only({"kind"});
     } else {
@@ -80,7 +82,8 @@ double estimated_events(const events::SimulationSpec& s, const DetectorSpec& d) 
   double n = 0;
   if (d.observers()) n += h / static_cast<double>(d.sample_period);
   if (d.kind == DetectorSpec::Kind::dp_msr) n += h / static_cast<double>(d.period);
-  if (s.packet_loss.kind != events::PacketLossSpec::Kind::none) n += h / static_cast<double>(s.packet_loss.slot);
+  if (s.packet_loss.kind != events::PacketLossSpec::Kind::none)
+    n += h / static_cast<double>(s.packet_loss.slot);
   if (s.topology.kind == events::TopologySpec::Kind::periodic && s.topology.modes.size() > 1) {
     events::Time cycle = 0;
     for (auto dw : s.topology.dwell) cycle += dw;
@@ -114,7 +117,8 @@ std::string sha256_hex(const std::string& bytes) {
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
                         const std::filesystem::path& base_dir) {
   const JsonReader r(j, file);
-  r.allow_only({"name", "description", "horizon", "seed", "agents", "control", "network", "attacks", "detector"});
+  r.allow_only({"name", "description", "horizon", "seed", "agents", "control", "network", "attacks",
+                "detector"});
   Scenario sc;
   sc.file = file;
   sc.source = j;
@@ -131,7 +135,8 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   spec->protocol.agents = n;
   spec->position = read_vector(agents.at("position"), n);
   spec->velocity = read_vector(agents.at("velocity"), n);
-  spec->formation = agents.has("formation") ? read_vector(agents.at("formation"), n) : std::vector<double>(n, 0.0);
+  spec->formation = agents.has("formation") ? read_vector(agents.at("formation"), n)
+                                            : std::vector<double>(n, 0.0);
 
   const JsonReader control = r.at("control");
   control.allow_only({"alpha", "gamma"});
@@ -144,8 +149,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   spec->protocol.sampled = sc.detector.kind == DetectorSpec::Kind::dp_msr;
 
   if (estimated_events(*spec, sc.detector) > kMaxScheduledEvents)
-    r.fail("the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
-           "dwell times too small for the horizon); raise them or shorten the horizon");
+    r.fail(
+        "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
+        "dwell times too small for the horizon); raise them or shorten the horizon");
   sc.simulation = std::move(spec);
   sc.sha256 = sha256_hex(j.dump());
   return sc;

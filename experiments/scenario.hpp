@@ -22,9 +22,9 @@ inline constexpr double kMaxScheduledEvents = 2e8;  // samples, slots, switches 
 
 struct Scenario {
   std::string name;
-  std::string file;                  // where it came from ("" for an inline scenario)
-  std::string sha256;                // of the file's bytes (or of the inline JSON text)
-  nlohmann::json source;             // as parsed
+  std::string file;       // where it came from ("" for an inline scenario)
+  std::string sha256;     // of the file's bytes (or of the inline JSON text)
+  nlohmann::json source;  // as parsed
   std::shared_ptr<const events::SimulationSpec> simulation;
   detectors::DetectorSpec detector;
 

@@ -21,7 +21,8 @@ double param(const JsonReader& r, const char* key, double fallback = NAN) {
 // CSV "time,value" (a header line is allowed); times strictly increasing.
 core::Samples read_samples_file(const JsonReader& at, const std::filesystem::path& base_dir) {
   const std::string name = at.string();
-  const std::filesystem::path path = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  const std::filesystem::path path =
+      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
   std::istringstream in(read_text_file(path.string(), kMaxSampleFileBytes));
   core::Samples s;
   std::string line;
@@ -35,26 +36,34 @@ core::Samples read_samples_file(const JsonReader& at, const std::filesystem::pat
     std::istringstream ls(line);
     if (!(ls >> t >> comma >> v) || comma != ',') {
       if (row == 1) continue;  // header
-      throw core::InputError(path.string(), "line " + std::to_string(row), "expected \"time,value\", got \"" + line + "\"");
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected \"time,value\", got \"" + line + "\"");
     }
     if (!std::isfinite(t) || !std::isfinite(v) || t < 0)
-      throw core::InputError(path.string(), "line " + std::to_string(row), "expected a finite time >= 0 and a finite value");
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected a finite time >= 0 and a finite value");
     if (!s.times.empty() && t <= s.times.back())
-      throw core::InputError(path.string(), "line " + std::to_string(row), "expected strictly increasing times");
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected strictly increasing times");
     s.times.push_back(t);
     s.values.push_back(v);
   }
-  if (s.times.empty()) throw core::InputError(path.string(), "", "expected at least one \"time,value\" row");
+  if (s.times.empty())
+    throw core::InputError(path.string(), "", "expected at least one \"time,value\" row");
   return s;
 }
 
-int exo_dim(const core::Signal& s) { return core::exosystem_at(s, 0).dim(); }
+int exo_dim(const core::Signal& s) {
+  return core::exosystem_at(s, 0).dim();
+}
 
 }  // namespace
 
-core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir, double horizon) {
-  const std::string kind = r.at("kind").one_of(
-      {"constant", "ramp", "polynomial", "sinusoid", "exponential", "sum", "product", "samples", "zda", "feedback"});
+core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir,
+                         double horizon) {
+  const std::string kind =
+      r.at("kind").one_of({"constant", "ramp", "polynomial", "sinusoid", "exponential", "sum",
+                           "product", "samples", "zda", "feedback"});
   core::Signal s;
   if (kind == "constant") {
     r.allow_only({"kind", "value"});
@@ -66,11 +75,13 @@ core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_
     r.allow_only({"kind", "coefficients"});
     const JsonReader c = r.at("coefficients");
     core::Polynomial p;
-    for (std::size_t k = 0, n = c.size(1, 16); k < n; ++k) p.coefficients.push_back(c[k].number(-kMaxMagnitude, kMaxMagnitude));
+    for (std::size_t k = 0, n = c.size(1, 16); k < n; ++k)
+      p.coefficients.push_back(c[k].number(-kMaxMagnitude, kMaxMagnitude));
     s.kind = p;
   } else if (kind == "sinusoid") {
     r.allow_only({"kind", "amplitude", "frequency", "phase"});
-    s.kind = core::Sinusoid{param(r, "amplitude"), r.at("frequency").number(0, 1e6), param(r, "phase", 0.0)};
+    s.kind = core::Sinusoid{param(r, "amplitude"), r.at("frequency").number(0, 1e6),
+                            param(r, "phase", 0.0)};
   } else if (kind == "exponential") {
     r.allow_only({"kind", "amplitude", "rate"});
     s.kind = core::Exponential{param(r, "amplitude"), r.at("rate").number(-1e3, 1e3)};
@@ -81,21 +92,27 @@ core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_
     std::vector<core::Signal> parts;
     for (std::size_t k = 0, n = list.size(1, kMaxSignalTerms); k < n; ++k)
       parts.push_back(read_signal(list[k], base_dir, horizon));
-    if (kind == "sum") s.kind = core::Sum{std::move(parts)};
-    else s.kind = core::Product{std::move(parts)};
+    if (kind == "sum")
+      s.kind = core::Sum{std::move(parts)};
+    else
+      s.kind = core::Product{std::move(parts)};
   } else if (kind == "samples") {
     r.allow_only({"kind", "file"});
     s.kind = read_samples_file(r.at("file"), base_dir);
   } else if (kind == "feedback") {
     r.fail("a \"feedback\" attack must be the attack's whole signal, not part of another signal");
   } else {
-    r.fail("signal kind \"zda\" needs the zero-dynamics attack builder, which this version does not have");
+    r.fail(
+        "signal kind \"zda\" needs the zero-dynamics attack builder, which this version does not "
+        "have");
   }
-  if (exo_dim(s) > kMaxExoDim) r.fail("signal needs more than " + std::to_string(kMaxExoDim) + " exosystem states");
+  if (exo_dim(s) > kMaxExoDim)
+    r.fail("signal needs more than " + std::to_string(kMaxExoDim) + " exosystem states");
   return s;
 }
 
-std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const std::filesystem::path& base_dir,
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
+                                             const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec) {
   const double horizon = events::to_seconds(spec.horizon);
   const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
@@ -107,11 +124,13 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const std::fil
     events::AttackSpec at;
     at.agent = static_cast<int>(a.at("agent").integer(0, spec.agents() - 1));
     if (owner[at.agent] >= 0)
-      a.at("agent").fail("agent " + std::to_string(at.agent) + " already attacks in " + r.path() + "[" +
-                         std::to_string(owner[at.agent]) + "]; combine its signals with a \"sum\"");
+      a.at("agent").fail("agent " + std::to_string(at.agent) + " already attacks in " + r.path() +
+                         "[" + std::to_string(owner[at.agent]) +
+                         "]; combine its signals with a \"sum\"");
     owner[at.agent] = static_cast<int>(k);
-    at.mode = a.at("mode").one_of({"additive", "replace"}) == "additive" ? core::AttackMode::additive
-                                                                        : core::AttackMode::replace;
+    at.mode = a.at("mode").one_of({"additive", "replace"}) == "additive"
+                  ? core::AttackMode::additive
+                  : core::AttackMode::replace;
     at.start = read_time(a.at("start"), horizon);
     const JsonReader sig = a.at("signal");
     if (sig.has("kind") && sig.at("kind").json() == "feedback") {
@@ -122,7 +141,8 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const std::fil
       const core::Signal zero{core::Polynomial{{0.0}}};
       f.position = sig.has("position") ? read_signal(sig.at("position"), base_dir, horizon) : zero;
       f.velocity = sig.has("velocity") ? read_signal(sig.at("velocity"), base_dir, horizon) : zero;
-      f.feedforward = sig.has("feedforward") ? read_signal(sig.at("feedforward"), base_dir, horizon) : zero;
+      f.feedforward =
+          sig.has("feedforward") ? read_signal(sig.at("feedforward"), base_dir, horizon) : zero;
       at.law = std::move(f);
     } else {
       at.law = read_signal(sig, base_dir, horizon);

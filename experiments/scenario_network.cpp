@@ -11,7 +11,8 @@ using events::Time;
 
 Time read_time(const JsonReader& r, double horizon, bool allow_horizon) {
   const double s = r.number(0, horizon);
-  if (!allow_horizon && s >= horizon) r.fail("expected a time before the horizon (" + std::to_string(horizon) + " s)");
+  if (!allow_horizon && s >= horizon)
+    r.fail("expected a time before the horizon (" + std::to_string(horizon) + " s)");
   return events::from_seconds(s);
 }
 
@@ -19,7 +20,8 @@ core::Edge read_edge(const JsonReader& r, int agents) {
   r.size(2, 2);
   const int i = static_cast<int>(r[0].integer(0, agents - 1));
   const int j = static_cast<int>(r[1].integer(0, agents - 1));
-  if (i == j) r.fail("expected a link between two different agents, got a self-loop on " + std::to_string(i));
+  if (i == j)
+    r.fail("expected a link between two different agents, got a self-loop on " + std::to_string(i));
   return core::Edge(i, j);
 }
 
@@ -31,8 +33,8 @@ core::EdgeList read_edge_list(const JsonReader& r, int agents) {
     const core::Edge e = read_edge(r[k], agents);
     auto [it, fresh] = seen.emplace(e, k);
     if (!fresh)
-      r[k].fail("duplicate link [" + std::to_string(e.i) + ", " + std::to_string(e.j) + "] (also at " +
-                r.path() + "[" + std::to_string(it->second) + "])");
+      r[k].fail("duplicate link [" + std::to_string(e.i) + ", " + std::to_string(e.j) +
+                "] (also at " + r.path() + "[" + std::to_string(it->second) + "])");
     edges.push_back(e);
   }
   core::normalize(edges);
@@ -41,7 +43,8 @@ core::EdgeList read_edge_list(const JsonReader& r, int agents) {
 
 namespace {
 
-core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem::path& /*base_dir*/) {
+core::EdgeList read_mode(const JsonReader& r, int agents,
+                         const std::filesystem::path& /*base_dir*/) {
   r.allow_only({"edges"});
   return read_edge_list(r.at("edges"), agents);
 }
@@ -67,7 +70,8 @@ void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t)
     for (std::size_t k = 0; k < n; ++k) {
       sw[k].allow_only({"time", "mode"});
       const Time at = read_time(sw[k].at("time"), horizon, false);
-      const int mode = static_cast<int>(sw[k].at("mode").integer(0, static_cast<std::int64_t>(modes) - 1));
+      const int mode =
+          static_cast<int>(sw[k].at("mode").integer(0, static_cast<std::int64_t>(modes) - 1));
       if (!t.switches.empty() && at <= t.switches.back().first)
         sw[k].at("time").fail("expected switch times in strictly increasing order");
       t.switches.emplace_back(at, mode);
@@ -91,8 +95,8 @@ void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::D
     r.fail("expected exactly one of \"windows\" or \"bernoulli\"");
   if (auto b = r.find("bernoulli")) {
     b->allow_only({"trials", "p"});
-    dos.bernoulli = events::DosSpec::Bernoulli{static_cast<int>(b->at("trials").integer(1, 10'000'000)),
-                                               b->at("p").number(0, 1), links};
+    dos.bernoulli = events::DosSpec::Bernoulli{
+        static_cast<int>(b->at("trials").integer(1, 10'000'000)), b->at("p").number(0, 1), links};
     return;
   }
   const JsonReader w = r.at("windows");
@@ -118,7 +122,8 @@ void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::D
                    [](const auto& a, const auto& b) { return a.first.start < b.first.start; });
   for (std::size_t k = 1; k < windows.size(); ++k)
     if (windows[k].first.start < windows[k - 1].first.end)
-      w[windows[k].second].fail("window overlaps " + w.path() + "[" + std::to_string(windows[k - 1].second) +
+      w[windows[k].second].fail("window overlaps " + w.path() + "[" +
+                                std::to_string(windows[k - 1].second) +
                                 "] (windows may touch but not overlap)");
   for (auto& [win, k] : windows) dos.windows.push_back(std::move(win));
 }
@@ -147,17 +152,20 @@ void read_packet_loss(const JsonReader& r, double horizon, events::PacketLossSpe
 
 }  // namespace
 
-void read_network(const JsonReader& r, const std::filesystem::path& base_dir, events::SimulationSpec& spec) {
+void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
+                  events::SimulationSpec& spec) {
   r.allow_only({"modes", "schedule", "dos", "packet_loss"});
   const double horizon = events::to_seconds(spec.horizon);
   const JsonReader schedule = r.at("schedule");
   const bool proximity = schedule.has("kind") && schedule.at("kind").json() == "proximity";
   if (proximity) {
-    if (r.has("modes")) r.at("modes").fail("not allowed with a proximity schedule (links come from the radius)");
+    if (r.has("modes"))
+      r.at("modes").fail("not allowed with a proximity schedule (links come from the radius)");
   } else {
     const JsonReader modes = r.at("modes");
     const std::size_t m = modes.size(1, 100'000);
-    for (std::size_t k = 0; k < m; ++k) spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir));
+    for (std::size_t k = 0; k < m; ++k)
+      spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir));
   }
   read_schedule(schedule, horizon, spec.topology);
   if (auto d = r.find("dos")) read_dos(*d, spec, spec.dos);

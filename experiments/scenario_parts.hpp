@@ -11,9 +11,12 @@ events::Time read_time(const JsonReader& r, double horizon, bool allow_horizon =
 core::Edge read_edge(const JsonReader& r, int agents);
 core::EdgeList read_edge_list(const JsonReader& r, int agents);
 
-void read_network(const JsonReader& r, const std::filesystem::path& base_dir, events::SimulationSpec& spec);
-std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const std::filesystem::path& base_dir,
+void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
+                  events::SimulationSpec& spec);
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
+                                             const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec);
-core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir, double horizon);
+core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir,
+                         double horizon);
 
 }  // namespace rescue::experiments::detail

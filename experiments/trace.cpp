@@ -10,7 +10,8 @@ namespace {
 
 double state_norm(const events::Context& c) {
   double s = 0;
-  for (int i = 0; i < c.spec().agents(); ++i) s += c.position(i) * c.position(i) + c.velocity(i) * c.velocity(i);
+  for (int i = 0; i < c.spec().agents(); ++i)
+    s += c.position(i) * c.position(i) + c.velocity(i) * c.velocity(i);
   return std::sqrt(s);
 }
 

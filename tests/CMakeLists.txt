@@ -21,3 +21,9 @@ target_link_libraries(experiments_tests PRIVATE rescue_experiments)
 rescue_test(e2e_tests e2e_test.cpp)
 target_link_libraries(e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(e2e_tests rescue)
+
+rescue_test(detectors_tests detectors_test.cpp)
+target_link_libraries(detectors_tests PRIVATE rescue_detectors)
+
+rescue_test(paper_tests paper_test.cpp)
+target_link_libraries(paper_tests PRIVATE rescue_experiments)

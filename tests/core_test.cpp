@@ -15,15 +15,20 @@ using namespace rescue::core;
 namespace {
 
 // Output of an exosystem at sigma, through a dense expm (the exosystem is small).
-double exo_output(const Exosystem& e, double sigma) { return e.output * (expm(e.S, sigma) * e.initial); }
+double exo_output(const Exosystem& e, double sigma) {
+  return e.output * (expm(e.S, sigma) * e.initial);
+}
 
-Signal poly(std::vector<double> c) { return Signal{Polynomial{std::move(c)}}; }
+Signal poly(std::vector<double> c) {
+  return Signal{Polynomial{std::move(c)}};
+}
 
 }  // namespace
 
 TEST(Signal, EvaluateMatchesDefinitions) {
   EXPECT_DOUBLE_EQ(evaluate(poly({1, 2, 3}), 2.0), 1 + 4 + 12);
-  EXPECT_NEAR(evaluate(Signal{Sinusoid{2, 0.25, 0.5}}, 1.0), 2 * std::sin(std::numbers::pi / 2 + 0.5), 1e-15);
+  EXPECT_NEAR(evaluate(Signal{Sinusoid{2, 0.25, 0.5}}, 1.0),
+              2 * std::sin(std::numbers::pi / 2 + 0.5), 1e-15);
   EXPECT_NEAR(evaluate(Signal{Exponential{0.5, -2}}, 1.5), 0.5 * std::exp(-3.0), 1e-16);
   Samples s{{0, 1, 3}, {0, 2, -2}};
   EXPECT_DOUBLE_EQ(evaluate(Signal{s}, 0.5), 1.0);
@@ -56,7 +61,8 @@ TEST(Signal, SamplesSegmentsAreRampsBetweenBreakpoints) {
   EXPECT_EQ(breakpoints(s), (std::vector<double>{0.5, 1.0, 2.0}));
   // Inside [1, 2) the segment exosystem is exact until the next breakpoint.
   const Exosystem e = exosystem_at(s, 1.2);
-  for (double sigma : {0.0, 0.3, 0.79}) EXPECT_NEAR(exo_output(e, sigma), evaluate(s, 1.2 + sigma), 1e-14);
+  for (double sigma : {0.0, 0.3, 0.79})
+    EXPECT_NEAR(exo_output(e, sigma), evaluate(s, 1.2 + sigma), 1e-14);
   // Before the first sample the value is held.
   EXPECT_NEAR(exo_output(exosystem_at(s, 0.0), 0.4), 1.0, 1e-15);
 }
@@ -93,12 +99,14 @@ TEST(Plant, MatrixHasConsensusRowsAndReplacedAttackerRows) {
   EXPECT_EQ(m(4, 0), 2.0);
   EXPECT_EQ(m(4, 4), -5.0);
   EXPECT_EQ(m.row(5).segment(0, 6).norm(), 0.0);  // replaced: no consensus, no damping
-  EXPECT_EQ(m(5, 6), 1.0);                       // driven by the ramp's value state
+  EXPECT_EQ(m(5, 6), 1.0);                        // driven by the ramp's value state
   EXPECT_EQ(m(6, 7), 1.0);
 }
 
 TEST(Roots, FirstSignChangeIsTheEarliestCrossing) {
-  auto f = [](double t) { return std::sin(3 * t) - 0.5; };  // roots at asin(0.5)/3 and (pi - asin 0.5)/3
+  auto f = [](double t) {
+    return std::sin(3 * t) - 0.5;
+  };  // roots at asin(0.5)/3 and (pi - asin 0.5)/3
   auto r = first_sign_change(f, 0.0, 2.0, 16, 1e-13);
   ASSERT_TRUE(r);
   EXPECT_NEAR(*r, std::asin(0.5) / 3, 1e-12);

@@ -18,7 +18,9 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 }  // namespace
 
@@ -37,8 +39,9 @@ TEST(Cli, RunPrintsTheSummaryContract) {
   const auto r = run_rescue("run " + paper("example1_free.json") + " --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const json s = json::parse(r.out);
-  for (const char* key : {"scenario", "horizon", "agents", "final_state", "detections", "isolated_links", "false_alarms",
-                          "missed", "cooperative_consensus_error", "events", "fingerprint", "provenance", "wall_time_s"})
+  for (const char* key : {"scenario", "horizon", "agents", "final_state", "detections",
+                          "isolated_links", "false_alarms", "missed", "cooperative_consensus_error",
+                          "events", "fingerprint", "provenance", "wall_time_s"})
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_EQ(s["final_state"]["position"].size(), 8u);
   EXPECT_EQ(s["provenance"]["scenario_sha256"].get<std::string>().size(), 64u);
@@ -49,8 +52,8 @@ TEST(Cli, RunPrintsTheSummaryContract) {
 TEST(Cli, TracesAreByteIdenticalAcrossRuns) {
   const auto dir = scratch("trace");
   for (const char* n : {"a", "b"}) {
-    const auto r = run_rescue("run " + paper("example1.json") + " --trace " + (dir / n).string() + ".jsonl --samples " +
-                              (dir / n).string() + ".csv --sample-dt 0.05");
+    const auto r = run_rescue("run " + paper("example1.json") + " --trace " + (dir / n).string() +
+                              ".jsonl --samples " + (dir / n).string() + ".csv --sample-dt 0.05");
     ASSERT_EQ(r.status, 0) << r.err;
   }
   const std::string a = slurp(dir / "a.jsonl"), b = slurp(dir / "b.jsonl");
@@ -81,12 +84,20 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
     const char* path;
   };
   const std::vector<Case> cases = {
-      {"typo", [](json& j) { j["network"]["shedule"] = j["network"]["schedule"]; }, "network.shedule"},
+      {"typo", [](json& j) { j["network"]["shedule"] = j["network"]["schedule"]; },
+       "network.shedule"},
       {"type", [](json& j) { j["control"]["alpha"] = "one"; }, "control.alpha"},
-      {"range", [](json& j) { j["network"]["modes"][1]["edges"][2][0] = 8; }, "network.modes[1].edges[2][0]"},
-      {"negative", [](json& j) { j["network"]["dos"]["windows"][3][0] = -1.0; }, "network.dos.windows[3][0]"},
-      {"overlap", [](json& j) { j["network"]["dos"]["windows"][4] = {1.6, 1.95}; }, "network.dos.windows[4]"},
-      {"dwell", [](json& j) { j["network"]["schedule"]["dwell"][0] = 0.0; }, "network.schedule.dwell[0]"},
+      {"range", [](json& j) { j["network"]["modes"][1]["edges"][2][0] = 8; },
+       "network.modes[1].edges[2][0]"},
+      {"negative", [](json& j) { j["network"]["dos"]["windows"][3][0] = -1.0; },
+       "network.dos.windows[3][0]"},
+      {"overlap",
+       [](json& j) {
+         j["network"]["dos"]["windows"][4] = {1.6, 1.95};
+       },
+       "network.dos.windows[4]"},
+      {"dwell", [](json& j) { j["network"]["schedule"]["dwell"][0] = 0.0; },
+       "network.schedule.dwell[0]"},
       {"gamma", [](json& j) { j["control"]["gamma"] = -3.0; }, "control.gamma"},
   };
   for (const auto& c : cases) {
@@ -95,8 +106,9 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
     const auto file = dir / (std::string(c.name) + ".json");
     write(file, j.dump(1));
     const auto out = dir / c.name;
-    const auto r = run_rescue("run " + file.string() + " --out " + out.string() + " --trace " + out.string() +
-                              ".jsonl --samples " + out.string() + ".csv --sample-dt 0.1");
+    const auto r =
+        run_rescue("run " + file.string() + " --out " + out.string() + " --trace " + out.string() +
+                   ".jsonl --samples " + out.string() + ".csv --sample-dt 0.1");
     EXPECT_EQ(r.status, 2) << c.name;
     EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.path), std::string::npos) << r.err;

@@ -43,7 +43,9 @@ struct Recorder : events::TraceSink {
     }
     rows.push_back(std::move(r));
   }
-  void applied(const events::AppliedEvent& e, const events::Context& c) override { grab(c, e.type); }
+  void applied(const events::AppliedEvent& e, const events::Context& c) override {
+    grab(c, e.type);
+  }
   void sample(const events::Context& c) override { grab(c, "sample"); }
 };
 
@@ -54,8 +56,9 @@ struct Outcome {
   Recorder rec;
 };
 
-Outcome simulate(std::shared_ptr<const SimulationSpec> spec, core::PropagationMethod method = core::PropagationMethod::dense,
-             events::Time sample_dt = 0) {
+Outcome simulate(std::shared_ptr<const SimulationSpec> spec,
+                 core::PropagationMethod method = core::PropagationMethod::dense,
+                 events::Time sample_dt = 0) {
   events::Simulator sim(spec, core::make_propagator(method));
   auto schedules = events::make_schedules(*spec);
   for (auto& s : schedules) sim.add(*s);
@@ -79,7 +82,9 @@ Outcome simulate(std::shared_ptr<const SimulationSpec> spec, core::PropagationMe
   return run;
 }
 
-Eigen::VectorXd vec(const std::vector<double>& x) { return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()); }
+Eigen::VectorXd vec(const std::vector<double>& x) {
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+}
 
 }  // namespace
 
@@ -89,7 +94,9 @@ TEST(Exactness, FixedGraphMatchesModalSolution) {
   for (auto method : {core::PropagationMethod::dense, core::PropagationMethod::sparse}) {
     Outcome r = simulate(spec, method, from_seconds(0.37));
     Eigen::VectorXd p = vec(spec->position), v = vec(spec->velocity);
-    test_support::modal_step(test_support::laplacian(5, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}, {1, 3}}), 1.0, 3.0, 7.3, p, v);
+    test_support::modal_step(
+        test_support::laplacian(5, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}, {1, 3}}), 1.0, 3.0, 7.3,
+        p, v);
     EXPECT_LT((r.p - p).lpNorm<Eigen::Infinity>(), 1e-12);
     EXPECT_LT((r.v - v).lpNorm<Eigen::Infinity>(), 1e-12);
   }
@@ -102,14 +109,18 @@ TEST(Exactness, AttackFreeConsensusConservesTheInvariantThroughSwitchesAndDos) {
   spec->topology.dwell = {from_seconds(0.3), from_seconds(0.45), from_seconds(0.2)};
   spec->velocity = {1.0, -0.5, 0.25, 0.0, 2.0, -3.0};
   spec->formation = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
-  spec->dos.windows = {{from_seconds(1.0), from_seconds(1.5), {}}, {from_seconds(1.5), from_seconds(2.2), {}},
+  spec->dos.windows = {{from_seconds(1.0), from_seconds(1.5), {}},
+                       {from_seconds(1.5), from_seconds(2.2), {}},
                        {from_seconds(4.0), from_seconds(6.0), {{0, 1}}}};
   const double gamma = spec->protocol.gamma;
-  auto invariant = [&](const Eigen::VectorXd& p, const Eigen::VectorXd& v) { return p.mean() + v.mean() / gamma; };
+  auto invariant = [&](const Eigen::VectorXd& p, const Eigen::VectorXd& v) {
+    return p.mean() + v.mean() / gamma;
+  };
   const double want = invariant(vec(spec->position) - vec(spec->formation), vec(spec->velocity));
   Outcome r = simulate(spec, core::PropagationMethod::dense, from_seconds(0.05));
   ASSERT_GT(r.rec.rows.size(), 200u);
-  for (const auto& row : r.rec.rows) EXPECT_NEAR(invariant(row.p, row.v), want, 1e-12 * std::abs(want)) << row.t;
+  for (const auto& row : r.rec.rows)
+    EXPECT_NEAR(invariant(row.p, row.v), want, 1e-12 * std::abs(want)) << row.t;
   int switches = 1;  // the initial mode at t = 0, then one per dwell boundary before the horizon
   const double dwell[] = {0.3, 0.45, 0.2};
   for (double t = dwell[0]; t < 12.0 - 1e-9; t += dwell[(switches - 1) % 3]) ++switches;
@@ -118,7 +129,8 @@ TEST(Exactness, AttackFreeConsensusConservesTheInvariantThroughSwitchesAndDos) {
 }
 
 TEST(Exactness, RampAttackOnTwoAgentsMatchesHandDerivedClosedForm) {
-  // Agent 1 adds u = a t: S = p0 + p1 obeys S'' + g S' = a t, D = p0 - p1 obeys D'' + g D' + 2 al D = -a t.
+  // Agent 1 adds u = a t: S = p0 + p1 obeys S'' + g S' = a t, D = p0 - p1 obeys D'' + g D' + 2 al D
+  // = -a t.
   const double a = 0.7, al = 1.0, g = 3.0, T = 4.2;
   auto spec = spec_for(2, {{0, 1}}, T);
   spec->position = {1.0, -0.5};
@@ -128,7 +140,8 @@ TEST(Exactness, RampAttackOnTwoAgentsMatchesHandDerivedClosedForm) {
   const double S0 = 0.5, V0 = 0.4, D0 = 1.5, W0 = 0.2;
   const double C2 = -(V0 + a / (g * g)) / g, C1 = S0 - C2;
   const double S = a / (2 * g) * T * T - a / (g * g) * T + C1 + C2 * std::exp(-g * T);
-  const double A = -a / (2 * al), B = g * a / (4 * al * al);  // particular D = A t + B; roots -1, -2
+  const double A = -a / (2 * al),
+               B = g * a / (4 * al * al);  // particular D = A t + B; roots -1, -2
   const double K2 = (A - W0) - (D0 - B), K1 = (D0 - B) - K2;
   const double D = A * T + B + K1 * std::exp(-T) + K2 * std::exp(-2 * T);
   EXPECT_NEAR(r.p[0], (S + D) / 2, 1e-12);
@@ -137,7 +150,8 @@ TEST(Exactness, RampAttackOnTwoAgentsMatchesHandDerivedClosedForm) {
 
 TEST(Exactness, ReplaceAttackerIsAnUndampedDoubleIntegrator) {
   auto spec = spec_for(3, {{0, 1}, {1, 2}}, 5.0);
-  spec->attacks = {{2, core::AttackMode::replace, from_seconds(1.25), core::Signal{core::Polynomial{{0.2, 0.5}}}}};
+  spec->attacks = {{2, core::AttackMode::replace, from_seconds(1.25),
+                    core::Signal{core::Polynomial{{0.2, 0.5}}}}};
   Outcome r = simulate(spec);
   // Before 1.25 s agent 2 follows consensus; after, p'' = 0.2 + 0.5 s exactly.
   Recorder::Row at_start;
@@ -169,7 +183,8 @@ TEST(Exactness, SampledSignalIsPiecewiseLinearWithAnEventPerSample) {
   core::Samples s{{0.0, 1.0, 2.0}, {1.0, -1.0, 0.5}};
   spec->attacks = {{0, core::AttackMode::replace, 0, core::Signal{s}}};
   Outcome r = simulate(spec);
-  // Integrate u twice by hand: segments u = 1 - 2s on [0,1), u = -1 + 1.5 (s-1) on [1,2), 0.5 after.
+  // Integrate u twice by hand: segments u = 1 - 2s on [0,1), u = -1 + 1.5 (s-1) on [1,2), 0.5
+  // after.
   double p = 1.0, v = 0.0;
   auto seg = [&](double u0, double slope, double h) {
     p += v * h + u0 * h * h / 2 + slope * h * h * h / 6;
@@ -185,10 +200,13 @@ TEST(Exactness, SampledSignalIsPiecewiseLinearWithAnEventPerSample) {
 
 TEST(Schedules, BackToBackDosWindowsCauseNoNetworkChangeAtTheBoundary) {
   auto spec = spec_for(3, {{0, 1}, {1, 2}}, 3.0);
-  spec->dos.windows = {{from_seconds(1.0), from_seconds(1.5), {}}, {from_seconds(1.5), from_seconds(2.0), {}}};
+  spec->dos.windows = {{from_seconds(1.0), from_seconds(1.5), {}},
+                       {from_seconds(1.5), from_seconds(2.0), {}}};
   struct Counter : events::Participant {
     std::vector<double> changes;
-    void network_changed(events::Context& c) override { changes.push_back(events::to_seconds(c.now())); }
+    void network_changed(events::Context& c) override {
+      changes.push_back(events::to_seconds(c.now()));
+    }
   } counter;
   events::Simulator sim(spec, core::make_dense_propagator());
   auto schedules = events::make_schedules(*spec);
@@ -204,7 +222,9 @@ TEST(Schedules, PeriodicModesAreRightContinuous) {
   spec->topology.dwell = {from_seconds(0.5), from_seconds(0.25)};
   struct Watch : events::Participant {
     std::vector<std::pair<double, core::EdgeList>> seen;
-    void network_changed(events::Context& c) override { seen.emplace_back(events::to_seconds(c.now()), c.network().edges()); }
+    void network_changed(events::Context& c) override {
+      seen.emplace_back(events::to_seconds(c.now()), c.network().edges());
+    }
   } watch;
   events::Simulator sim(spec, core::make_dense_propagator());
   auto schedules = events::make_schedules(*spec);
@@ -230,7 +250,9 @@ TEST(Schedules, BernoulliDosIsSeededAndMergesConsecutiveSlots) {
   for (std::size_t k = 0; k < w1.size(); ++k) {
     EXPECT_EQ(w1[k].start, w2[k].start);
     EXPECT_EQ(w1[k].start % from_seconds(0.1), 0);
-    if (k > 0) EXPECT_LT(w1[k - 1].end, w1[k].start);  // merged: never touching
+    if (k > 0) {
+      EXPECT_LT(w1[k - 1].end, w1[k].start);  // merged: never touching
+    }
     down += w1[k].end - w1[k].start;
   }
   EXPECT_NEAR(events::to_seconds(down) / 10.0, 0.3, 0.15);
@@ -241,7 +263,8 @@ TEST(Schedules, BernoulliDosIsSeededAndMergesConsecutiveSlots) {
 
 TEST(Schedules, PacketLossRatesMatchTheirModels) {
   auto spec = spec_for(4, {{0, 1}, {1, 2}, {2, 3}, {0, 3}}, 200.0);
-  spec->packet_loss = {events::PacketLossSpec::Kind::bernoulli, 0.2, 0, 0, 0, 1, from_seconds(0.01)};
+  spec->packet_loss = {
+      events::PacketLossSpec::Kind::bernoulli, 0.2, 0, 0, 0, 1, from_seconds(0.01)};
   struct LossMeter : events::TraceSink {
     double lost_link_slots = 0, slots = 0;
     double last_t = 0;
@@ -267,7 +290,8 @@ TEST(Schedules, PacketLossRatesMatchTheirModels) {
   EXPECT_NEAR(measure(spec), 0.2, 0.01);
   // Gilbert-Elliott: stationary P(bad) = pgb / (pgb + pbg) = 0.25; loss = 0.25 * 0.8.
   auto ge = std::make_shared<SimulationSpec>(*spec);
-  ge->packet_loss = {events::PacketLossSpec::Kind::gilbert_elliott, 0, 0.05, 0.15, 0.0, 0.8, from_seconds(0.01)};
+  ge->packet_loss = {
+      events::PacketLossSpec::Kind::gilbert_elliott, 0, 0.05, 0.15, 0.0, 0.8, from_seconds(0.01)};
   EXPECT_NEAR(measure(ge), 0.2, 0.02);
 }
 
@@ -292,8 +316,10 @@ TEST(Loop, FingerprintIsReproducibleAndIndependentOfPropagation) {
   spec->topology.modes.push_back({{0, 2}, {1, 3}});
   spec->topology.dwell = {from_seconds(0.4), from_seconds(0.3)};
   spec->dos.bernoulli = events::DosSpec::Bernoulli{30, 0.4, {}};
-  spec->packet_loss = {events::PacketLossSpec::Kind::bernoulli, 0.1, 0, 0, 0, 1, from_seconds(0.05)};
-  const Outcome a = simulate(spec), b = simulate(spec), c = simulate(spec, core::PropagationMethod::sparse);
+  spec->packet_loss = {
+      events::PacketLossSpec::Kind::bernoulli, 0.1, 0, 0, 0, 1, from_seconds(0.05)};
+  const Outcome a = simulate(spec), b = simulate(spec),
+                c = simulate(spec, core::PropagationMethod::sparse);
   EXPECT_EQ(a.fingerprint, b.fingerprint);
   EXPECT_EQ(a.fingerprint, c.fingerprint);
   EXPECT_LT((a.p - c.p).lpNorm<Eigen::Infinity>(), 1e-12);

@@ -2,6 +2,8 @@
 // against independent piecewise-exact solutions.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/input_error.hpp"
@@ -24,10 +26,12 @@ struct Interval {
 
 std::vector<Interval> example1_intervals(const json& sc) {
   const double horizon = sc["horizon"];
-  const double d0 = sc["network"]["schedule"]["dwell"][0], d1 = sc["network"]["schedule"]["dwell"][1];
+  const double d0 = sc["network"]["schedule"]["dwell"][0],
+               d1 = sc["network"]["schedule"]["dwell"][1];
   std::vector<double> cuts{0.0, horizon};
   for (double t = 0; t < horizon; t += d0 + d1) cuts.insert(cuts.end(), {t, t + d0});
-  for (const auto& w : sc["network"]["dos"]["windows"]) cuts.insert(cuts.end(), {w[0].get<double>(), w[1].get<double>()});
+  for (const auto& w : sc["network"]["dos"]["windows"])
+    cuts.insert(cuts.end(), {w[0].get<double>(), w[1].get<double>()});
   std::sort(cuts.begin(), cuts.end());
   std::vector<Interval> out;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
@@ -35,7 +39,8 @@ std::vector<Interval> example1_intervals(const json& sc) {
     if (b - a < 1e-12) continue;
     const double mid = (a + b) / 2;
     bool down = false;
-    for (const auto& w : sc["network"]["dos"]["windows"]) down = down || (mid >= w[0].get<double>() && mid < w[1].get<double>());
+    for (const auto& w : sc["network"]["dos"]["windows"])
+      down = down || (mid >= w[0].get<double>() && mid < w[1].get<double>());
     const int mode = std::fmod(mid, d0 + d1) < d0 ? 0 : 1;
     Interval iv{a, b, {}};
     if (!down)
@@ -54,7 +59,8 @@ TEST(Example1, AttackFreeFinalStateMatchesPiecewiseModalSolution) {
   Eigen::VectorXd p = Eigen::VectorXd::LinSpaced(8, 1, 8), v = Eigen::VectorXd::Zero(8);
   const auto intervals = example1_intervals(raw);
   ASSERT_GT(intervals.size(), 40u);
-  for (const auto& iv : intervals) test_support::modal_step(test_support::laplacian(8, iv.edges), 1.0, 3.0, iv.t1 - iv.t0, p, v);
+  for (const auto& iv : intervals)
+    test_support::modal_step(test_support::laplacian(8, iv.edges), 1.0, 3.0, iv.t1 - iv.t0, p, v);
   for (int i = 0; i < 8; ++i) {
     EXPECT_NEAR(summary["final_state"]["position"][i].get<double>(), p[i], 1e-10) << i;
     EXPECT_NEAR(summary["final_state"]["velocity"][i].get<double>(), v[i], 1e-10) << i;
@@ -85,7 +91,9 @@ TEST(Example1, RampAttacksWithoutDefenceMatchPiecewiseExponentials) {
     m(16, 17) = 1;  // t' = 1
     z = (m * (iv.t1 - iv.t0)).exp() * z;
   }
-  for (int i = 0; i < 8; ++i) EXPECT_NEAR(summary["final_state"]["position"][i].get<double>(), z[i], 1e-9 * (1 + std::abs(z[i])));
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(summary["final_state"]["position"][i].get<double>(), z[i],
+                1e-9 * (1 + std::abs(z[i])));
   EXPECT_NEAR(z[4], 5 + 0.3 * 1000 / 6, 1e-9);  // the attacker is a pure triple integral
 }
 
@@ -131,39 +139,119 @@ TEST(Validation, EveryMistakeNamesFileAndJsonPath) {
   };
   const std::vector<Case> cases = {
       {"unknown key", [](json& j) { j["horizn"] = 1; }, "s.json: horizn: unknown key"},
-      {"unknown nested key", [](json& j) { j["control"]["beta"] = 1; }, "control.beta: unknown key"},
+      {"unknown nested key", [](json& j) { j["control"]["beta"] = 1; },
+       "control.beta: unknown key"},
       {"string for number", [](json& j) { j["horizon"] = "10"; }, "horizon: expected a number"},
-      {"id out of range", [](json& j) { j["network"]["modes"][0]["edges"][1] = {1, 3}; }, "network.modes[0].edges[1][1]: expected an integer in 0..2"},
-      {"self-loop", [](json& j) { j["network"]["modes"][0]["edges"][0] = {1, 1}; }, "network.modes[0].edges[0]: expected a link between two different agents"},
-      {"duplicate edge", [](json& j) { j["network"]["modes"][0]["edges"][1] = {1, 0}; }, "network.modes[0].edges[1]: duplicate link"},
-      {"negative time", [](json& j) { j["attacks"][0]["start"] = -1; }, "attacks[0].start: expected a number in [0"},
-      {"negative dwell", [](json& j) { j["network"]["schedule"]["dwell"][1] = -0.5; }, "network.schedule.dwell[1]: expected a number > 0"},
-      {"zero dwell", [](json& j) { j["network"]["schedule"]["dwell"][0] = 0; }, "network.schedule.dwell[0]: expected a number > 0"},
-      {"dwell count", [](json& j) { j["network"]["schedule"]["dwell"] = {0.5}; }, "network.schedule.dwell: expected an array of 2 elements"},
-      {"overlapping DoS", [](json& j) { j["network"]["dos"]["windows"][1] = {0.3, 0.7}; }, "network.dos.windows[1]: window overlaps network.dos.windows[0]"},
-      {"DoS past horizon", [](json& j) { j["network"]["dos"]["windows"][1] = {0.5, 3.0}; }, "network.dos.windows[1][1]: expected a number in [0, 2]"},
-      {"empty window", [](json& j) { j["network"]["dos"]["windows"][1] = {0.5, 0.5}; }, "network.dos.windows[1]: expected a window"},
-      {"agent out of range", [](json& j) { j["attacks"][0]["agent"] = 7; }, "attacks[0].agent: expected an integer in 0..2"},
-      {"bad mode", [](json& j) { j["attacks"][0]["mode"] = "add"; }, "attacks[0].mode: expected one of"},
-      {"bad signal", [](json& j) { j["attacks"][0]["signal"]["kind"] = "triangle"; }, "attacks[0].signal.kind: expected one of"},
-      {"missing key", [](json& j) { j["agents"].erase("velocity"); }, "agents: missing required key \"velocity\""},
-      {"wrong length", [](json& j) { j["agents"]["position"] = {0, 1}; }, "agents.position: expected an array of 3 elements"},
-      {"zero agents", [](json& j) { j["agents"]["count"] = 0; }, "agents.count: expected an integer in 1..100000"},
-      {"negative gamma", [](json& j) { j["control"]["gamma"] = -3; }, "control.gamma: expected a number > 0"},
-      {"zero alpha", [](json& j) { j["control"]["alpha"] = 0; }, "control.alpha: expected a number > 0"},
-      {"float id", [](json& j) { j["attacks"][0]["agent"] = 1.5; }, "attacks[0].agent: expected an integer"},
-      {"non-finite", [](json& j) { j["agents"]["position"][1] = 1e400; }, "agents.position[1]: expected a finite number"},
-      {"huge position", [](json& j) { j["agents"]["position"][1] = 1e308; }, "agents.position[1]: expected a number in"},
-      {"dos both", [](json& j) { j["network"]["dos"]["bernoulli"] = {{"trials", 10}, {"p", 0.1}}; }, "network.dos: expected exactly one of"},
-      {"bernoulli p", [](json& j) { j["network"]["dos"] = {{"bernoulli", {{"trials", 10}, {"p", 1.5}}}}; }, "network.dos.bernoulli.p: expected a number in [0, 1]"},
-      {"switch mode range", [](json& j) { j["network"]["schedule"] = {{"kind", "explicit"}, {"switches", {{{"time", 0.0}, {"mode", 2}}}}}; }, "network.schedule.switches[0].mode: expected an integer in 0..1"},
-      {"proximity with modes", [](json& j) { j["network"]["schedule"] = {{"kind", "proximity"}, {"radius", 1.0}}; }, "network.modes: not allowed with a proximity schedule"},
-      {"no modes", [](json& j) { j["network"]["modes"] = json::array(); }, "network.modes: expected an array of 1 to"},
-      {"threshold", [](json& j) { j["detector"] = {{"kind", "two_hop"}, {"threshold", {{"kind", "constant"}, {"value", -1}}}}; }, "detector.threshold.value: expected a number > 0"},
-      {"detector kind", [](json& j) { j["detector"] = {{"kind", "three_hop"}}; }, "detector.kind: expected one of"},
-      {"loss slot", [](json& j) { j["network"]["packet_loss"] = {{"kind", "bernoulli"}, {"p", 0.1}, {"slot", 0}}; }, "network.packet_loss.slot: expected a slot of at least 1 ns"},
-      {"too many events", [](json& j) { j["network"]["packet_loss"] = {{"kind", "bernoulli"}, {"p", 0.1}, {"slot", 1e-9}}; }, "(top level): the scenario schedules more than"},
-      {"two attacks one agent", [](json& j) { j["attacks"].push_back(j["attacks"][0]); }, "attacks[1].agent: agent 2 already attacks in attacks[0]"},
+      {"id out of range",
+       [](json& j) {
+         j["network"]["modes"][0]["edges"][1] = {1, 3};
+       },
+       "network.modes[0].edges[1][1]: expected an integer in 0..2"},
+      {"self-loop",
+       [](json& j) {
+         j["network"]["modes"][0]["edges"][0] = {1, 1};
+       },
+       "network.modes[0].edges[0]: expected a link between two different agents"},
+      {"duplicate edge",
+       [](json& j) {
+         j["network"]["modes"][0]["edges"][1] = {1, 0};
+       },
+       "network.modes[0].edges[1]: duplicate link"},
+      {"negative time", [](json& j) { j["attacks"][0]["start"] = -1; },
+       "attacks[0].start: expected a number in [0"},
+      {"negative dwell", [](json& j) { j["network"]["schedule"]["dwell"][1] = -0.5; },
+       "network.schedule.dwell[1]: expected a number > 0"},
+      {"zero dwell", [](json& j) { j["network"]["schedule"]["dwell"][0] = 0; },
+       "network.schedule.dwell[0]: expected a number > 0"},
+      {"dwell count", [](json& j) { j["network"]["schedule"]["dwell"] = {0.5}; },
+       "network.schedule.dwell: expected an array of 2 elements"},
+      {"overlapping DoS",
+       [](json& j) {
+         j["network"]["dos"]["windows"][1] = {0.3, 0.7};
+       },
+       "network.dos.windows[1]: window overlaps network.dos.windows[0]"},
+      {"DoS past horizon",
+       [](json& j) {
+         j["network"]["dos"]["windows"][1] = {0.5, 3.0};
+       },
+       "network.dos.windows[1][1]: expected a number in [0, 2]"},
+      {"empty window",
+       [](json& j) {
+         j["network"]["dos"]["windows"][1] = {0.5, 0.5};
+       },
+       "network.dos.windows[1]: expected a window"},
+      {"agent out of range", [](json& j) { j["attacks"][0]["agent"] = 7; },
+       "attacks[0].agent: expected an integer in 0..2"},
+      {"bad mode", [](json& j) { j["attacks"][0]["mode"] = "add"; },
+       "attacks[0].mode: expected one of"},
+      {"bad signal", [](json& j) { j["attacks"][0]["signal"]["kind"] = "triangle"; },
+       "attacks[0].signal.kind: expected one of"},
+      {"missing key", [](json& j) { j["agents"].erase("velocity"); },
+       "agents: missing required key \"velocity\""},
+      {"wrong length",
+       [](json& j) {
+         j["agents"]["position"] = {0, 1};
+       },
+       "agents.position: expected an array of 3 elements"},
+      {"zero agents", [](json& j) { j["agents"]["count"] = 0; },
+       "agents.count: expected an integer in 1..100000"},
+      {"negative gamma", [](json& j) { j["control"]["gamma"] = -3; },
+       "control.gamma: expected a number > 0"},
+      {"zero alpha", [](json& j) { j["control"]["alpha"] = 0; },
+       "control.alpha: expected a number > 0"},
+      {"float id", [](json& j) { j["attacks"][0]["agent"] = 1.5; },
+       "attacks[0].agent: expected an integer"},
+      {"non-finite",
+       [](json& j) { j["agents"]["position"][1] = std::numeric_limits<double>::infinity(); },
+       "agents.position[1]: expected a finite number"},
+      {"huge position", [](json& j) { j["agents"]["position"][1] = 1e308; },
+       "agents.position[1]: expected a number in"},
+      {"dos both",
+       [](json& j) {
+         j["network"]["dos"]["bernoulli"] = {{"trials", 10}, {"p", 0.1}};
+       },
+       "network.dos: expected exactly one of"},
+      {"bernoulli p",
+       [](json& j) {
+         j["network"]["dos"] = {{"bernoulli", {{"trials", 10}, {"p", 1.5}}}};
+       },
+       "network.dos.bernoulli.p: expected a number in [0, 1]"},
+      {"switch mode range",
+       [](json& j) {
+         j["network"]["schedule"] = {{"kind", "explicit"},
+                                     {"switches", {{{"time", 0.0}, {"mode", 2}}}}};
+       },
+       "network.schedule.switches[0].mode: expected an integer in 0..1"},
+      {"proximity with modes",
+       [](json& j) {
+         j["network"]["schedule"] = {{"kind", "proximity"}, {"radius", 1.0}};
+       },
+       "network.modes: not allowed with a proximity schedule"},
+      {"no modes", [](json& j) { j["network"]["modes"] = json::array(); },
+       "network.modes: expected an array of 1 to"},
+      {"threshold",
+       [](json& j) {
+         j["detector"] = {{"kind", "two_hop"},
+                          {"threshold", {{"kind", "constant"}, {"value", -1}}}};
+       },
+       "detector.threshold.value: expected a number > 0"},
+      {"detector kind",
+       [](json& j) {
+         j["detector"] = {{"kind", "three_hop"}};
+       },
+       "detector.kind: expected one of"},
+      {"loss slot",
+       [](json& j) {
+         j["network"]["packet_loss"] = {{"kind", "bernoulli"}, {"p", 0.1}, {"slot", 0}};
+       },
+       "network.packet_loss.slot: expected a slot of at least 1 ns"},
+      {"too many events",
+       [](json& j) {
+         j["network"]["packet_loss"] = {{"kind", "bernoulli"}, {"p", 0.1}, {"slot", 1e-9}};
+       },
+       "(top level): the scenario schedules more than"},
+      {"two attacks one agent", [](json& j) { j["attacks"].push_back(j["attacks"][0]); },
+       "attacks[1].agent: agent 2 already attacks in attacks[0]"},
   };
   for (const auto& c : cases) {
     json j = minimal();
@@ -179,7 +267,17 @@ TEST(Validation, DuplicateKeysAndDeepNestingAreRejectedWhileParsing) {
     experiments::parse_json_text(R"({"name": "a", "agents": {"count": 1, "count": 2}})", "d.json");
     FAIL() << "duplicate key accepted";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("d.json: agents.count: duplicate key \"count\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("d.json: agents.count: duplicate key \"count\""),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    experiments::parse_json_text(R"({"horizon": 1e400})", "big.json");
+    FAIL() << "overflowing number accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.json: invalid JSON: number overflow"),
+              std::string::npos)
+        << e.what();
   }
   std::string deep(200, '[');
   deep += std::string(200, ']');

@@ -12,11 +12,16 @@
 
 namespace rescue::test_support {
 
-inline std::string source_dir() { return RESCUE_SOURCE_DIR; }
-inline std::string paper(const std::string& name) { return source_dir() + "/experiments/paper/" + name; }
+inline std::string source_dir() {
+  return RESCUE_SOURCE_DIR;
+}
+inline std::string paper(const std::string& name) {
+  return source_dir() + "/experiments/paper/" + name;
+}
 
 // x'' + gamma x' + a x = 0 from (x0, v0), as (x(t), x'(t)), by the roots of s^2 + gamma s + a.
-inline std::pair<double, double> damped_mode(double a, double gamma, double x0, double v0, double t) {
+inline std::pair<double, double> damped_mode(double a, double gamma, double x0, double v0,
+                                             double t) {
   using C = std::complex<double>;
   const C disc = std::sqrt(C(gamma * gamma - 4 * a, 0));
   const C r1 = (-gamma + disc) / 2.0, r2 = (-gamma - disc) / 2.0;
@@ -64,11 +69,13 @@ struct Command {
 
 // Runs the rescue binary with `args` (a shell-quoted string).
 inline Command run_rescue(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rescue_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("rescue_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   static int counter = 0;
   const std::string base = (dir / std::to_string(counter++)).string();
-  const std::string cmd = std::string(RESCUE_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd =
+      std::string(RESCUE_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err";
   const int rc = std::system(cmd.c_str());
   auto slurp = [](const std::string& f) {
     std::ifstream in(f);
@@ -76,7 +83,8 @@ inline Command run_rescue(const std::string& args) {
     s << in.rdbuf();
     return s.str();
   };
-  Command c{WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc), slurp(base + ".out"), slurp(base + ".err")};
+  Command c{WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc), slurp(base + ".out"),
+            slurp(base + ".err")};
   std::filesystem::remove(base + ".out");
   std::filesystem::remove(base + ".err");
   return c;
@@ -89,7 +97,8 @@ inline nlohmann::json read_json(const std::string& path) {
 
 // A unique scratch directory per test.
 inline std::filesystem::path scratch(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("rescue_" + name + "_" + std::to_string(::getpid()));
+  auto d = std::filesystem::temp_directory_path() /
+           ("rescue_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

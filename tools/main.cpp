@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
       "(Bahrami & Jafarnejadsani, RESCUE) with DoS, packet loss and adversaries."};
   app.require_subcommand(1);
   std::string level = "warn";
-  app.add_option("--log-level", level, "Log verbosity on stderr: trace, debug, info, warn, error, off")
+  app.add_option("--log-level", level,
+                 "Log verbosity on stderr: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
   app.set_version_flag("--version", std::string("rescue-sim ") + RESCUE_VERSION);

@@ -15,22 +15,36 @@ namespace rescue::tools {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, trace, samples, propagation = "auto";
+  std::string scenario, out_dir, trace, samples, residuals, propagation = "auto";
   double sample_dt = 0;
+  std::vector<int> residual_agents;
 };
 
 void run(const RunArgs& a) {
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   if (!a.samples.empty() && !(a.sample_dt > 0))
-    throw core::InputError("", "--sample-dt", "expected a positive sampling interval in seconds with --samples");
+    throw core::InputError("", "--sample-dt",
+                           "expected a positive sampling interval in seconds with --samples");
   if (a.samples.empty() && a.sample_dt > 0)
     throw core::InputError("", "--samples", "expected a CSV file name with --sample-dt");
   experiments::RunOptions options;
   options.propagation = a.propagation == "dense"    ? core::PropagationMethod::dense
                         : a.propagation == "sparse" ? core::PropagationMethod::sparse
                                                     : core::PropagationMethod::automatic;
-  std::optional<experiments::AtomicFile> trace, samples;
+  std::optional<experiments::AtomicFile> trace, samples, residuals;
   if (!a.trace.empty()) options.trace = &trace.emplace(a.trace).stream();
+  if (!a.residuals.empty()) {
+    if (!sc.detector.observers())
+      throw core::InputError(a.scenario, "detector.kind",
+                             "--residuals needs an observer detector (two_hop or one_hop)");
+    for (int i : a.residual_agents)
+      if (i < 0 || i >= sc.simulation->agents())
+        throw core::InputError(
+            "", "--residual-agents",
+            "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
+    options.residuals = &residuals.emplace(a.residuals).stream();
+    options.residual_agents = a.residual_agents;
+  }
   if (!a.samples.empty()) {
     options.samples = &samples.emplace(a.samples).stream();
     options.sample_dt = events::from_seconds(a.sample_dt);
@@ -41,10 +55,12 @@ void run(const RunArgs& a) {
   const auto summary = experiments::run_scenario(sc, options);
   if (trace) trace->commit();
   if (samples) samples->commit();
+  if (residuals) residuals->commit();
   const std::string text = summary.dump(2) + "\n";
   if (!a.out_dir.empty()) {
     std::filesystem::create_directories(a.out_dir);
-    experiments::write_file_atomically((std::filesystem::path(a.out_dir) / "summary.json").string(), text);
+    experiments::write_file_atomically((std::filesystem::path(a.out_dir) / "summary.json").string(),
+                                       text);
   }
   std::cout << text;
   spdlog::info("done in {:.3f} s, {} events", summary["wall_time_s"].get<double>(),
@@ -57,14 +73,23 @@ void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand(
       "run",
-      "Run one scenario exactly (closed-form between events) and print its summary JSON on stdout.\n"
+      "Run one scenario exactly (closed-form between events) and print its summary JSON on "
+      "stdout.\n"
       "Exit status: 0 done, 1 the run failed numerically, 2 bad input (one line on stderr).");
-  cmd->add_option("scenario", args->scenario, "Scenario JSON file (see DESIGN.md section 5 / README)")
+  cmd->add_option("scenario", args->scenario,
+                  "Scenario JSON file (see DESIGN.md section 5 / README)")
       ->required();
   cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)");
-  cmd->add_option("--trace", args->trace, "Write one JSON line per applied event to FILE (README: Trace)");
-  cmd->add_option("--samples", args->samples, "Write the state every --sample-dt seconds to FILE.csv");
+  cmd->add_option("--trace", args->trace,
+                  "Write one JSON line per applied event to FILE (README: Trace)");
+  cmd->add_option("--samples", args->samples,
+                  "Write the state every --sample-dt seconds to FILE.csv");
   cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");
+  cmd->add_option("--residuals", args->residuals,
+                  "Write every residual test to FILE.csv: t,detector,neighbour,residual,threshold");
+  cmd->add_option("--residual-agents", args->residual_agents,
+                  "Only these detectors' residuals (comma-separated ids; default all)")
+      ->delimiter(',');
   cmd->add_option("--propagation", args->propagation,
                   "Closed-form propagation: dense (cached expm), sparse (expm action), auto")
       ->check(CLI::IsMember({"auto", "dense", "sparse"}))

@@ -1,0 +1,37 @@
+#pragma once
+// Agent i's local view for its observer (DESIGN.md section 1, "Local detector"):
+// the node set I_i, the proximity Laplacian of its local graph, and the observer
+// x^' = (A^I - H C) x^ + H y driven by y = [p~_j, j in I_i; v_i].
+#include <memory>
+#include <vector>
+
+#include "core/cascade.hpp"
+#include "core/graph_types.hpp"
+#include "core/plant.hpp"
+
+namespace rescue::detectors {
+
+struct LocalModel {
+  std::vector<int> nodes;  // I_i: i first, then 1-hop ascending, then 2-hop ascending
+  int one_hop = 0;         // nodes[1 .. one_hop] are the 1-hop neighbours
+  core::EdgeList edges;    // links of the local Laplacian (agent ids)
+
+  bool operator==(const LocalModel&) const = default;
+};
+
+// 2-hop set with L'': every link among i and its neighbours, and neighbour--2-hop
+// links; not the links among 2-hop neighbours.
+LocalModel two_hop_model(int i, const std::vector<std::vector<int>>& adjacency);
+
+// 1-hop set with the star Laplacian L': only the links between i and its neighbours.
+LocalModel one_hop_model(int i, const std::vector<std::vector<int>>& adjacency);
+
+// The observer as a block driven by the plant. Gains: H^I = alpha ((max_k L_kk + hv) I
+// - diag L), h = hv. State order [p^ (n); v^ (n)] over model.nodes.
+std::shared_ptr<core::DrivenBlock> observer_block(const LocalModel& model,
+                                                  const core::Protocol& protocol, double hv);
+
+// Largest real part of the eigenvalues of a dense matrix (< 0 iff Hurwitz).
+double spectral_abscissa(const Eigen::MatrixXd& m);
+
+}  // namespace rescue::detectors

@@ -1,0 +1,157 @@
+#include "detectors/observers.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/roots.hpp"
+
+namespace rescue::detectors {
+namespace {
+
+enum Tag : std::int64_t { kSample = 0, kIsolate = 1 };
+
+}  // namespace
+
+ObserverDefence::ObserverDefence(const DetectorSpec& detector, const events::SimulationSpec& spec)
+    : detector_(detector), protocol_(spec.protocol), seed_(spec.seed) {
+  for (int i = 0; i < spec.agents(); ++i)
+    if (!spec.malicious(i)) {
+      index_[i] = observers_.size();
+      observers_.push_back(Observer{i, 0, {}, false, 0});
+    }
+}
+
+void ObserverDefence::start(events::Context& c) {
+  for (auto& o : observers_) o.block = c.add_block();
+  c.schedule(0, events::Phase::sample, *this, kSample);
+}
+
+double ObserverDefence::threshold_at(const Observer& o, events::Time t) const {
+  const double t0 =
+      detector_.threshold.since == Threshold::Since::reset ? events::to_seconds(o.reset_time) : 0.0;
+  return detector_.threshold.at(events::to_seconds(t), t0);
+}
+
+void ObserverDefence::check_hurwitz(const core::DrivenBlock& block, const Observer& o,
+                                    events::Time t) {
+  // Keyed by the local graph relabelled 0..n-1 (the matrix depends on nothing else)
+  // plus a sentinel edge carrying n, so recurring local graphs are checked once.
+  core::EdgeList key;
+  const auto& nodes = o.model.nodes;
+  auto local = [&](int a) {
+    return static_cast<int>(std::find(nodes.begin(), nodes.end(), a) - nodes.begin());
+  };
+  for (const auto& e : o.model.edges) key.emplace_back(local(e.i), local(e.j));
+  core::normalize(key);
+  key.emplace_back(-1, static_cast<int>(nodes.size()));
+  auto it = hurwitz_.find(key);
+  if (it == hurwitz_.end()) it = hurwitz_.emplace(key, spectral_abscissa(block.F) < 0).first;
+  if (it->second) return;
+  char msg[256];
+  std::snprintf(
+      msg, sizeof msg,
+      "observer of agent %d at t = %.9g s: A^I - H C is not Hurwitz (spectral abscissa %.6g >= 0); "
+      "the default gain is Hurwitz for hv > 0",
+      o.agent, events::to_seconds(t), spectral_abscissa(block.F));
+  throw GainError(msg);
+}
+
+void ObserverDefence::network_changed(events::Context& c) {
+  const auto adjacency = core::adjacency(c.spec().agents(), c.network().edges());
+  std::vector<int> reset, replaced;
+  for (auto& o : observers_) {
+    LocalModel m = detector_.kind == DetectorSpec::Kind::two_hop
+                       ? two_hop_model(o.agent, adjacency)
+                       : one_hop_model(o.agent, adjacency);
+    if (o.initialised && m == o.model) continue;
+    const bool new_nodes = !o.initialised || m.nodes != o.model.nodes;
+    o.model = std::move(m);
+    auto block = observer_block(o.model, protocol_, detector_.hv);
+    check_hurwitz(*block, o, c.now());
+    if (new_nodes) {
+      // Re-initialise from the measurement: positions and own velocity, others 0.
+      const int n = static_cast<int>(o.model.nodes.size());
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+      for (int k = 0; k < n; ++k) x[k] = c.position(o.model.nodes[k]);
+      x[n] = c.velocity(o.agent);
+      c.set_block(o.block, std::move(block), std::move(x));
+      o.initialised = true;
+      o.reset_time = c.now();
+      reset.push_back(o.agent);
+    } else {
+      c.set_block_model(o.block, std::move(block));
+      replaced.push_back(o.agent);
+    }
+  }
+  if (!reset.empty()) c.record({c.now(), "observer_reset", reset, {}, {}, {}});
+  if (!replaced.empty()) c.record({c.now(), "observer_model", replaced, {}, {}, {}});
+}
+
+double ObserverDefence::crossing_time(const events::Context& c, const Observer& o, int k,
+                                      events::Time t) const {
+  const int j = o.model.nodes[k];
+  const events::Time previous = t - detector_.sample_period;
+  for (const auto& seg : c.recent_segments()) {
+    // Only segments since the last re-initialisation share the current node order.
+    if (seg.end <= previous || seg.end > t || seg.start < o.reset_time) continue;
+    const int np = seg.model.plant_dim();
+    // g(tau) = |p~_j - p^_j| - eps on this segment's closed-form trajectory.
+    auto g = [&](double tau) {
+      const Eigen::VectorXd z = core::evaluate(seg.model, seg.state, tau, o.block);
+      const double r = z[j] - z[np + k];
+      return std::abs(r) - threshold_at(o, seg.start + events::from_seconds(tau));
+    };
+    const double a = events::to_seconds(std::max(seg.start, previous) - seg.start);
+    const double b = events::to_seconds(seg.end - seg.start);
+    const double ga = g(a);
+    if (ga > 0) return events::to_seconds(seg.start) + a;
+    if (auto root = core::first_sign_change(g, a, b, 4, 1e-12))
+      return events::to_seconds(seg.start) + *root;
+  }
+  return events::to_seconds(t);  // only the noisy measurement crossed
+}
+
+void ObserverDefence::sample(events::Time t, events::Context& c) {
+  const std::int64_t index = t / detector_.sample_period;
+  std::vector<std::pair<int, int>> flagged;
+  for (const auto& o : observers_) {
+    const Eigen::VectorXd& x = c.block_state(o.block);
+    const double eps = threshold_at(o, t);
+    for (int k = 1; k <= o.model.one_hop; ++k) {
+      const int j = o.model.nodes[k];
+      double r = c.position(j) - x[k];
+      if (detector_.noise_std > 0) {
+        core::RandomStream rng(seed_,
+                               {static_cast<std::uint64_t>(core::Stream::measurement_noise),
+                                static_cast<std::uint64_t>(o.agent), static_cast<std::uint64_t>(j),
+                                static_cast<std::uint64_t>(index)});
+        r += detector_.noise_std * rng.normal();
+      }
+      if (sink_) sink_(t, o.agent, j, r, eps);
+      if (!(std::abs(r) > eps)) continue;
+      if (!detected_.insert({o.agent, j}).second) continue;
+      detections_.push_back({t, crossing_time(c, o, k, t), o.agent, j});
+      flagged.emplace_back(o.agent, j);
+    }
+  }
+  c.record({t, "detector_sample", {}, {}, {}, {}});
+  for (auto [i, j] : flagged) {
+    c.record({t, "detection", {i, j}, {}, {}, {}});
+    if (detector_.isolate) c.schedule(t, events::Phase::isolation, *this, kIsolate, i, j);
+  }
+  c.schedule(t + detector_.sample_period, events::Phase::sample, *this, kSample);
+}
+
+void ObserverDefence::handle(const events::Event& e, events::Context& c) {
+  if (e.tag == kSample) {
+    sample(e.time, c);
+    return;
+  }
+  const core::Edge link(e.a, e.b);
+  if (!cut_.insert(link).second) return;
+  c.network().isolate(link);
+  isolations_.push_back({e.time, link});
+  c.record({e.time, "isolation", {e.a, e.b}, {link}, {}, {}});
+}
+
+}  // namespace rescue::detectors

@@ -1,0 +1,65 @@
+#pragma once
+// Algorithm 1: every cooperative agent runs a local observer (2-hop or 1-hop),
+// tests the residual of each 1-hop neighbour against a threshold at its sample
+// instants, and cuts the link to any neighbour it flags.
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "detectors/defence.hpp"
+#include "detectors/local_model.hpp"
+
+namespace rescue::detectors {
+
+// A reconfigured observer whose A^I - H C is not Hurwitz (bad gain): stops the run.
+class GainError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Receives every tested residual: (time, detector, neighbour, r, threshold).
+using ResidualSink = std::function<void(events::Time, int, int, double, double)>;
+
+class ObserverDefence final : public Defence {
+ public:
+  ObserverDefence(const DetectorSpec& detector, const events::SimulationSpec& spec);
+
+  void start(events::Context&) override;
+  void network_changed(events::Context&) override;
+  void handle(const events::Event&, events::Context&) override;
+
+  const std::vector<Detection>& detections() const override { return detections_; }
+  const std::vector<Isolation>& isolations() const override { return isolations_; }
+  void set_residual_sink(ResidualSink sink) { sink_ = std::move(sink); }
+
+  // For tests: the observers' current local models and last re-initialisation times.
+  const LocalModel& model(int agent) const { return observers_.at(index_.at(agent)).model; }
+  events::Time last_reset(int agent) const { return observers_.at(index_.at(agent)).reset_time; }
+
+ private:
+  struct Observer {
+    int agent = 0, block = 0;
+    LocalModel model;
+    bool initialised = false;
+    events::Time reset_time = 0;
+  };
+  void sample(events::Time t, events::Context& c);
+  double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
+  double threshold_at(const Observer& o, events::Time t) const;
+  void check_hurwitz(const core::DrivenBlock& block, const Observer& o, events::Time t);
+
+  DetectorSpec detector_;
+  core::Protocol protocol_;
+  std::uint64_t seed_;
+  std::vector<Observer> observers_;
+  std::map<int, std::size_t> index_;
+  std::set<std::pair<int, int>> detected_;
+  std::set<core::Edge> cut_;
+  std::vector<Detection> detections_;
+  std::vector<Isolation> isolations_;
+  std::map<core::EdgeList, bool> hurwitz_;  // by local edge set and size, see check_hurwitz
+  ResidualSink sink_;
+};
+
+}  // namespace rescue::detectors
