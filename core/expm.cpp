@@ -46,17 +46,15 @@ Dense action(const Sparse& a, double t, const Dense& b) {
   identity.setIdentity();
   const Sparse shifted = a - mu * identity;
   const TaylorPlan plan = taylor_plan(Eigen::SparseMatrix<double>(shifted), t);
-  const double tol = std::ldexp(1.0, -53);
+  // All planned terms are taken: the paper's early stop compares terms with the
+  // whole vector's norm, which truncates small components beside a huge one (an
+  // attacker at 1e62) -- the plan's bound then holds for every component.
   const double eta = std::exp(t * mu / plan.steps);
   Dense f = b, v = b;
   for (int step = 0; step < plan.steps; ++step) {
-    double c1 = v.template lpNorm<Eigen::Infinity>();
     for (int j = 1; j <= plan.degree; ++j) {
       v = (t / (plan.steps * j)) * (shifted * v);
-      const double c2 = v.template lpNorm<Eigen::Infinity>();
       f += v;
-      if (c1 + c2 <= tol * f.template lpNorm<Eigen::Infinity>()) break;
-      c1 = c2;
     }
     f *= eta;
     v = f;

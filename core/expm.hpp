@@ -11,7 +11,8 @@ Eigen::MatrixXd expm(const Eigen::MatrixXd& a, double t = 1.0);
 // exp(t A) B without forming exp(t A): truncated Taylor series with the degree and
 // scaling chosen for double precision from bounds on ||A^p||^(1/p) (Al-Mohy & Higham
 // 2011, "Computing the action of the matrix exponential", Algorithm 3.2, with the
-// upper bounds || |A|^p ||_1 in place of the 1-norm estimates). B may have many columns.
+// upper bounds || |A|^p ||_1 in place of the 1-norm estimates, and without the early
+// stop, which is unsafe for vectors mixing scales). B may have many columns.
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b);
 Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b);
 

@@ -131,3 +131,19 @@ TEST(Random, StreamsArePureFunctionsOfSeedAndPath) {
   EXPECT_NEAR(mean, 0, 0.01);
   EXPECT_NEAR(var, 1, 0.01);
 }
+
+TEST(Expm, ActionKeepsRelativeAccuracyOfSmallComponentsBesideHugeOnes) {
+  // Two decoupled components: a diverging attacker at 1e62 and a small consensus pair.
+  // Each component must keep its own relative accuracy (no early stop on the big one).
+  // The small pair is stiff, so its Taylor terms converge much more slowly.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(5, 5);
+  a(0, 1) = 1.0;                      // attacker: p' = v, v' = 0, huge
+  a(2, 3) = 1.0;                      // p' = v
+  a(3, 2) = -400.0, a(3, 3) = -30.0;  // v' = -400 p - 30 v
+  a(4, 4) = -0.5;
+  Eigen::VectorXd b(5);
+  b << 1e62, 1e59, 1e-3, 2e-3, 1e-2;
+  const Eigen::VectorXd want = expm(a, 0.3) * b;
+  const Eigen::VectorXd got = expmv(a.sparseView(), 0.3, b);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(got[i], want[i], 1e-13 * std::abs(want[i])) << i;
+}
