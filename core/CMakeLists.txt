@@ -6,6 +6,11 @@ add_library(rescue_core
   cascade.cpp
   propagator.cpp
   cascade_propagator.cpp
+  cascade_operator.cpp
   roots.cpp
 )
-target_link_libraries(rescue_core PUBLIC Eigen3::Eigen Boost::headers)
+find_package(OpenMP REQUIRED)
+target_link_libraries(rescue_core PUBLIC Eigen3::Eigen Boost::headers OpenMP::OpenMP_CXX)
+# Eigen must not parallelise its own products: our block loops are the parallelism,
+# and a product whose blocking depended on the thread count could change bits.
+target_compile_definitions(rescue_core PUBLIC EIGEN_DONT_PARALLELIZE)

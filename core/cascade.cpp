@@ -27,9 +27,9 @@ Eigen::SparseMatrix<double> joint_matrix(const CascadeModel& model, int select) 
   for (int b = 0; b < static_cast<int>(model.blocks.size()); ++b) {
     const auto& blk = model.blocks[b];
     if (!blk || !selected(b, select)) continue;
-    for (int r = 0; r < blk->dim(); ++r)
-      for (int c = 0; c < blk->dim(); ++c)
-        if (blk->F(r, c) != 0) t.emplace_back(at + r, at + c, blk->F(r, c));
+    for (int r = 0; r < blk->F.outerSize(); ++r)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(blk->F, r); it; ++it)
+        t.emplace_back(at + r, at + static_cast<int>(it.col()), it.value());
     for (const auto& g : blk->input) t.emplace_back(at + g.row(), g.col(), g.value());
     at += blk->dim();
   }

@@ -10,8 +10,8 @@
 namespace rescue::core {
 
 struct DrivenBlock {
-  Eigen::MatrixXd F;                          // block dynamics
-  std::vector<Eigen::Triplet<double>> input;  // G entries: (row in block, plant column, value)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> F;  // block dynamics
+  std::vector<Eigen::Triplet<double>> input;       // G entries: (row in block, plant column, value)
   int dim() const { return static_cast<int>(F.rows()); }
 };
 

@@ -53,23 +53,24 @@ class CascadePropagator final : public Propagator {
   explicit CascadePropagator(std::size_t budget) : budget_(budget) {}
 
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
-               CascadeState& state) override {
+               const CascadeState& from, CascadeState& to) override {
     if (!config_ || revision != revision_) select(model, revision);
+    to.blocks.resize(model.blocks.size());
     const std::uint64_t key = std::bit_cast<std::uint64_t>(h);
     Step& step = config_->steps[key];
     // A step length seen once is applied by one expm action; seen twice, it is cached.
     if (!step.ready && ++step.uses < 2) {
-      unpack(model, expmv(config_->joint, h, pack(model, state)), state);
+      unpack(model, expmv(config_->joint, h, pack(model, from)), to);
       return;
     }
     if (!step.ready) build(model, h, step);
-    if (follows_lookahead(revision, key, state)) {
+    if (follows_lookahead(revision, key, from)) {
       ++run_;
     } else {
-      look_ahead(model, revision, key, step, state);
+      look_ahead(model, revision, key, step, from);
     }
     ++ahead_.position;
-    take(model, ahead_.position, state);
+    take(model, ahead_.position, to);
   }
   std::string_view name() const override { return "cascade"; }
 
@@ -116,7 +117,7 @@ class CascadePropagator final : public Propagator {
     step.plant = columns.topRows(np);
     step.coupling = columns.bottomRows(dim - np);
     for (const auto& blk : model.blocks)
-      if (blk) step.blocks.push_back(block_exponential(blk->F, h));
+      if (blk) step.blocks.push_back(block_exponential(Eigen::MatrixXd(blk->F), h));
     step.ready = true;
     bytes_ += sizeof(double) * static_cast<std::size_t>(columns.size());
   }

@@ -83,7 +83,10 @@ TaylorPlan taylor_plan(double norm) {
 }
 
 TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t) {
-  const auto norms = abs_power_norms(a);
+  return taylor_plan(abs_power_norms(a), t);
+}
+
+TaylorPlan taylor_plan(const std::array<double, kPMax + 2>& norms, double t) {
   const double at = std::abs(t);
   if (norms[1] * at == 0) return {0, 1};
   TaylorPlan best = taylor_plan(norms[1] * at);

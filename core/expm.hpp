@@ -2,6 +2,7 @@
 // Matrix exponential and its action on vectors.
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <array>
 
 namespace rescue::core {
 
@@ -22,5 +23,7 @@ struct TaylorPlan {
 };
 TaylorPlan taylor_plan(double norm1);                                    // from ||t A||_1 alone
 TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t);  // with the ||A^p|| bounds
+// From norms[p] >= ||A^p||_1, p = 1..9 (norms[0] unused).
+TaylorPlan taylor_plan(const std::array<double, 10>& norms, double t);
 
 }  // namespace rescue::core

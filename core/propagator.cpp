@@ -5,6 +5,7 @@
 #include <list>
 #include <unordered_map>
 
+#include "core/cascade_operator.hpp"
 #include "core/expm.hpp"
 
 namespace rescue::core {
@@ -22,7 +23,7 @@ class DensePropagator final : public Propagator {
   explicit DensePropagator(std::size_t budget) : budget_(budget) {}
 
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
-               CascadeState& state) override {
+               const CascadeState& from, CascadeState& to) override {
     if (!current_ || revision != revision_) select(model, revision);
     const std::uint64_t key = std::bit_cast<std::uint64_t>(h);
     auto it = current_->phi.find(key);
@@ -31,8 +32,9 @@ class DensePropagator final : public Propagator {
       it = current_->phi.emplace(key, expm(current_->m, h)).first;
       bytes_ += current_->m.size() * sizeof(double);
     }
-    Eigen::VectorXd z = pack(model, state);
-    unpack(model, it->second * z, state);
+    const Eigen::VectorXd z = pack(model, from);
+    to.blocks.resize(model.blocks.size());
+    unpack(model, it->second * z, to);
   }
   std::string_view name() const override { return "dense"; }
 
@@ -82,20 +84,21 @@ class DensePropagator final : public Propagator {
 class SparsePropagator final : public Propagator {
  public:
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
-               CascadeState& state) override {
-    if (!assembled_ || revision != revision_) {
-      m_ = joint_matrix(model);
+               const CascadeState& from, CascadeState& to) override {
+    if (revision != revision_) {
+      steps_.clear();
       revision_ = revision;
-      assembled_ = true;
     }
-    unpack(model, expmv(m_, h, pack(model, state)), state);
+    auto it = steps_.find(std::bit_cast<std::uint64_t>(h));
+    if (it == steps_.end())
+      it = steps_.emplace(std::bit_cast<std::uint64_t>(h), CascadeTaylor(model, h)).first;
+    it->second.advance(model, from, to);
   }
   std::string_view name() const override { return "sparse"; }
 
  private:
-  Eigen::SparseMatrix<double> m_;
-  std::uint64_t revision_ = 0;
-  bool assembled_ = false;
+  std::unordered_map<std::uint64_t, CascadeTaylor> steps_;  // by bits of h, this revision
+  std::uint64_t revision_ = ~std::uint64_t{0};
 };
 
 }  // namespace
@@ -110,26 +113,25 @@ std::unique_ptr<Propagator> make_sparse_propagator() {
 namespace {
 
 // Chooses per configuration: the dense joint exponential for small systems, the
-// cascade above kDenseLimit states.
+// structured Taylor series (sparse) above kDenseLimit states.
 class AutomaticPropagator final : public Propagator {
  public:
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
-               CascadeState& state) override {
+               const CascadeState& from, CascadeState& to) override {
     if (revision != revision_ || !chosen_) {
       revision_ = revision;
-      chosen_ = model.dim() <= kDenseLimit ? dense_.get() : cascade_.get();
-      used_cascade_ = used_cascade_ || chosen_ == cascade_.get();
+      chosen_ = model.dim() <= kDenseLimit ? dense_.get() : sparse_.get();
+      used_sparse_ = used_sparse_ || chosen_ == sparse_.get();
     }
-    chosen_->advance(model, revision, h, state);
+    chosen_->advance(model, revision, h, from, to);
   }
-  std::string_view name() const override { return used_cascade_ ? "cascade" : "dense"; }
+  std::string_view name() const override { return used_sparse_ ? "sparse" : "dense"; }
 
  private:
-  std::unique_ptr<Propagator> dense_ = make_dense_propagator(),
-                              cascade_ = make_cascade_propagator();
+  std::unique_ptr<Propagator> dense_ = make_dense_propagator(), sparse_ = make_sparse_propagator();
   Propagator* chosen_ = nullptr;
   std::uint64_t revision_ = 0;
-  bool used_cascade_ = false;
+  bool used_sparse_ = false;
 };
 
 }  // namespace

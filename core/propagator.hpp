@@ -11,10 +11,11 @@ namespace rescue::core {
 class Propagator {
  public:
   virtual ~Propagator() = default;
-  // Advances `state` by h > 0 seconds. `revision` changes exactly when `model` does,
-  // so per-model work (assembly, exponentials) is done once per revision.
+  // Writes to `to` the state h > 0 seconds after `from` (`to` may hold anything; it
+  // is reshaped). `revision` changes exactly when `model` does, so per-model work
+  // (assembly, exponentials, plans) is done once per revision.
   virtual void advance(const CascadeModel& model, std::uint64_t revision, double h,
-                       CascadeState& state) = 0;
+                       const CascadeState& from, CascadeState& to) = 0;
   virtual std::string_view name() const = 0;
 };
 
@@ -22,14 +23,15 @@ class Propagator {
 // that recurs (a DoS window that ends, a mode that returns) reuses its exponentials.
 std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes = std::size_t{1} << 30);
 
-// exp(h M) z by expmv on the sparse joint matrix; no dense matrix is formed.
+// exp(h M) z by a Taylor series on the structured cascade (no matrix is assembled,
+// blocks in parallel), the plan computed once per configuration and step.
 std::unique_ptr<Propagator> make_sparse_propagator();
 
 // Keeps the plant -> blocks cascade: per (configuration, step) one expm action on
 // [I; 0] and small per-block exponentials; per step plant and block products only.
 std::unique_ptr<Propagator> make_cascade_propagator(std::size_t cache_bytes = std::size_t{2} << 30);
 
-// automatic: dense for joint systems up to kDenseLimit states, cascade above.
+// automatic: dense for joint systems up to kDenseLimit states, sparse above.
 enum class PropagationMethod { automatic, dense, sparse, cascade };
 inline constexpr int kDenseLimit = 200;
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method);

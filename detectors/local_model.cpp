@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <unordered_map>
 
 namespace rescue::detectors {
 namespace {
@@ -49,33 +50,35 @@ std::shared_ptr<core::DrivenBlock> observer_block(const LocalModel& model,
                                                   const core::Protocol& protocol, double hv) {
   const int n = static_cast<int>(model.nodes.size());
   const double alpha = protocol.alpha, gamma = protocol.gamma;
-  auto local = [&](int agent) {
-    return static_cast<int>(std::find(model.nodes.begin(), model.nodes.end(), agent) -
-                            model.nodes.begin());
-  };
-  Eigen::MatrixXd lap = Eigen::MatrixXd::Zero(n, n);
+  std::unordered_map<int, int> local;  // agent id -> index in model.nodes
+  for (int k = 0; k < n; ++k) local.emplace(model.nodes[k], k);
+  std::vector<double> degree(n, 0.0);
   for (const auto& e : model.edges) {
-    const int a = local(e.i), b = local(e.j);
-    lap(a, a) += 1;
-    lap(b, b) += 1;
-    lap(a, b) -= 1;
-    lap(b, a) -= 1;
+    degree[local.at(e.i)] += 1;
+    degree[local.at(e.j)] += 1;
   }
-  const double max_degree = n > 0 ? lap.diagonal().maxCoeff() : 0.0;
-  const Eigen::VectorXd gain =
-      alpha * ((max_degree + hv) * Eigen::VectorXd::Ones(n) - lap.diagonal());
-
+  const double max_degree = n > 0 ? *std::max_element(degree.begin(), degree.end()) : 0.0;
+  // Gains H^I = alpha ((max_k L_kk + hv) I - diag L), h = hv;
+  // F = [[0, I], [-alpha L - H^I, -gamma I - h e1 e1']].
+  std::vector<Eigen::Triplet<double>> f;
   auto block = std::make_shared<core::DrivenBlock>();
-  block->F = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  block->F.topRightCorner(n, n).setIdentity();
-  block->F.bottomLeftCorner(n, n) = -alpha * lap;
-  block->F.bottomLeftCorner(n, n).diagonal() -= gain;
-  block->F.bottomRightCorner(n, n).diagonal().setConstant(-gamma);
-  block->F(n, n) -= hv;  // h e1 on the agent's own velocity
   const core::PlantLayout layout(protocol, {});
-  for (int k = 0; k < n; ++k)
-    if (gain[k] != 0) block->input.emplace_back(n + k, layout.position(model.nodes[k]), gain[k]);
+  for (int k = 0; k < n; ++k) {
+    const double gain = alpha * (max_degree + hv - degree[k]);
+    f.emplace_back(k, n + k, 1.0);
+    f.emplace_back(n + k, k, -alpha * degree[k] - gain);
+    f.emplace_back(n + k, n + k, -gamma - (k == 0 ? hv : 0.0));
+    if (gain != 0) block->input.emplace_back(n + k, layout.position(model.nodes[k]), gain);
+  }
   if (hv != 0) block->input.emplace_back(n, layout.velocity(model.nodes[0]), hv);
+  for (const auto& e : model.edges) {
+    const int a = local.at(e.i), b = local.at(e.j);
+    f.emplace_back(n + a, b, alpha);
+    f.emplace_back(n + b, a, alpha);
+  }
+  block->F.resize(2 * n, 2 * n);
+  block->F.setFromTriplets(f.begin(), f.end());
+  block->F.prune(0.0);
   return block;
 }
 

@@ -34,4 +34,12 @@ std::shared_ptr<core::DrivenBlock> observer_block(const LocalModel& model,
 // Largest real part of the eigenvalues of a dense matrix (< 0 iff Hurwitz).
 double spectral_abscissa(const Eigen::MatrixXd& m);
 
+// True when observer_block(..., hv) is Hurwitz by construction: for hv > 0 the
+// stiffness K = alpha((max deg + hv) I - A'') is strictly diagonally dominant, hence
+// positive definite, and the damping gamma I + hv e1 e1' is positive definite, so
+// x'' + D x' + K x = 0 is asymptotically stable (energy x'Kx/2 + x'x'/2 decreases).
+inline bool hurwitz_by_construction(const core::Protocol& p, double hv) {
+  return hv > 0 && p.alpha > 0 && p.gamma > 0;
+}
+
 }  // namespace rescue::detectors

@@ -45,7 +45,8 @@ void ObserverDefence::check_hurwitz(const core::DrivenBlock& block, const Observ
   core::normalize(key);
   key.emplace_back(-1, static_cast<int>(nodes.size()));
   auto it = hurwitz_.find(key);
-  if (it == hurwitz_.end()) it = hurwitz_.emplace(key, spectral_abscissa(block.F) < 0).first;
+  const Eigen::MatrixXd f(block.F);
+  if (it == hurwitz_.end()) it = hurwitz_.emplace(key, spectral_abscissa(f) < 0).first;
   if (it->second) return;
   char msg[256];
   std::snprintf(

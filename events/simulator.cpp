@@ -184,14 +184,14 @@ void Simulator::advance_to(Time t) {
     c.recent_.push_back(std::move(c.recent_.front()));  // reuse the oldest slot's storage
     c.recent_.pop_front();
   }
+  // The segment keeps the start state by swapping buffers (no copy); the propagator
+  // writes the end state into the recycled buffer.
   Segment& seg = c.recent_.back();
   seg.start = c.now_;
   seg.end = t;
   seg.model = model;
-  seg.state.plant = c.state_.plant;
-  seg.state.blocks.resize(c.state_.blocks.size());
-  for (std::size_t b = 0; b < c.state_.blocks.size(); ++b) seg.state.blocks[b] = c.state_.blocks[b];
-  propagator_->advance(model, c.revision_, to_seconds(t - c.now_), c.state_);
+  std::swap(seg.state, c.state_);
+  propagator_->advance(model, c.revision_, to_seconds(t - c.now_), seg.state, c.state_);
   bool finite = c.state_.plant.allFinite();
   for (const auto& b : c.state_.blocks) finite = finite && b.allFinite();
   if (!finite) {

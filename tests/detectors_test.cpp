@@ -77,15 +77,15 @@ TEST(LocalModel, DefaultGainIsHurwitzAndNonPositiveGainIsNot) {
   const auto adj = core::adjacency(6, {{0, 1}, {0, 2}, {1, 2}, {1, 3}, {2, 4}, {3, 4}, {3, 5}});
   const core::Protocol pr{6, 1.0, 3.0, false};
   for (int i = 0; i < 6; ++i) {
-    EXPECT_LT(detectors::spectral_abscissa(
-                  detectors::observer_block(detectors::two_hop_model(i, adj), pr, 2.0)->F),
+    EXPECT_LT(detectors::spectral_abscissa(Eigen::MatrixXd(
+                  detectors::observer_block(detectors::two_hop_model(i, adj), pr, 2.0)->F)),
               0);
-    EXPECT_LT(detectors::spectral_abscissa(
-                  detectors::observer_block(detectors::one_hop_model(i, adj), pr, 0.1)->F),
+    EXPECT_LT(detectors::spectral_abscissa(Eigen::MatrixXd(
+                  detectors::observer_block(detectors::one_hop_model(i, adj), pr, 0.1)->F)),
               0);
   }
-  EXPECT_GE(detectors::spectral_abscissa(
-                detectors::observer_block(detectors::two_hop_model(0, adj), pr, -10)->F),
+  EXPECT_GE(detectors::spectral_abscissa(Eigen::MatrixXd(
+                detectors::observer_block(detectors::two_hop_model(0, adj), pr, -10)->F)),
             0);
 }
 
@@ -98,7 +98,7 @@ TEST(Observer, ErrorOnACompleteGraphIsExactlyTheErrorDynamics) {
   const auto& c = h.sim->context();
   const auto& model = h.defence->model(0);
   ASSERT_EQ(model.nodes, (std::vector<int>{0, 1, 2, 3}));
-  const Eigen::MatrixXd f = c.block_model(0)->F;
+  const Eigen::MatrixXd f(c.block_model(0)->F);
   Eigen::VectorXd e0 = Eigen::VectorXd::Zero(8);
   e0.tail(3) << -1.0, 2.0, 0.25;  // the reset sets other agents' velocities to 0
   const Eigen::VectorXd want = (f * 5.0).exp() * e0;

@@ -166,3 +166,19 @@ TEST(Example2, AttackFreeRunRaisesNoAlarm) {
   const json s = run("example2_free.json");
   EXPECT_TRUE(s["detections"].empty());
 }
+
+TEST(Propagation, SparseAgreesWithDenseOnExample1AndGivesTheSameEvents) {
+  const auto sc = experiments::load_scenario(test_support::paper("example1.json"));
+  experiments::RunOptions dense, sparse;
+  dense.propagation = core::PropagationMethod::dense;
+  sparse.propagation = core::PropagationMethod::sparse;
+  const json a = json(experiments::run_scenario(sc, dense)),
+             b = json(experiments::run_scenario(sc, sparse));
+  EXPECT_EQ(a["propagation"], "dense");
+  EXPECT_EQ(b["propagation"], "sparse");
+  EXPECT_EQ(a["fingerprint"], b["fingerprint"]);
+  for (int i = 0; i < 8; ++i) {
+    const double pa = a["final_state"]["position"][i], pb = b["final_state"]["position"][i];
+    EXPECT_NEAR(pa, pb, 1e-9 * (1 + std::abs(pa))) << i;
+  }
+}

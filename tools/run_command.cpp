@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/cascade_operator.hpp"
 #include "core/input_error.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/run.hpp"
@@ -17,20 +18,23 @@ namespace {
 struct RunArgs {
   std::string scenario, out_dir, trace, samples, residuals, propagation = "auto";
   double sample_dt = 0;
+  int threads = 1;
   std::vector<int> residual_agents;
 };
 
 void run(const RunArgs& a) {
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
+  core::set_block_threads(a.threads);
   if (!a.samples.empty() && !(a.sample_dt > 0))
     throw core::InputError("", "--sample-dt",
                            "expected a positive sampling interval in seconds with --samples");
   if (a.samples.empty() && a.sample_dt > 0)
     throw core::InputError("", "--samples", "expected a CSV file name with --sample-dt");
   experiments::RunOptions options;
-  options.propagation = a.propagation == "dense"    ? core::PropagationMethod::dense
-                        : a.propagation == "sparse" ? core::PropagationMethod::sparse
-                                                    : core::PropagationMethod::automatic;
+  options.propagation = a.propagation == "dense"     ? core::PropagationMethod::dense
+                        : a.propagation == "sparse"  ? core::PropagationMethod::sparse
+                        : a.propagation == "cascade" ? core::PropagationMethod::cascade
+                                                     : core::PropagationMethod::automatic;
   std::optional<experiments::AtomicFile> trace, samples, residuals;
   if (!a.trace.empty()) options.trace = &trace.emplace(a.trace).stream();
   if (!a.residuals.empty()) {
@@ -85,14 +89,20 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--samples", args->samples,
                   "Write the state every --sample-dt seconds to FILE.csv");
   cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");
+  cmd->add_option(
+         "--threads", args->threads,
+         "Threads for the per-agent work of large systems (results are identical for any count)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd->add_option("--residuals", args->residuals,
                   "Write every residual test to FILE.csv: t,detector,neighbour,residual,threshold");
   cmd->add_option("--residual-agents", args->residual_agents,
                   "Only these detectors' residuals (comma-separated ids; default all)")
       ->delimiter(',');
   cmd->add_option("--propagation", args->propagation,
-                  "Closed-form propagation: dense (cached expm), sparse (expm action), auto")
-      ->check(CLI::IsMember({"auto", "dense", "sparse"}))
+                  "Closed-form propagation: dense (cached joint expm), cascade (plant-to-observer "
+                  "blocks), sparse (Taylor expm action, no matrix formed), auto (dense when small)")
+      ->check(CLI::IsMember({"auto", "dense", "cascade", "sparse"}))
       ->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

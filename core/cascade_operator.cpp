@@ -1,0 +1,126 @@
+#include "core/cascade_operator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rescue::core {
+namespace {
+
+int g_threads = 1;
+constexpr int kParallelRows = 4096;  // below this a product is not worth splitting
+
+}  // namespace
+
+void set_block_threads(int threads) {
+  g_threads = std::max(1, threads);
+}
+int block_threads() {
+  return g_threads;
+}
+
+Csr assemble_csr(const CascadeModel& model) {
+  Csr a;
+  a.rows = a.cols = model.dim();
+  a.outer.reserve(a.rows + 1);
+  a.outer.push_back(0);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> plant = *model.plant;
+  for (int r = 0; r < plant.rows(); ++r) {
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(plant, r); it; ++it) {
+      a.inner.push_back(static_cast<int>(it.col()));
+      a.value.push_back(it.value());
+    }
+    a.outer.push_back(static_cast<int>(a.inner.size()));
+  }
+  int at = model.plant_dim();
+  std::vector<Eigen::Triplet<double>> input;
+  for (const auto& blk : model.blocks) {
+    if (!blk) continue;
+    input = blk->input;  // G entries of a row come first (plant columns < at)
+    std::sort(input.begin(), input.end(), [](const auto& x, const auto& y) {
+      return x.row() != y.row() ? x.row() < y.row() : x.col() < y.col();
+    });
+    std::size_t g = 0;
+    for (int r = 0; r < blk->dim(); ++r) {
+      for (; g < input.size() && input[g].row() == r; ++g) {
+        a.inner.push_back(input[g].col());
+        a.value.push_back(input[g].value());
+      }
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(blk->F, r); it; ++it) {
+        a.inner.push_back(at + static_cast<int>(it.col()));
+        a.value.push_back(it.value());
+      }
+      a.outer.push_back(static_cast<int>(a.inner.size()));
+    }
+    at += blk->dim();
+  }
+  return a;
+}
+
+void Csr::multiply(const Eigen::VectorXd& x, double shift, Eigen::VectorXd& y) const {
+  y.resize(rows);
+  const int* o = outer.data();
+  const int* in = inner.data();
+  const double* v = value.data();
+#pragma omp parallel for schedule(static) \
+    num_threads(g_threads) if (g_threads > 1 && rows > kParallelRows)
+  for (int r = 0; r < rows; ++r) {
+    double s = -shift * x[r];
+    for (int k = o[r]; k < o[r + 1]; ++k) s += v[k] * x[in[k]];
+    y[r] = s;
+  }
+}
+
+double Csr::trace() const {
+  double t = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int k = outer[r]; k < outer[r + 1]; ++k)
+      if (inner[k] == r) t += value[k];
+  return t;
+}
+
+std::array<double, 10> Csr::abs_power_norms(double shift) const {
+  // w' |A - shift I| repeatedly from w = 1: the max entry is || |A - shift I|^p ||_1.
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(rows), next(cols);
+  std::array<double, 10> out{};
+  for (int p = 1; p <= 9; ++p) {
+    next.setZero();
+    for (int r = 0; r < rows; ++r) {
+      bool diagonal = false;
+      for (int k = outer[r]; k < outer[r + 1]; ++k) {
+        const bool d = inner[k] == r;
+        diagonal = diagonal || d;
+        next[inner[k]] += std::abs(value[k] - (d ? shift : 0.0)) * w[r];
+      }
+      if (!diagonal) next[r] += std::abs(shift) * w[r];
+    }
+    out[p] = rows ? next.maxCoeff() : 0.0;
+    std::swap(w, next);
+  }
+  return out;
+}
+
+CascadeTaylor::CascadeTaylor(const CascadeModel& model, double h) : m_(assemble_csr(model)), h_(h) {
+  mu_ = m_.rows > 0 ? m_.trace() / m_.rows : 0.0;
+  plan_ = taylor_plan(m_.abs_power_norms(mu_), h);
+}
+
+void CascadeTaylor::advance(const CascadeModel& model, const CascadeState& from, CascadeState& to) {
+  // f = z; s times: v = f, then m terms v <- (h / (s j)) (M - mu I) v added to f; f *= e^{h mu /
+  // s}. Every planned term is taken (see expmv).
+  f_ = pack(model, from);
+  const double eta = std::exp(h_ * mu_ / plan_.steps);
+  for (int step = 0; step < plan_.steps; ++step) {
+    term_ = f_;
+    for (int j = 1; j <= plan_.degree; ++j) {
+      m_.multiply(term_, mu_, next_);
+      next_ *= h_ / (plan_.steps * j);
+      f_ += next_;
+      std::swap(term_, next_);
+    }
+    f_ *= eta;
+  }
+  to.blocks.resize(model.blocks.size());
+  unpack(model, f_, to);
+}
+
+}  // namespace rescue::core

@@ -1,0 +1,46 @@
+#pragma once
+// exp(h M) z for the cascade M = [[P, 0], [G, F]] by a truncated Taylor series,
+// with M assembled once per configuration directly in CSR (rows are already in
+// order: no sort) and products split into row ranges run in parallel (OpenMP).
+// Each row's dot product has a fixed order, so results are bit-identical whatever
+// the thread count.
+#include <vector>
+
+#include "core/cascade.hpp"
+#include "core/expm.hpp"
+
+namespace rescue::core {
+
+// Compressed sparse rows, the joint matrix of a cascade model.
+struct Csr {
+  int rows = 0, cols = 0;
+  std::vector<int> outer, inner;
+  std::vector<double> value;
+  // y = (A - shift I) x over all rows (in parallel when large).
+  void multiply(const Eigen::VectorXd& x, double shift, Eigen::VectorXd& y) const;
+  double trace() const;
+  // || |A - shift I|^p ||_1 for p = 1..9 (upper bounds of ||(A - shift I)^p||_1).
+  std::array<double, 10> abs_power_norms(double shift) const;
+};
+
+Csr assemble_csr(const CascadeModel& model);
+
+// exp(h M) for one configuration and step length: plan and shift computed once.
+class CascadeTaylor {
+ public:
+  CascadeTaylor(const CascadeModel& model, double h);
+  void advance(const CascadeModel& model, const CascadeState& from, CascadeState& to);
+  const TaylorPlan& plan() const { return plan_; }
+
+ private:
+  Csr m_;
+  double h_, mu_;
+  TaylorPlan plan_;
+  Eigen::VectorXd f_, term_, next_;
+};
+
+// The number of threads products are spread over (default 1; the command line sets it).
+void set_block_threads(int threads);
+int block_threads();
+
+}  // namespace rescue::core
