@@ -1,7 +1,9 @@
 #include "detectors/observers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "core/roots.hpp"
 
@@ -57,10 +59,44 @@ void ObserverDefence::check_hurwitz(const core::DrivenBlock& block, const Observ
   throw GainError(msg);
 }
 
+// Agents whose local model an edge change can alter: for the 2-hop model those
+// within one hop of a changed link's ends (old or new graph), for the 1-hop model
+// the ends themselves. A change elsewhere leaves their I_i and L'' as they were.
+std::vector<int> ObserverDefence::affected_agents(
+    const core::EdgeList& before, const core::EdgeList& after,
+    const std::vector<std::vector<int>>& adjacency) const {
+  core::EdgeList changed;
+  std::set_symmetric_difference(before.begin(), before.end(), after.begin(), after.end(),
+                                std::back_inserter(changed));
+  const auto old_adjacency = core::adjacency(static_cast<int>(adjacency.size()), before);
+  std::vector<int> out;
+  for (const auto& e : changed)
+    for (int end : {e.i, e.j}) {
+      out.push_back(end);
+      if (detector_.kind != DetectorSpec::Kind::two_hop) continue;
+      out.insert(out.end(), adjacency[end].begin(), adjacency[end].end());
+      out.insert(out.end(), old_adjacency[end].begin(), old_adjacency[end].end());
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 void ObserverDefence::network_changed(events::Context& c) {
   const auto adjacency = core::adjacency(c.spec().agents(), c.network().edges());
+  std::vector<int> candidates;
+  if (configured_) {
+    candidates = affected_agents(edges_, c.network().edges(), adjacency);
+  } else {
+    for (const auto& o : observers_) candidates.push_back(o.agent);
+  }
+  configured_ = true;
+  edges_ = c.network().edges();
   std::vector<int> reset, replaced;
-  for (auto& o : observers_) {
+  for (int agent : candidates) {
+    auto found = index_.find(agent);
+    if (found == index_.end()) continue;  // malicious: runs no observer
+    Observer& o = observers_[found->second];
     LocalModel m = detector_.kind == DetectorSpec::Kind::two_hop
                        ? two_hop_model(o.agent, adjacency)
                        : one_hop_model(o.agent, adjacency);

@@ -45,6 +45,8 @@ class ObserverDefence final : public Defence {
     events::Time reset_time = 0;
   };
   void sample(events::Time t, events::Context& c);
+  std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
+                                   const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
   double threshold_at(const Observer& o, events::Time t) const;
   void check_hurwitz(const core::DrivenBlock& block, const Observer& o, events::Time t);
@@ -59,6 +61,8 @@ class ObserverDefence final : public Defence {
   std::vector<Detection> detections_;
   std::vector<Isolation> isolations_;
   std::map<core::EdgeList, bool> hurwitz_;  // by local edge set and size, see check_hurwitz
+  core::EdgeList edges_;                    // the network the observers were built for
+  bool configured_ = false;
   ResidualSink sink_;
 };
 

@@ -225,3 +225,42 @@ TEST(DpMsr, TrimsUpToFStrictlyAboveAndBelow) {
   EXPECT_EQ(detectors::msr_kept(0.0, {1, 2, 3, 4, 5}, p, 2), (std::vector<int>{2, 4}));
   EXPECT_EQ(detectors::msr_kept(0.0, {1, 2, 3, 4, 5}, p, 0), (std::vector<int>{1, 2, 3, 4, 5}));
 }
+
+TEST(Observer, IncrementalReconfigurationMatchesRecomputingEveryModel) {
+  // Random switching among random graphs with DoS on link subsets: after every
+  // network change, each observer's model equals the one computed from scratch.
+  core::RandomStream rng(5, {77});
+  for (auto kind : {DetectorSpec::Kind::two_hop, DetectorSpec::Kind::one_hop}) {
+    std::vector<core::EdgeList> modes(4);
+    for (auto& m : modes) {
+      for (int i = 0; i < 12; ++i)
+        for (int j = i + 1; j < 12; ++j)
+          if (rng.bernoulli(0.25)) m.emplace_back(i, j);
+    }
+    auto spec = spec_for(12, modes, {0.3, 0.2, 0.25, 0.4}, 6.0);
+    spec->dos.windows = {{from_seconds(1.0), from_seconds(1.7), {modes[0][0], modes[1][1]}},
+                         {from_seconds(3.05), from_seconds(3.5), {}}};
+    spec->attacks = {{11, core::AttackMode::replace, 0, core::Signal{core::Polynomial{{0.0}}}}};
+    DetectorSpec d = two_hop();
+    d.kind = kind;
+    Harness h{spec, d};
+    struct Check : events::Participant {
+      Harness* h;
+      DetectorSpec::Kind kind;
+      int checks = 0;
+      void network_changed(events::Context& c) override {
+        const auto adj = core::adjacency(12, c.network().edges());
+        for (int i = 0; i < 11; ++i) {
+          const auto want = kind == DetectorSpec::Kind::two_hop ? detectors::two_hop_model(i, adj)
+                                                                : detectors::one_hop_model(i, adj);
+          EXPECT_EQ(h->defence->model(i), want) << "agent " << i << " at " << c.now();
+        }
+        ++checks;
+      }
+    } check;
+    check.h = &h;
+    check.kind = kind;
+    h.run(&check);
+    EXPECT_GT(check.checks, 20);
+  }
+}
