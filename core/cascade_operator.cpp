@@ -1,5 +1,7 @@
 #include "core/cascade_operator.hpp"
 
+#include "core/propagator.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -102,6 +104,11 @@ std::array<double, 10> Csr::abs_power_norms(double shift) const {
 CascadeTaylor::CascadeTaylor(const CascadeModel& model, double h) : m_(assemble_csr(model)), h_(h) {
   mu_ = m_.rows > 0 ? m_.trace() / m_.rows : 0.0;
   plan_ = taylor_plan(m_.abs_power_norms(mu_), h);
+  // ~1e6 terms per step means ||h M|| near 1e5: the step is far too stiff to trust.
+  if (static_cast<double>(plan_.degree) * plan_.steps > 1e6)
+    throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan_.steps) +
+                           " substeps of degree " + std::to_string(plan_.degree) +
+                           " (||h M|| too large, h = " + std::to_string(h) + " s)");
 }
 
 void CascadeTaylor::advance(const CascadeModel& model, const CascadeState& from, CascadeState& to) {

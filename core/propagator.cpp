@@ -9,6 +9,19 @@
 #include "core/expm.hpp"
 
 namespace rescue::core {
+
+void check_semigroup(const Eigen::MatrixXd& m, double h, const Eigen::MatrixXd& phi) {
+  if (!phi.allFinite())
+    throw PropagationError("exp(hM) is not finite (h = " + std::to_string(h) + " s)");
+  const Eigen::MatrixXd half = expm(m, h / 2);
+  const double scale = std::max(1.0, phi.cwiseAbs().maxCoeff());
+  const double err = (half * half - phi).cwiseAbs().maxCoeff() / scale;
+  if (!(err <= kSemigroupTolerance))
+    throw PropagationError(
+        "exp(hM) lost accuracy: |exp(hM) - exp(hM/2)^2| / |exp(hM)| = " + std::to_string(err) +
+        " (h = " + std::to_string(h) + " s, " + std::to_string(m.rows()) + " states)");
+}
+
 namespace {
 
 std::uint64_t content_hash(const Eigen::MatrixXd& m) {
@@ -29,7 +42,9 @@ class DensePropagator final : public Propagator {
     auto it = current_->phi.find(key);
     if (it == current_->phi.end()) {
       make_room(current_->m.size() * sizeof(double));
-      it = current_->phi.emplace(key, expm(current_->m, h)).first;
+      Eigen::MatrixXd phi = expm(current_->m, h);
+      check_semigroup(current_->m, h, phi);
+      it = current_->phi.emplace(key, std::move(phi)).first;
       bytes_ += current_->m.size() * sizeof(double);
     }
     const Eigen::VectorXd z = pack(model, from);

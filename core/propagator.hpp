@@ -2,11 +2,23 @@
 // Exact propagation of the cascade between two events.
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string_view>
 
 #include "core/cascade.hpp"
 
 namespace rescue::core {
+
+// A propagation that cannot be trusted (exponential inaccurate, step far too stiff).
+class PropagationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A posteriori check of a dense exponential: Phi(h) against Phi(h/2)^2 (semigroup),
+// relative in the max norm; throws PropagationError above kSemigroupTolerance.
+inline constexpr double kSemigroupTolerance = 1e-9;
+void check_semigroup(const Eigen::MatrixXd& m, double h, const Eigen::MatrixXd& phi);
 
 class Propagator {
  public:

@@ -191,7 +191,14 @@ void Simulator::advance_to(Time t) {
   seg.end = t;
   seg.model = model;
   std::swap(seg.state, c.state_);
-  propagator_->advance(model, c.revision_, to_seconds(t - c.now_), seg.state, c.state_);
+  try {
+    propagator_->advance(model, c.revision_, to_seconds(t - c.now_), seg.state, c.state_);
+  } catch (const core::PropagationError& e) {
+    char msg[128];
+    std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(c.now_),
+                  to_seconds(t), c.last_event_.c_str());
+    throw NumericalError(e.what() + std::string(msg));
+  }
   bool finite = c.state_.plant.allFinite();
   for (const auto& b : c.state_.blocks) finite = finite && b.allFinite();
   if (!finite) {
