@@ -1,4 +1,8 @@
 add_library(rescue_graph
-  placeholder.cpp
+  graph.cpp
+  spectral.cpp
+  connectivity.cpp
+  robustness.cpp
+  robustness_search.cpp
 )
 target_link_libraries(rescue_graph PUBLIC rescue_core Boost::graph Eigen3::Eigen)
