@@ -4,5 +4,14 @@ add_library(rescue_graph
   connectivity.cpp
   robustness.cpp
   robustness_search.cpp
+  generators.cpp
+  io.cpp
+  io_json.cpp
+  io_npy.cpp
+  io_boost.cpp
+  metrics.cpp
+  pe.cpp
 )
 target_link_libraries(rescue_graph PUBLIC rescue_core Boost::graph Eigen3::Eigen)
+# Only the .json graph reader/writer uses JSON.
+target_link_libraries(rescue_graph PRIVATE nlohmann_json::nlohmann_json)

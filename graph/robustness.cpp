@@ -40,7 +40,7 @@ WitnessPair best_heuristic_pair(const Graph& g, int* value) {
   for (int u = 0; u < g.nodes; ++u)
     if (u != v) best.S2.push_back(u);
   *value = pair_value(g, best);
-  if (g.nodes > 4000) return best;  // dense eigenvectors too costly
+  if (g.nodes > kMaxDenseSpectralNodes) return best;  // dense eigenvectors too costly
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(laplacian(g));
   if (es.info() != Eigen::Success) return best;
   const Eigen::VectorXd f = es.eigenvectors().col(1);
@@ -109,8 +109,9 @@ Robustness r_robustness(const Graph& g, const RobustnessOptions& options) {
     res.value = 0;
     return res;
   }
-  const double l2 = options.lambda2 ? *options.lambda2 : algebraic_connectivity(g);
-  res.lower = std::max(1, static_cast<int>(std::ceil(l2 / 2.0 - 1e-9)));
+  std::optional<double> l2 = options.lambda2;
+  if (!l2 && g.nodes <= kMaxDenseSpectralNodes) l2 = algebraic_connectivity(g);
+  res.lower = std::max(1, l2 ? static_cast<int>(std::ceil(*l2 / 2.0 - 1e-9)) : 1);
   res.witness = best_heuristic_pair(g, &res.witness_value);
   const int kappa = vertex_connectivity(g);
   const int cap = std::min({kappa, min_degree(g), (g.nodes + 1) / 2});

@@ -6,6 +6,10 @@
 
 namespace rescue::graph {
 
+// Above this many vertices the metrics layer does not compute lambda2 (dense
+// eigensolver: O(N^3) time, 8 N^2 bytes).
+inline constexpr int kMaxDenseSpectralNodes = 5000;
+
 // Combinatorial Laplacian L = D - A (dense, nodes x nodes).
 Eigen::MatrixXd laplacian(const Graph& g);
 

@@ -1,0 +1,118 @@
+#include "graph/io.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "core/input_error.hpp"
+
+namespace rescue::graph {
+namespace fs = std::filesystem;
+using core::InputError;
+
+namespace {
+
+std::string extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+const char* kFormats = "a .json, .graphml, .dot, .gv or .npy graph file";
+
+}  // namespace
+
+void add_checked_edge(Graph& g, long long i, long long j, const std::string& name,
+                      const std::string& where) {
+  if (i < 0 || j < 0 || i >= g.nodes || j >= g.nodes)
+    throw InputError(name, where,
+                     "vertex id out of range: expected 0 <= id < " + std::to_string(g.nodes) +
+                         ", got [" + std::to_string(i) + ", " + std::to_string(j) + "]");
+  if (i == j) throw InputError(name, where, "self-loop at vertex " + std::to_string(i));
+  g.edges.emplace_back(static_cast<int>(i), static_cast<int>(j));
+}
+
+void finish_edges(Graph& g, const std::string& name, const std::vector<std::string>& where_of) {
+  std::vector<std::size_t> order(g.edges.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return g.edges[a] < g.edges[b]; });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (g.edges[order[k]] == g.edges[order[k - 1]]) {
+      const auto& e = g.edges[order[k]];
+      throw InputError(name, where_of.at(order[k]),
+                       "repeated edge [" + std::to_string(e.i) + ", " + std::to_string(e.j) +
+                           "] (first at " + where_of.at(order[k - 1]) + ")");
+    }
+  std::sort(g.edges.begin(), g.edges.end());
+}
+
+Graph read_graph_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw InputError(path, "", "cannot open: no such file");
+  if (!fs::is_regular_file(status)) throw InputError(path, "", "not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, "", "cannot read file size");
+  if (size > kMaxGraphFileBytes)
+    throw InputError(path, "",
+                     "file too large: " + std::to_string(size) + " bytes (limit " +
+                         std::to_string(kMaxGraphFileBytes) + ")");
+  const std::string ext = extension(path);
+  if (ext != ".json" && ext != ".graphml" && ext != ".dot" && ext != ".gv" && ext != ".npy")
+    throw InputError(path, "", std::string("unknown graph file extension: expected ") + kFormats);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open for reading");
+  std::string bytes(size, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) throw InputError(path, "", "read failed");
+  if (ext == ".json") return parse_graph_json(bytes, path);
+  if (ext == ".npy") return parse_graph_npy(bytes, path);
+  if (ext == ".graphml") return parse_graphml(bytes, path);
+  return parse_dot(bytes, path);
+}
+
+void write_graph_file(const std::string& path, const Graph& g) {
+  const std::string ext = extension(path);
+  std::string bytes;
+  if (ext == ".json")
+    bytes = format_graph_json(g);
+  else if (ext == ".npy")
+    bytes = format_graph_npy(g);
+  else if (ext == ".graphml")
+    bytes = format_graphml(g);
+  else if (ext == ".dot" || ext == ".gv")
+    bytes = format_dot(g);
+  else
+    throw InputError(path, "", std::string("unknown output extension: expected ") + kFormats);
+  const fs::path target(path);
+  std::string tmp_name(".");  // hidden sibling: same file system, so rename is atomic
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = target.parent_path() / tmp_name;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "", "cannot create output file");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path, "", "write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path, "", "cannot rename temporary file into place: " + ec.message());
+  }
+}
+
+}  // namespace rescue::graph
