@@ -1,0 +1,154 @@
+// Graph files: round trips and every kind of bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/input_error.hpp"
+#include "graph/generators.hpp"
+#include "graph/io.hpp"
+
+namespace rescue::graph {
+namespace {
+namespace fs = std::filesystem;
+
+class GraphFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rescue_io_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name, const std::string& bytes) {
+    const auto p = (dir_ / name).string();
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  }
+  // The error must name the file and the place.
+  void expect_error(const std::string& path, const std::string& where) {
+    try {
+      read_graph_file(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    }
+  }
+  fs::path dir_;
+};
+
+// An independent .npy writer (v1, C order) for the tests.
+std::string npy(const std::string& descr, const std::string& shape, const std::string& data,
+                bool fortran = false) {
+  std::string h = "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") +
+                  ", 'shape': " + shape + ", }";
+  while ((10 + h.size() + 1) % 64) h += ' ';
+  h += '\n';
+  std::string out("\x93NUMPY\x01\x00", 8);
+  out += static_cast<char>(h.size() & 0xff);
+  out += static_cast<char>(h.size() >> 8);
+  return out + h + data;
+}
+
+template <typename T>
+std::string raw(const std::vector<T>& v) {
+  std::string s(v.size() * sizeof(T), '\0');
+  std::memcpy(s.data(), v.data(), s.size());
+  return s;
+}
+
+TEST_F(GraphFiles, RoundTripEveryFormat) {
+  const Graph g = leblanc2013_fig6();
+  for (const char* ext : {".json", ".graphml", ".dot", ".npy"}) {
+    const auto p = (dir_ / (std::string("g") + ext)).string();
+    write_graph_file(p, g);
+    const Graph h = read_graph_file(p);
+    EXPECT_EQ(h.nodes, g.nodes) << ext;
+    EXPECT_EQ(h.edges, g.edges) << ext;
+  }
+  const Graph empty{3, {}};
+  write_graph_file((dir_ / "e.json").string(), empty);
+  EXPECT_EQ(read_graph_file((dir_ / "e.json").string()).nodes, 3);
+  // no temporary files left behind
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos);
+}
+
+TEST_F(GraphFiles, NpyDtypes) {
+  const std::vector<double> a{0, 1, 1, 0};
+  EXPECT_EQ(read_graph_file(file("a.npy", npy("<f8", "(2, 2)", raw(a)))).edges.size(), 1u);
+  const std::vector<float> f{0, 1, 1, 0};
+  EXPECT_EQ(read_graph_file(file("f.npy", npy("<f4", "(2, 2)", raw(f)))).edges.size(), 1u);
+  const std::vector<std::int64_t> i8{0, 1, 1, 0};
+  EXPECT_EQ(read_graph_file(file("i.npy", npy("<i8", "(2, 2)", raw(i8)))).edges.size(), 1u);
+  const std::vector<std::int16_t> i2{0, 1, 1, 0};
+  EXPECT_EQ(read_graph_file(file("s.npy", npy("<i2", "(2, 2)", raw(i2)))).edges.size(), 1u);
+  EXPECT_EQ(
+      read_graph_file(file("b.npy", npy("|b1", "(2, 2)", std::string("\0\1\1\0", 4)))).edges.size(),
+      1u);
+}
+
+TEST_F(GraphFiles, BadJson) {
+  expect_error(file("a.json", R"({"edges": [[0, 1]]})"), "nodes");
+  expect_error(file("b.json", R"({"nodes": 3, "edges": [[0, 1], [2, 2]]})"), "edges[1]");
+  expect_error(file("c.json", R"({"nodes": 3, "edges": [[0, 1], [1, 3]]})"), "edges[1]");
+  expect_error(file("d.json", R"({"nodes": 3, "edges": [[0, 1.5]]})"), "edges[0][1]");
+  expect_error(file("e.json", R"({"nodes": 3, "edges": [[0, 1], [1, 0]]})"), "edges[1]");
+  expect_error(file("f.json", R"({"nodes": 3, "edges": [], "weights": []})"), "weights");
+  expect_error(file("g.json", R"({"nodes": 3, "edges": [[0, 1]})"), "byte");
+  expect_error(file("h.json", R"({"nodes": -1, "edges": []})"), "nodes");
+  expect_error(file("i.json", R"({"nodes": 2, "nodes": 3, "edges": []})"), "nodes");
+  expect_error(file("j.json", R"({"nodes": 200000, "edges": []})"), "nodes");
+  expect_error(file("k.json", R"({"nodes": 3, "edges": [[0, 1, 2]]})"), "edges[0]");
+  expect_error(file("l.json", R"({"nodes": 3, "edges": [["0", 1]]})"), "edges[0][0]");
+}
+
+TEST_F(GraphFiles, BadNpy) {
+  const std::vector<double> asym{0, 1, 0, 0};
+  expect_error(file("a.npy", npy("<f8", "(2, 2)", raw(asym))), "entry [0, 1]");
+  expect_error(file("b.npy", npy("<f8", "(2, 3)", raw(std::vector<double>(6, 0)))), "shape (2, 3)");
+  const std::vector<double> nan{0, std::nan(""), std::nan(""), 0};
+  expect_error(file("c.npy", npy("<f8", "(2, 2)", raw(nan))), "entry [0, 1]");
+  expect_error(file("d.npy", "\x93NUMPX" + npy("<f8", "(2, 2)", raw(asym)).substr(6)), "magic");
+  expect_error(file("e.npy", npy("<f8", "(2, 2)", raw(asym)).substr(0, 100)), "truncated");
+  expect_error(file("f.npy", npy("<f8", "(2, 2)", raw(std::vector<double>(4, 0)), true)),
+               "Fortran");
+  const std::vector<double> diag{1, 0, 0, 0};
+  expect_error(file("g.npy", npy("<f8", "(2, 2)", raw(diag))), "entry [0, 0]");
+  const std::vector<double> half{0, 0.5, 0.5, 0};
+  expect_error(file("h.npy", npy("<f8", "(2, 2)", raw(half))), "entry [0, 1]");
+  expect_error(file("i.npy", npy(">f8", "(2, 2)", raw(half))), "dtype");
+  expect_error(file("j.npy", npy("<f8", "(4,)", raw(half))), "shape (4)");
+}
+
+TEST_F(GraphFiles, BadGraphmlAndDot) {
+  expect_error(file("a.dot", "graph G { 0 -- 1; 1 -- 1; }"), "self-loop");
+  expect_error(file("b.dot", "digraph G { 0 -> 1; }"), "directed");
+  expect_error(file("c.dot", "graph G { 0 -- 1; 1 -- 0; }"), "repeated edge");
+  expect_error(file("d.dot", "graph G { 0 -- "), "invalid DOT");
+  expect_error(file("e.graphml", "<graphml><graph edgedefault=\"undirected\"><node id=\"a\"/>"),
+               "GraphML");
+  EXPECT_EQ(read_graph_file(file("ok.dot", "graph G { 2 -- 1; 0 -- 2; }")).edges,
+            (core::EdgeList{{0, 2}, {1, 2}}));  // integer ids keep their value
+}
+
+TEST_F(GraphFiles, MissingUnknownAndOversized) {
+  expect_error((dir_ / "none.json").string(), "no such file");
+  expect_error(file("x.txt", "0 1"), "extension");
+  const auto big = (dir_ / "big.json").string();
+  { std::ofstream(big) << " "; }
+  fs::resize_file(big, kMaxGraphFileBytes + 1);
+  expect_error(big, "too large");
+  EXPECT_THROW(write_graph_file((dir_ / "out.txt").string(), path(3)), core::InputError);
+  EXPECT_THROW(write_graph_file((dir_ / "no/such/dir/g.json").string(), path(3)), core::InputError);
+}
+
+}  // namespace
+}  // namespace rescue::graph
