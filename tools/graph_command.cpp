@@ -1,10 +1,182 @@
+// `rescue graph ...`: parse, call graph/, print.
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "core/input_error.hpp"
+#include "graph/generators.hpp"
+#include "graph/io.hpp"
+#include "graph/metrics.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {
 
+// The keys of `rescue graph metrics --json` (DESIGN.md section 3); also what
+// `rescue graph pe` reports as pe_metrics.
+nlohmann::json metrics_to_json(const graph::Metrics& m) {
+  using nlohmann::json;
+  const auto& r = m.robustness;
+  json witness = nullptr;
+  if (!r.witness.S1.empty()) witness = {{"S1", r.witness.S1}, {"S2", r.witness.S2}};
+  return {{"nodes", m.nodes},
+          {"edges", m.edges},
+          {"lambda2", m.lambda2 ? json(*m.lambda2) : json(nullptr)},
+          {"vertex_connectivity", m.vertex_connectivity},
+          {"edge_connectivity", m.edge_connectivity},
+          {"min_degree", m.min_degree},
+          {"connected", m.connected},
+          {"robustness",
+           {{"value", r.value ? json(*r.value) : json(nullptr)},
+            {"exact", r.exact},
+            {"lower", r.lower},
+            {"upper", r.upper},
+            {"witness", witness},
+            {"witness_value", r.witness_value},
+            {"search_nodes", r.search_nodes}}}};
+}
+
+namespace {
+
+void print_table(const std::string& file, const graph::Metrics& m) {
+  const auto& r = m.robustness;
+  std::printf("graph                %s\n", file.c_str());
+  std::printf("nodes                %d\n", m.nodes);
+  std::printf("edges                %lld\n", m.edges);
+  if (m.lambda2)
+    std::printf("lambda2              %.12g\n", *m.lambda2);
+  else
+    std::printf("lambda2              (not computed: more than %d nodes)\n",
+                graph::kMaxDenseSpectralNodes);
+  std::printf("vertex connectivity  %d\n", m.vertex_connectivity);
+  std::printf("edge connectivity    %d\n", m.edge_connectivity);
+  std::printf("min degree           %d\n", m.min_degree);
+  std::printf("connected            %s\n", m.connected ? "yes" : "no");
+  if (r.exact)
+    std::printf("r-robustness         %d (exact)\n", *r.value);
+  else
+    std::printf("r-robustness         between %d and %d (time limit reached)\n", r.lower, r.upper);
+  if (!r.witness.S1.empty()) {
+    auto list = [](const std::vector<int>& s) {
+      std::string out;
+      for (int v : s) out += (out.empty() ? "" : " ") + std::to_string(v);
+      return out;
+    };
+    std::printf("witness S1           {%s}\n", list(r.witness.S1).c_str());
+    std::printf("witness S2           {%s}\n", list(r.witness.S2).c_str());
+  }
+}
+
+void add_metrics(CLI::App& graph) {
+  auto* cmd = graph.add_subcommand("metrics",
+                                   "Connectivity metrics and exact r-robustness of a graph file");
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto limit = std::make_shared<double>(60.0);
+  cmd->add_option("GRAPH_FILE", *file, "Graph file: .json, .graphml, .dot/.gv or .npy")->required();
+  cmd->add_flag("--json", *json, "Print one JSON object instead of a table");
+  cmd->add_option("--time-limit", *limit,
+                  "Seconds allowed for exact r-robustness; past it r is reported as certified "
+                  "lower/upper bounds with exact=false. 0 = no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([=] {
+    const graph::Graph g = graph::read_graph_file(*file);
+    graph::MetricsOptions options;
+    options.time_limit = *limit;
+    const graph::Metrics m = graph::graph_metrics(g, options);
+    if (*json)
+      std::cout << metrics_to_json(m).dump() << "\n";
+    else
+      print_table(*file, m);
+  });
+}
+
+struct GenParams {
+  int nodes = 0, degree = 0, k = 0, a = 0, b = 0, r = 0;
+  double p = 0, radius = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+};
+
+void add_generate(CLI::App& graph) {
+  auto* gen = graph.add_subcommand(
+      "generate", "Write a generated graph; the output format follows the extension of -o");
+  gen->require_subcommand(1);
+  using Make = std::function<graph::Graph(const GenParams&)>;
+  auto kind = [gen](const std::string& name, const std::string& help, bool seeded,
+                    const std::vector<std::string>& params, Make make) {
+    auto* cmd = gen->add_subcommand(name, help);
+    auto p = std::make_shared<GenParams>();
+    for (const auto& param : params) {
+      if (param == "nodes")
+        cmd->add_option("-n,--nodes", p->nodes, "Number of vertices")->required();
+      if (param == "p") cmd->add_option("-p,--p", p->p, "Edge probability in [0, 1]")->required();
+      if (param == "radius")
+        cmd->add_option("--radius", p->radius, "Connection radius in the unit square")->required();
+      if (param == "degree")
+        cmd->add_option("-k,--degree", p->degree, "Degree of every vertex")->required();
+      if (param == "k") cmd->add_option("-k", p->k, "Offsets 1..k (need 2k < n)")->required();
+      if (param == "a") cmd->add_option("-a", p->a, "Size of the first part")->required();
+      if (param == "b") cmd->add_option("-b", p->b, "Size of the second part")->required();
+      if (param == "r")
+        cmd->add_option("-r", p->r, "Robustness to guarantee (links per new node)")->required();
+    }
+    cmd->add_option("--seed", p->seed,
+                    seeded ? "Seed: the same (parameters, seed) give the same graph everywhere"
+                           : "Ignored: this family is deterministic")
+        ->capture_default_str();
+    cmd->add_option("-o,--output", p->out,
+                    "Output file (.json, .graphml, .dot, .gv, .npy), written atomically")
+        ->required();
+    cmd->callback([p, make, name] {
+      graph::Graph g;
+      try {
+        g = make(*p);
+      } catch (const std::invalid_argument& e) {
+        throw core::InputError(p->out, "graph generate " + name, e.what());
+      }
+      graph::write_graph_file(p->out, g);
+      std::printf("wrote %s: %d nodes, %zu edges\n", p->out.c_str(), g.nodes, g.edges.size());
+    });
+  };
+  kind("gnp", "Erdos-Renyi G(n, p)", true, {"nodes", "p"},
+       [](const GenParams& q) { return graph::erdos_renyi(q.nodes, q.p, q.seed); });
+  kind("geometric", "Random geometric graph: n uniform points in the unit square", true,
+       {"nodes", "radius"},
+       [](const GenParams& q) { return graph::random_geometric(q.nodes, q.radius, q.seed); });
+  kind("regular", "Random k-regular graph (pairing with restarts)", true, {"nodes", "degree"},
+       [](const GenParams& q) { return graph::random_regular(q.nodes, q.degree, q.seed); });
+  kind("pa-robust", "Preferential attachment that is r-robust (LeBlanc et al. 2013)", true,
+       {"nodes", "r"}, [](const GenParams& q) {
+         return graph::preferential_attachment_robust(q.nodes, q.r, q.seed);
+       });
+  kind("circulant", "Circulant C_n(1..k)", false, {"nodes", "k"},
+       [](const GenParams& q) { return graph::circulant(q.nodes, q.k); });
+  kind("complete", "Complete graph K_n", false, {"nodes"},
+       [](const GenParams& q) { return graph::complete(q.nodes); });
+  kind("bipartite", "Complete bipartite graph K_{a,b}", false, {"a", "b"},
+       [](const GenParams& q) { return graph::complete_bipartite(q.a, q.b); });
+  kind("path", "Path P_n", false, {"nodes"},
+       [](const GenParams& q) { return graph::path(q.nodes); });
+  kind("cycle", "Cycle C_n", false, {"nodes"},
+       [](const GenParams& q) { return graph::cycle(q.nodes); });
+  kind("star", "Star on n vertices (centre 0)", false, {"nodes"},
+       [](const GenParams& q) { return graph::star(q.nodes); });
+  kind("leblanc-fig6", "The 14-node graph of LeBlanc et al. 2013, Fig. 6", false, {},
+       [](const GenParams&) { return graph::leblanc2013_fig6(); });
+}
+
+}  // namespace
+
 void add_graph_commands(CLI::App& app) {
-  auto* graph = app.add_subcommand("graph", "Graph analysis: metrics, r-robustness, PE connectivity");
+  auto* graph =
+      app.add_subcommand("graph", "Graph analysis: metrics, r-robustness, PE connectivity");
   graph->require_subcommand(1);
+  add_metrics(*graph);
+  add_generate(*graph);
 }
 
 }  // namespace rescue::tools
