@@ -103,11 +103,12 @@ int vertex_connectivity(const Graph& g) {
   const int v = static_cast<int>(std::min_element(deg.begin(), deg.end()) - deg.begin());
   SplitDigraph d(g);
   int best = deg[v];  // removing N(v) isolates v (v has a non-neighbour: G not complete)
-  for (int w = 0; w < g.nodes && best > 0; ++w)
+  // G is connected, so kappa >= 1: stop as soon as a cut of size 1 is found.
+  for (int w = 0; w < g.nodes && best > 1; ++w)
     if (w != v && !adjacent(adj, v, w)) best = std::min(best, d.flow(v, w));
   const auto& nv = adj[v];
-  for (std::size_t a = 0; a < nv.size(); ++a)
-    for (std::size_t b = a + 1; b < nv.size(); ++b)
+  for (std::size_t a = 0; a < nv.size() && best > 1; ++a)
+    for (std::size_t b = a + 1; b < nv.size() && best > 1; ++b)
       if (!adjacent(adj, nv[a], nv[b])) best = std::min(best, d.flow(nv[a], nv[b]));
   return best;
 }

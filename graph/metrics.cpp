@@ -16,8 +16,12 @@ Metrics graph_metrics(const Graph& g, const MetricsOptions& options) {
   m.min_degree = min_degree(g);
   m.vertex_connectivity = vertex_connectivity(g);
   m.edge_connectivity = edge_connectivity(g);
-  if (options.robustness)
-    m.robustness = r_robustness(g, {.time_limit = options.time_limit, .lambda2 = m.lambda2});
+  if (options.robustness) {
+    RobustnessOptions r;
+    r.time_limit = options.time_limit;
+    r.lambda2 = m.lambda2;
+    m.robustness = r_robustness(g, r);
+  }
   return m;
 }
 

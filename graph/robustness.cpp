@@ -26,6 +26,10 @@ int reach(const Graph& g, const std::vector<int>& S) {
 
 namespace {
 
+// Dense eigenvectors for the Fiedler sweep (and lambda2 when not given) only up to
+// this size: above it they cost more than the search they are meant to shorten.
+constexpr int kMaxSweepNodes = 400;
+
 int pair_value(const Graph& g, const WitnessPair& w) {
   return std::max(reach(g, w.S1), reach(g, w.S2));
 }
@@ -40,7 +44,7 @@ WitnessPair best_heuristic_pair(const Graph& g, int* value) {
   for (int u = 0; u < g.nodes; ++u)
     if (u != v) best.S2.push_back(u);
   *value = pair_value(g, best);
-  if (g.nodes > kMaxDenseSpectralNodes) return best;  // dense eigenvectors too costly
+  if (g.nodes > kMaxSweepNodes) return best;  // dense eigenvectors: O(N^3)
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(laplacian(g));
   if (es.info() != Eigen::Success) return best;
   const Eigen::VectorXd f = es.eigenvectors().col(1);
@@ -110,7 +114,7 @@ Robustness r_robustness(const Graph& g, const RobustnessOptions& options) {
     return res;
   }
   std::optional<double> l2 = options.lambda2;
-  if (!l2 && g.nodes <= kMaxDenseSpectralNodes) l2 = algebraic_connectivity(g);
+  if (!l2 && g.nodes <= kMaxSweepNodes) l2 = algebraic_connectivity(g);
   res.lower = std::max(1, l2 ? static_cast<int>(std::ceil(*l2 / 2.0 - 1e-9)) : 1);
   res.witness = best_heuristic_pair(g, &res.witness_value);
   const int kappa = vertex_connectivity(g);
@@ -120,7 +124,7 @@ Robustness r_robustness(const Graph& g, const RobustnessOptions& options) {
     res.upper = std::min(res.witness_value, cap);
     if (res.witness_value <= res.lower) break;
     const int r = res.witness_value;
-    const auto out = find_non_robust_pair(g, r, deadline);
+    const auto out = find_non_robust_pair(g, r, deadline, options.engine);
     res.search_nodes += out.nodes;
     if (out.status == SearchOutcome::Status::timed_out) return res;
     if (out.status == SearchOutcome::Status::proved_robust) {

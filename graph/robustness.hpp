@@ -16,9 +16,17 @@ struct WitnessPair {
   std::vector<int> S1, S2;  // disjoint, nonempty, ascending
 };
 
+// Two implementations of the same search (robustness_search.hpp): incremental
+// counts on adjacency lists (any size), and bit sets (up to 256 vertices; much
+// faster on dense graphs). automatic picks bit sets when they fit.
+enum class SearchEngine { automatic, counting, bitset };
+
 struct RobustnessOptions {
-  double time_limit = 0.0;        // seconds of wall time; 0 means no limit
-  std::optional<double> lambda2;  // lambda2 of g if already known (else computed)
+  SearchEngine engine = SearchEngine::automatic;
+  double time_limit = 0.0;  // seconds of wall time; 0 means no limit
+  // lambda2 of g if already known; otherwise computed for N <= 400 only (the
+  // spectral lower bound and the Fiedler sweep need dense eigenvectors).
+  std::optional<double> lambda2;
 };
 
 struct Robustness {

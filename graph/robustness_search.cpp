@@ -1,5 +1,7 @@
 #include "graph/robustness_search.hpp"
 
+#include "graph/robustness_bitset.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -89,7 +91,8 @@ class Search {
   }
 
   // Branch on an undecided vertex (in both A_1 and A_2): most neighbours already
-  // excluded from a side first (fail first); try the side with fewer exclusions.
+  // excluded from a side first (fail first); fix it to the side with more
+  // exclusions first (that branch fails fastest; the other removes that side).
   std::pair<int, int> choose() const {
     int best = -1;
     long best_score = -1;
@@ -98,7 +101,7 @@ class Search {
       const long score = 4L * (out_[0][v] + out_[1][v]) + (start_[v + 1] - start_[v]);
       if (score > best_score) best_score = score, best = v;
     }
-    return {best, out_[0][best] <= out_[1][best] ? 0 : 1};
+    return {best, out_[0][best] <= out_[1][best] ? 1 : 0};
   }
 
   // Removes side s from D(v). False on conflict (v was fixed to s).
@@ -197,7 +200,15 @@ class Search {
 }  // namespace
 
 SearchOutcome find_non_robust_pair(const Graph& g, int r,
-                                   std::optional<std::chrono::steady_clock::time_point> deadline) {
+                                   std::optional<std::chrono::steady_clock::time_point> deadline,
+                                   SearchEngine engine) {
+  if (engine == SearchEngine::automatic)
+    engine = g.nodes <= 256 ? SearchEngine::bitset : SearchEngine::counting;
+  if (engine == SearchEngine::bitset) {
+    if (g.nodes <= 64) return detail::BitsetSearch<1>(g, r).run(deadline);
+    if (g.nodes <= 128) return detail::BitsetSearch<2>(g, r).run(deadline);
+    if (g.nodes <= 256) return detail::BitsetSearch<4>(g, r).run(deadline);
+  }
   return Search(g, r).run(deadline);
 }
 

@@ -26,6 +26,7 @@ struct SearchOutcome {
 
 // Precondition: r >= 1, g.nodes >= 2. deadline: nullopt = none.
 SearchOutcome find_non_robust_pair(const Graph& g, int r,
-                                   std::optional<std::chrono::steady_clock::time_point> deadline);
+                                   std::optional<std::chrono::steady_clock::time_point> deadline,
+                                   SearchEngine engine = SearchEngine::automatic);
 
 }  // namespace rescue::graph

@@ -97,7 +97,7 @@ TEST_F(Cli, GenerateIsTheLibraryGenerator) {
 
 TEST_F(Cli, TimeLimitReportsBounds) {
   const auto p = (dir_ / "dense.json").string();
-  ASSERT_EQ(run("graph generate gnp -n 40 -p 0.5 --seed 4 -o " + p).status, 0);
+  ASSERT_EQ(run("graph generate gnp -n 64 -p 0.5 --seed 4 -o " + p).status, 0);
   const Result r = run("graph metrics " + p + " --json --time-limit 0.05");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out)["robustness"];

@@ -103,6 +103,28 @@ TEST(Robustness, CorpusMatchesBruteForceAndBounds) {
   EXPECT_GT(nontrivial, 50);  // the corpus is not all trees
 }
 
+// The two search engines (counting, bit sets) must give the same decisions; the
+// bit-set one has word-count variants for N <= 64, 128, 256.
+TEST(Robustness, EnginesAgree) {
+  auto r_with = [](const Graph& g, SearchEngine e) {
+    RobustnessOptions o;
+    o.engine = e;
+    const auto r = r_robustness(g, o);
+    EXPECT_TRUE(r.exact);
+    return r.value.value_or(-1);
+  };
+  for (const auto& g : testing::small_corpus()) {
+    const int r = r_with(g, SearchEngine::counting);
+    EXPECT_EQ(r, testing::brute_r(g));
+    EXPECT_EQ(r, r_with(g, SearchEngine::bitset));
+  }
+  std::vector<Graph> mid = {random_regular(70, 4, 1),  random_geometric(120, 0.16, 2),
+                            erdos_renyi(150, 0.05, 3), preferential_attachment_robust(200, 3, 4),
+                            circulant(90, 3),          erdos_renyi(24, 0.5, 5)};
+  for (const auto& g : mid)
+    EXPECT_EQ(r_with(g, SearchEngine::counting), r_with(g, SearchEngine::bitset)) << g.nodes;
+}
+
 TEST(Robustness, LeBlancFig6) {
   const Graph g = leblanc2013_fig6();
   EXPECT_EQ(exact_r(g), 2);
@@ -135,7 +157,7 @@ TEST(Robustness, TinyAndDisconnected) {
 }
 
 TEST(Robustness, TimeLimitGivesCertifiedBounds) {
-  const Graph g = erdos_renyi(40, 0.5, 4);  // takes seconds to settle exactly
+  const Graph g = erdos_renyi(64, 0.5, 4);  // far from settled in 0.05 s
   RobustnessOptions options;
   options.time_limit = 0.05;
   const auto r = r_robustness(g, options);
