@@ -20,6 +20,7 @@ Metrics graph_metrics(const Graph& g, const MetricsOptions& options) {
     RobustnessOptions r;
     r.time_limit = options.time_limit;
     r.lambda2 = m.lambda2;
+    r.kappa = m.vertex_connectivity;
     m.robustness = r_robustness(g, r);
   }
   return m;

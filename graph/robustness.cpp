@@ -117,8 +117,7 @@ Robustness r_robustness(const Graph& g, const RobustnessOptions& options) {
   if (!l2 && g.nodes <= kMaxSweepNodes) l2 = algebraic_connectivity(g);
   res.lower = std::max(1, l2 ? static_cast<int>(std::ceil(*l2 / 2.0 - 1e-9)) : 1);
   res.witness = best_heuristic_pair(g, &res.witness_value);
-  const int kappa = vertex_connectivity(g);
-  const int cap = std::min({kappa, min_degree(g), (g.nodes + 1) / 2});
+  const int cap = std::min({options.kappa.value_or(g.nodes), min_degree(g), (g.nodes + 1) / 2});
   // Search from the best witness down: each success lowers it, the first failure proves it.
   for (;;) {
     res.upper = std::min(res.witness_value, cap);

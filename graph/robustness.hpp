@@ -27,6 +27,9 @@ struct RobustnessOptions {
   // lambda2 of g if already known; otherwise computed for N <= 400 only (the
   // spectral lower bound and the Fiedler sweep need dense eigenvectors).
   std::optional<double> lambda2;
+  // kappa(g) if known: tightens the reported upper bound when the time limit hits
+  // (never computed here: N max-flows cost more than the search on large sparse graphs).
+  std::optional<int> kappa;
 };
 
 struct Robustness {
@@ -45,6 +48,7 @@ int reach(const Graph& g, const std::vector<int>& S);
 
 // r(G) with a witness pair and certified bounds. Bounds:
 //   max(ceil(lambda2/2 - 1e-9), [G connected]) <= r <= min(kappa, delta, ceil(N/2)),
+// (kappa only when given in options),
 // witnesses from heuristics, then a branch-and-bound (robustness_search.hpp)
 // deciding "is G not r-robust?" from the best witness value down. With
 // options.time_limit > 0 it returns exact = false and the bounds reached when the

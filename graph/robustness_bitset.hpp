@@ -131,16 +131,25 @@ class BitsetSearch {
   // P_t, Q_t = the vertices fixed to side 1, 2 with slack (r-1 - outside count) <= t:
   // their total slack must cover sum over undecided u of min(|N(u) & P_t|, |N(u) & Q_t|).
   bool over_budget(const State& s, const Set& U) const {
-    std::array<Set, 2> P;
-    for (int t = 1; t < r_; ++t) {
-      long supply = 0;
-      for (int side = 0; side < 2; ++side) {
-        P[side] = Set{};
-        s.F[side].for_each([&](int i) {
-          const int slack = r_ - 1 - adj_[i].count_minus(s.A[side]);
-          if (slack <= t) P[side].set(i), supply += slack;
-        });
-      }
+    // Fixed vertices by slack: bucket[side][t] = those of slack exactly t.
+    std::array<std::array<Set, kMaxSlack + 1>, 2> bucket{};
+    std::array<long, kMaxSlack + 1> supply_at{};
+    int top = 0;
+    for (int side = 0; side < 2; ++side)
+      s.F[side].for_each([&](int i) {
+        const int slack = r_ - 1 - adj_[i].count_minus(s.A[side]);
+        if (slack < 1 || slack > kMaxSlack) return;  // slack 0: forcing already acted
+        bucket[side][slack].set(i);
+        supply_at[slack] += slack;
+        top = std::max(top, slack);
+      });
+    std::array<Set, 2> P{};
+    long supply = 0;
+    for (int t = 1; t <= top; ++t) {
+      if (supply_at[t] == 0) continue;  // P_t unchanged
+      P[0] |= bucket[0][t];
+      P[1] |= bucket[1][t];
+      supply += supply_at[t];
       if (!P[0].any() || !P[1].any()) continue;
       long demand = 0;
       U.for_each(
@@ -149,6 +158,7 @@ class BitsetSearch {
     }
     return false;
   }
+  static constexpr int kMaxSlack = 31;  // thresholds beyond this are not tried
 
   bool fix(State& s, int v, int side) const {
     if (!s.A[side].test(v)) return false;

@@ -66,10 +66,9 @@ void BM_RRobustness_Example2(benchmark::State& state) {
 BENCHMARK(BM_RRobustness_Example2)->Unit(benchmark::kMillisecond);
 
 // Scans for the largest N settled within 60 s (one run each, 60 s time limit):
-// G(N, 0.5) and sparse G(N, 8/(N-1)). Not run by default: --benchmark_filter=Scan.
-void scan(benchmark::State& state, double p) {
-  const int n = static_cast<int>(state.range(0));
-  const Graph g = erdos_renyi(n, p, 1);
+// G(N, 0.5) and random 8-regular graphs (sparse, connected; sparse G(N, 8/N) is
+// disconnected for large N). Run with --benchmark_filter=Scan.
+void scan(benchmark::State& state, const Graph& g) {
   RobustnessOptions options;
   options.time_limit = 60;
   Robustness r;
@@ -79,20 +78,15 @@ void scan(benchmark::State& state, double p) {
   state.counters["upper"] = r.upper;
 }
 void BM_Scan_GnpHalf(benchmark::State& state) {
-  scan(state, 0.5);
+  scan(state, erdos_renyi(static_cast<int>(state.range(0)), 0.5, 1));
 }
-void BM_Scan_Sparse(benchmark::State& state) {
-  scan(state, 8.0 / static_cast<double>(state.range(0) - 1));
+void BM_Scan_Regular8(benchmark::State& state) {
+  scan(state, random_regular(static_cast<int>(state.range(0)), 8, 1));
 }
-BENCHMARK(BM_Scan_GnpHalf)->DenseRange(36, 52, 2)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Scan_Sparse)
-    ->Arg(100)
-    ->Arg(300)
-    ->Arg(1000)
-    ->Arg(3000)
-    ->Arg(10000)
-    ->Arg(30000)
-    ->Arg(100000)
+BENCHMARK(BM_Scan_GnpHalf)->DenseRange(40, 56, 2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Scan_Regular8)
+    ->RangeMultiplier(10)
+    ->Range(100, 100000)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
