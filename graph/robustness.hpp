@@ -18,7 +18,8 @@ struct WitnessPair {
 
 // Two implementations of the same search (robustness_search.hpp): incremental
 // counts on adjacency lists (any size), and bit sets (up to 256 vertices; much
-// faster on dense graphs). automatic picks bit sets when they fit.
+// faster on dense graphs, slower on sparse ones). automatic picks bit sets for
+// N <= 256 with edge density >= 1/8, counts otherwise.
 enum class SearchEngine { automatic, counting, bitset };
 
 struct RobustnessOptions {

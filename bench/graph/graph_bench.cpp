@@ -66,8 +66,9 @@ void BM_RRobustness_Example2(benchmark::State& state) {
 BENCHMARK(BM_RRobustness_Example2)->Unit(benchmark::kMillisecond);
 
 // Scans for the largest N settled within 60 s (one run each, 60 s time limit):
-// G(N, 0.5) and random 8-regular graphs (sparse, connected; sparse G(N, 8/N) is
-// disconnected for large N). Run with --benchmark_filter=Scan.
+// G(N, 0.5), sparse G(N, 8/(N-1)) (mean degree 8; small minimum degree, and
+// disconnected for large N) and random 8-regular graphs (sparse, kappa = 8).
+// Run with --benchmark_filter=Scan.
 void scan(benchmark::State& state, const Graph& g) {
   RobustnessOptions options;
   options.time_limit = 60;
@@ -80,13 +81,26 @@ void scan(benchmark::State& state, const Graph& g) {
 void BM_Scan_GnpHalf(benchmark::State& state) {
   scan(state, erdos_renyi(static_cast<int>(state.range(0)), 0.5, 1));
 }
+void BM_Scan_SparseGnp(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  scan(state, erdos_renyi(n, 8.0 / (n - 1), 1));
+}
 void BM_Scan_Regular8(benchmark::State& state) {
   scan(state, random_regular(static_cast<int>(state.range(0)), 8, 1));
 }
 BENCHMARK(BM_Scan_GnpHalf)->DenseRange(40, 56, 2)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Scan_Regular8)
+BENCHMARK(BM_Scan_SparseGnp)
     ->RangeMultiplier(10)
     ->Range(100, 100000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK(BM_Scan_Regular8)
+    ->Arg(60)
+    ->Arg(100)
+    ->Arg(150)
+    ->Arg(200)
+    ->Arg(300)
+    ->Arg(1000)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
