@@ -8,9 +8,12 @@
 // such as edges[3], an entry [i, j], a byte offset) and what was expected.
 // Self-loops and repeated edges are errors in every format.
 //
-// GraphML / DOT vertex ids: when every id is a decimal k or "n" followed by k and
-// the ids are exactly 0..N-1, vertex "k" / "nk" is k; otherwise vertices are
-// numbered in order of appearance. Directed GraphML / DOT graphs are rejected.
+// Vertex ids. DOT: when every node id is a decimal k or "n" followed by k and the
+// ids are exactly 0..N-1, node "k" / "nk" is vertex k; otherwise vertices are
+// numbered in order of appearance. GraphML: vertices are numbered in document
+// order of their <node> elements (Boost's reader does not expose the ids; our
+// writer emits n0..n{N-1} in order, so files written here read back unchanged).
+// Directed GraphML / DOT graphs are rejected.
 #include <cstdint>
 #include <string>
 
