@@ -118,37 +118,35 @@ Robustness r_robustness(const Graph& g, const RobustnessOptions& options) {
   res.lower = std::max(1, l2 ? static_cast<int>(std::ceil(*l2 / 2.0 - 1e-9)) : 1);
   res.witness = best_heuristic_pair(g, &res.witness_value);
   const int cap = std::min({options.kappa.value_or(g.nodes), min_degree(g), (g.nodes + 1) / 2});
-  // With a time limit, first spend up to a third of it certifying levels bottom-up
-  // (low levels are cheap to prove), so that a timeout still reports a useful
-  // lower bound. A pair found there settles r at once.
-  if (deadline) {
-    const auto bottom_up_end = Clock::now() + (*deadline - Clock::now()) / 3;
-    while (res.lower + 1 < std::min(res.witness_value, cap)) {
-      const auto out = find_non_robust_pair(g, res.lower + 1, bottom_up_end, options.engine);
-      res.search_nodes += out.nodes;
-      if (out.status == SearchOutcome::Status::timed_out) break;
-      if (out.status == SearchOutcome::Status::proved_robust) {
-        ++res.lower;
-        continue;
-      }
-      res.witness = sorted(out.witness);  // reaches <= lower, and r >= lower
-      res.witness_value = pair_value(g, res.witness);
-      break;
-    }
-  }
-  // Search from the best witness down: each success lowers it, the first failure proves it.
+  // From the best witness down: each pair found lowers it, the first failure
+  // proves it. Under a time limit this gets two thirds of it; if that is not
+  // enough, the rest goes to certifying levels bottom-up (low levels are cheap to
+  // prove), so that a timeout still reports a useful lower bound.
+  const auto top_down_end =
+      deadline ? std::optional(Clock::now() + (*deadline - Clock::now()) * 2 / 3) : deadline;
   for (;;) {
     res.upper = std::min(res.witness_value, cap);
     if (res.witness_value <= res.lower) break;
     const int r = res.witness_value;
-    const auto out = find_non_robust_pair(g, r, deadline, options.engine);
+    const auto out = find_non_robust_pair(g, r, top_down_end, options.engine);
     res.search_nodes += out.nodes;
-    if (out.status == SearchOutcome::Status::timed_out) return res;
+    if (out.status == SearchOutcome::Status::timed_out) break;
     if (out.status == SearchOutcome::Status::proved_robust) {
       res.lower = r;
       break;
     }
     res.witness = sorted(out.witness);
+    res.witness_value = pair_value(g, res.witness);
+  }
+  while (res.lower < res.witness_value) {  // only after a timeout
+    const auto out = find_non_robust_pair(g, res.lower + 1, deadline, options.engine);
+    res.search_nodes += out.nodes;
+    if (out.status == SearchOutcome::Status::timed_out) return res;
+    if (out.status == SearchOutcome::Status::proved_robust) {
+      ++res.lower;
+      continue;
+    }
+    res.witness = sorted(out.witness);  // reaches <= lower, and r >= lower: r = lower
     res.witness_value = pair_value(g, res.witness);
   }
   res.exact = true;

@@ -52,9 +52,9 @@ int reach(const Graph& g, const std::vector<int>& S);
 // (kappa only when given in options),
 // witnesses from heuristics, then a branch-and-bound (robustness_search.hpp)
 // deciding "is G not r-robust?" from the best witness value down. With
-// options.time_limit > 0 it first spends up to a third of the limit proving
-// levels bottom-up (raising the lower bound), and returns exact = false with the
-// bounds reached when the limit expires.
+// options.time_limit > 0 that gets two thirds of the limit; if it runs out, the
+// rest goes to proving levels bottom-up (raising the lower bound), and the result
+// is exact = false with the bounds reached when the limit expires.
 Robustness r_robustness(const Graph& g, const RobustnessOptions& options = {});
 
 // True iff G is r-robust (r >= 0); exhaustive, no time limit.

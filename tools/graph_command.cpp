@@ -59,9 +59,11 @@ void print_table(const std::string& file, const graph::Metrics& m) {
   else
     std::printf("r-robustness         between %d and %d (time limit reached)\n", r.lower, r.upper);
   if (!r.witness.S1.empty()) {
-    auto list = [](const std::vector<int>& s) {
+    auto list = [](const std::vector<int>& s) {  // the first 30; --json has them all
       std::string out;
-      for (int v : s) out += (out.empty() ? "" : " ") + std::to_string(v);
+      for (std::size_t k = 0; k < s.size() && k < 30; ++k)
+        out += (k ? " " : "") + std::to_string(s[k]);
+      if (s.size() > 30) out += " ... (" + std::to_string(s.size()) + " vertices)";
       return out;
     };
     std::printf("witness S1           {%s}\n", list(r.witness.S1).c_str());

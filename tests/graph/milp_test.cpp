@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "graph/generators.hpp"
@@ -63,9 +62,11 @@ int cbc_r(const Graph& g, const std::filesystem::path& dir) {
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::smatch m;
-  EXPECT_TRUE(std::regex_search(text, m, std::regex("Objective value:\\s+([-0-9.eE+]+)"))) << text;
-  return m.empty() ? -1 : static_cast<int>(std::lround(std::stod(m[1])));
+  const std::string key = "Objective value:";
+  const auto at = text.find(key);
+  EXPECT_NE(at, std::string::npos) << text;
+  if (at == std::string::npos) return -1;
+  return static_cast<int>(std::lround(std::stod(text.substr(at + key.size()))));
 }
 
 TEST(RobustnessMilp, AgreesWithCbc) {
