@@ -12,6 +12,8 @@ add_library(rescue_experiments
   atomic_file.cpp
   trace.cpp
   run.cpp
+  graph_json.cpp
+  switching.cpp
   ${git_version_cpp}
 )
 add_dependencies(rescue_experiments rescue_git_version)

@@ -1,9 +1,13 @@
 // The "network" part of a scenario: modes, schedule, DoS, packet loss.
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 
+#include "core/random.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/scenario_parts.hpp"
+#include "graph/generators.hpp"
+#include "graph/io.hpp"
 
 namespace rescue::experiments::detail {
 
@@ -43,10 +47,73 @@ core::EdgeList read_edge_list(const JsonReader& r, int agents) {
 
 namespace {
 
-core::EdgeList read_mode(const JsonReader& r, int agents,
-                         const std::filesystem::path& /*base_dir*/) {
-  r.allow_only({"edges"});
-  return read_edge_list(r.at("edges"), agents);
+// A mode generated from a seeded graph generator on the scenario's agents.
+core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed) {
+  const std::string kind = g.at("kind").one_of({"erdos_renyi", "random_geometric", "random_regular",
+                                                "preferential_attachment", "circulant", "complete",
+                                                "complete_bipartite", "path", "cycle", "star"});
+  auto only = [&](std::initializer_list<const char*> keys) { g.allow_only(keys); };
+  auto count = [&](const char* key, int lo, int hi) {
+    return static_cast<int>(g.at(key).integer(lo, hi));
+  };
+  if (g.has("seed")) seed = g.at("seed").unsigned_integer();
+  try {
+    if (kind == "erdos_renyi") {
+      only({"kind", "p", "seed"});
+      return graph::erdos_renyi(n, g.at("p").number(0, 1), seed).edges;
+    }
+    if (kind == "random_geometric") {
+      only({"kind", "radius", "seed"});
+      return graph::random_geometric(n, g.at("radius").number(0, 2), seed).edges;
+    }
+    if (kind == "random_regular") {
+      only({"kind", "k", "seed"});
+      return graph::random_regular(n, count("k", 0, n - 1), seed).edges;
+    }
+    if (kind == "preferential_attachment") {
+      only({"kind", "r", "seed"});
+      return graph::preferential_attachment_robust(n, count("r", 1, n), seed).edges;
+    }
+    if (kind == "circulant") {
+      only({"kind", "k"});
+      return graph::circulant(n, count("k", 1, n)).edges;
+    }
+    if (kind == "complete_bipartite") {
+      only({"kind", "a"});
+      const int a = count("a", 0, n);
+      return graph::complete_bipartite(a, n - a).edges;
+    }
+    only({"kind"});
+    if (kind == "complete") return graph::complete(n).edges;
+    if (kind == "path") return graph::path(n).edges;
+    if (kind == "cycle") return graph::cycle(n).edges;
+    return graph::star(n).edges;
+  } catch (const std::invalid_argument& e) {
+    g.fail("cannot generate this graph for " + std::to_string(n) + " agents: " + e.what());
+  }
+}
+
+// One mode: {"edges": [...]}, {"file": graph file} or {"generate": {...}}. A generated
+// mode without its own seed draws from (scenario seed, mode index).
+core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem::path& base_dir,
+                         std::uint64_t seed, std::size_t index) {
+  r.expect_object();
+  if (r.has("edges") + r.has("file") + r.has("generate") != 1)
+    r.fail("expected exactly one of \"edges\", \"file\" or \"generate\"");
+  r.allow_only({"edges", "file", "generate"});
+  if (r.has("edges")) return read_edge_list(r.at("edges"), agents);
+  if (r.has("generate"))
+    return generate_mode(
+        r.at("generate"), agents,
+        core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}));
+  const std::string name = r.at("file").string();
+  const auto path =
+      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  const graph::Graph g = graph::read_graph_file(path.string());
+  if (g.nodes != agents)
+    r.at("file").fail(path.string() + " has " + std::to_string(g.nodes) + " nodes, the scenario " +
+                      std::to_string(agents) + " agents");
+  return g.edges;
 }
 
 void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t) {
@@ -165,7 +232,7 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
     const JsonReader modes = r.at("modes");
     const std::size_t m = modes.size(1, 100'000);
     for (std::size_t k = 0; k < m; ++k)
-      spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir));
+      spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir, spec.seed, k));
   }
   read_schedule(schedule, horizon, spec.topology);
   if (auto d = r.find("dos")) read_dos(*d, spec, spec.dos);

@@ -13,4 +13,6 @@ mkdir -p "$out"
 ./build/tools/rescue run experiments/paper/example1.json --out "$out" \
   --trace "$out/trace.jsonl" --samples "$out/samples.csv" --sample-dt 0.01 \
   --residuals "$out/residuals.csv" --residual-agents 6
-/usr/bin/python3 tools/plot run "$out" --agent 6 -o "$out/figure" >&2
+./build/tools/rescue graph pe experiments/paper/example1.json --window 1 --json > "$out/pe.json.tmp"
+mv "$out/pe.json.tmp" "$out/pe.json"
+/usr/bin/python3 tools/plot run "$out" --agent 6 --pe "$out/pe.json" -o "$out/figure" >&2

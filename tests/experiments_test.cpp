@@ -2,7 +2,9 @@
 // against independent piecewise-exact solutions.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <limits>
+#include <set>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -10,6 +12,7 @@
 #include "experiments/json_reader.hpp"
 #include "experiments/run.hpp"
 #include "experiments/scenario.hpp"
+#include "experiments/switching.hpp"
 #include "support.hpp"
 
 using namespace rescue;
@@ -113,13 +116,16 @@ json minimal() {
   })");
 }
 
-std::string error_of(const json& j) {
+std::string error_of_in(const json& j, const std::filesystem::path& dir) {
   try {
-    experiments::parse_scenario(j, "s.json", ".");
+    experiments::parse_scenario(j, "s.json", dir);
   } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
+}
+std::string error_of(const json& j) {
+  return error_of_in(j, ".");
 }
 
 }  // namespace
@@ -287,4 +293,61 @@ TEST(Validation, DuplicateKeysAndDeepNestingAreRejectedWhileParsing) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.json: line 2"), std::string::npos) << e.what();
   }
+}
+
+TEST(Switching, RecordedSignalOfExample1IsItsScheduleMinusDos) {
+  const json raw = test_support::read_json(test_support::paper("example1_free.json"));
+  const auto pieces = experiments::switching_signal(
+      experiments::load_scenario(test_support::paper("example1_free.json")), false);
+  const auto want = example1_intervals(raw);
+  // Merge the independent intervals where consecutive graphs are equal (the run only
+  // records changes), then compare piece by piece.
+  std::vector<Interval> merged;
+  for (const auto& iv : want) {
+    auto edges = iv.edges;
+    std::sort(edges.begin(), edges.end());
+    if (!merged.empty() && merged.back().edges == edges) {
+      merged.back().t1 = iv.t1;
+    } else {
+      merged.push_back({iv.t0, iv.t1, edges});
+    }
+  }
+  ASSERT_EQ(pieces.size(), merged.size());
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    EXPECT_NEAR(pieces[k].start, merged[k].t0, 1e-12);
+    EXPECT_NEAR(pieces[k].end, merged[k].t1, 1e-12);
+    std::vector<std::pair<int, int>> got;
+    for (const auto& e : pieces[k].edges) got.emplace_back(e.i, e.j);
+    EXPECT_EQ(got, merged[k].edges) << k;
+  }
+}
+
+TEST(Validation, ModesFromGraphFilesAndGenerators) {
+  const auto dir = test_support::scratch("modes");
+  std::ofstream(dir / "g.json") << R"({"nodes": 3, "edges": [[0, 2]]})";
+  std::ofstream(dir / "g4.json") << R"({"nodes": 4, "edges": [[0, 2]]})";
+  json j = minimal();
+  j["network"]["modes"][0] = {{"file", "g.json"}};
+  j["network"]["modes"][1] = {{"generate", {{"kind", "complete"}}}};
+  const auto sc = experiments::parse_scenario(j, "s.json", dir);
+  EXPECT_EQ(sc.simulation->topology.modes[0], (core::EdgeList{{0, 2}}));
+  EXPECT_EQ(sc.simulation->topology.modes[1].size(), 3u);
+  // Seeded generators follow the scenario seed unless they carry their own.
+  j["network"]["modes"][1] = {{"generate", {{"kind", "erdos_renyi"}, {"p", 0.5}}}};
+  std::set<core::EdgeList> seen;
+  for (int seed = 0; seed < 8; ++seed) {
+    j["seed"] = seed;
+    seen.insert(experiments::parse_scenario(j, "s.json", dir).simulation->topology.modes[1]);
+  }
+  EXPECT_GT(seen.size(), 2u);
+  j["network"]["modes"][0] = {{"file", "g4.json"}};
+  EXPECT_NE(error_of_in(j, dir).find("network.modes[0].file: "), std::string::npos)
+      << error_of_in(j, dir);
+  j["network"]["modes"][0] = {{"file", "g.json"}, {"edges", json::array()}};
+  EXPECT_NE(error_of_in(j, dir).find("network.modes[0]: expected exactly one of"),
+            std::string::npos);
+  j["network"]["modes"][0] = {{"generate", {{"kind", "random_regular"}, {"k", 5}}}};
+  EXPECT_NE(error_of_in(j, dir).find("network.modes[0].generate.k: expected an integer in 0..2"),
+            std::string::npos)
+      << error_of_in(j, dir);
 }

@@ -7,36 +7,13 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "experiments/graph_json.hpp"
 #include "graph/generators.hpp"
 #include "graph/io.hpp"
 #include "graph/metrics.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {
-
-// The keys of `rescue graph metrics --json` (DESIGN.md section 3); also what
-// `rescue graph pe` reports as pe_metrics.
-nlohmann::json metrics_to_json(const graph::Metrics& m) {
-  using nlohmann::json;
-  const auto& r = m.robustness;
-  json witness = nullptr;
-  if (!r.witness.S1.empty()) witness = {{"S1", r.witness.S1}, {"S2", r.witness.S2}};
-  return {{"nodes", m.nodes},
-          {"edges", m.edges},
-          {"lambda2", m.lambda2 ? json(*m.lambda2) : json(nullptr)},
-          {"vertex_connectivity", m.vertex_connectivity},
-          {"edge_connectivity", m.edge_connectivity},
-          {"min_degree", m.min_degree},
-          {"connected", m.connected},
-          {"robustness",
-           {{"value", r.value ? json(*r.value) : json(nullptr)},
-            {"exact", r.exact},
-            {"lower", r.lower},
-            {"upper", r.upper},
-            {"witness", witness},
-            {"witness_value", r.witness_value},
-            {"search_nodes", r.search_nodes}}}};
-}
 
 namespace {
 
@@ -90,7 +67,7 @@ void add_metrics(CLI::App& graph) {
     options.time_limit = *limit;
     const graph::Metrics m = graph::graph_metrics(g, options);
     if (*json)
-      std::cout << metrics_to_json(m).dump() << "\n";
+      std::cout << experiments::metrics_to_json(m).dump() << "\n";
     else
       print_table(*file, m);
   });
@@ -179,6 +156,7 @@ void add_graph_commands(CLI::App& app) {
   graph->require_subcommand(1);
   add_metrics(*graph);
   add_generate(*graph);
+  add_pe_command(*graph);
 }
 
 }  // namespace rescue::tools

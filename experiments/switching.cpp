@@ -1,0 +1,59 @@
+#include "experiments/switching.hpp"
+
+#include <algorithm>
+
+#include "detectors/defence.hpp"
+#include "events/schedules.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+// Closes a piece at every committed network change.
+class NetworkRecorder final : public events::Participant {
+ public:
+  void network_changed(events::Context& c) override {
+    close(c.now());
+    edges_ = c.network().edges();
+    start_ = c.now();
+  }
+  void finish(events::Context& c) override { close(c.spec().horizon); }
+  std::vector<graph::Piece> pieces;
+
+ private:
+  void close(events::Time t) {
+    if (t > start_) pieces.push_back({events::to_seconds(start_), events::to_seconds(t), edges_});
+  }
+  events::Time start_ = 0;
+  core::EdgeList edges_;
+};
+
+}  // namespace
+
+std::vector<graph::Piece> switching_signal(const Scenario& sc, bool with_defence) {
+  events::Simulator sim(sc.simulation, core::make_propagator(core::PropagationMethod::automatic));
+  auto schedules = events::make_schedules(*sc.simulation);
+  for (auto& s : schedules) sim.add(*s);
+  auto defence = with_defence ? detectors::make_defence(sc.detector, *sc.simulation) : nullptr;
+  if (defence) sim.add(*defence);
+  NetworkRecorder recorder;
+  sim.add(recorder);
+  sim.run();
+  return std::move(recorder.pieces);
+}
+
+std::vector<graph::Piece> induced_signal(const std::vector<graph::Piece>& pieces, int agents,
+                                         const std::vector<int>& removed) {
+  std::vector<int> id(agents, -1);
+  for (int i = 0, next = 0; i < agents; ++i)
+    if (!std::binary_search(removed.begin(), removed.end(), i)) id[i] = next++;
+  std::vector<graph::Piece> out;
+  for (const auto& p : pieces) {
+    graph::Piece q{p.start, p.end, {}};
+    for (const auto& e : p.edges)
+      if (id[e.i] >= 0 && id[e.j] >= 0) q.edges.emplace_back(id[e.i], id[e.j]);
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+}  // namespace rescue::experiments
