@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
 
 #include "core/propagator.hpp"
 
@@ -9,7 +13,7 @@ namespace rescue::core {
 namespace {
 
 int g_threads = 1;
-int g_parallel_rows = 4096;  // below this a product is not worth splitting
+int g_parallel_rows = 1024;  // below this a product is not worth splitting
 
 }  // namespace
 
@@ -105,77 +109,240 @@ std::array<double, 10> Csr::abs_power_norms(double shift) const {
   return out;
 }
 
-CascadeTaylor::CascadeTaylor(const CascadeModel& model, double h) : m_(assemble_csr(model)), h_(h) {
-  plant_rows_ = model.plant_dim();
-  int at = plant_rows_;
-  for (const auto& b : model.blocks)
-    if (b) {
-      block_starts_.push_back(at);
-      at += b->dim();
+std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double mu,
+                                          const std::array<double, 10>& plant_bounds) {
+  // w = 1' |F - mu I|^k over the block's columns; g[k] = || w_k |G| ||_inf.
+  const int n = rows.rows;
+  std::vector<double> w(n, 1.0), next(n), g_sum(static_cast<std::size_t>(plant_dim) + 1, 0.0);
+  std::array<double, 10> g{}, out{};
+  std::vector<int> touched;
+  for (int p = 1; p <= 9; ++p) {
+    std::fill(next.begin(), next.end(), 0.0);
+    touched.clear();
+    for (int r = 0; r < n; ++r) {
+      bool diagonal = false;
+      for (int k = rows.outer[r]; k < rows.outer[r + 1]; ++k) {
+        const int c = rows.inner[k];
+        if (c < plant_dim) {
+          if (g_sum[c] == 0) touched.push_back(c);
+          g_sum[c] += std::abs(rows.value[k]) * w[r];
+          continue;
+        }
+        const bool d = c - plant_dim == r;
+        diagonal = diagonal || d;
+        next[c - plant_dim] += std::abs(rows.value[k] - (d ? mu : 0.0)) * w[r];
+      }
+      if (!diagonal) next[r] += std::abs(mu) * w[r];
     }
-  block_starts_.push_back(at);
-  mu_ = m_.rows > 0 ? m_.trace() / m_.rows : 0.0;
-  plan_ = taylor_plan(m_.abs_power_norms(mu_), h);
-  if (too_stiff(plan_))
-    throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan_.steps) +
-                           " substeps of degree " + std::to_string(plan_.degree) +
+    double gmax = 0;
+    for (int c : touched) {
+      gmax = std::max(gmax, g_sum[c]);
+      g_sum[c] = 0;
+    }
+    g[p - 1] = gmax;  // from w_{p-1}
+    double plant_cols = plant_bounds[p];
+    for (int k = 0; k < p; ++k)
+      plant_cols += g[k] * (p - 1 - k == 0 ? 1.0 : plant_bounds[p - 1 - k]);
+    const double own = n ? *std::max_element(next.begin(), next.end()) : 0.0;
+    out[p] = std::max(own, plant_cols);
+    std::swap(w, next);
+  }
+  return out;
+}
+
+namespace {
+
+// The plant's rows alone (they read plant columns only).
+Csr plant_rows(const Csr& m, int np) {
+  Csr p;
+  p.rows = p.cols = np;
+  p.outer.assign(m.outer.begin(), m.outer.begin() + np + 1);
+  p.inner.assign(m.inner.begin(), m.inner.begin() + m.outer[np]);
+  p.value.assign(m.value.begin(), m.value.begin() + m.outer[np]);
+  return p;
+}
+
+// Rows [first, last) of m, own columns as local index + np.
+Csr block_rows(const Csr& m, int np, int first, int last) {
+  Csr b;
+  b.rows = last - first;
+  b.cols = np + b.rows;
+  b.outer.push_back(0);
+  for (int r = first; r < last; ++r) {
+    for (int k = m.outer[r]; k < m.outer[r + 1]; ++k) {
+      const int c = m.inner[k];
+      b.inner.push_back(c < np ? c : c - first + np);
+      b.value.push_back(m.value[k]);
+    }
+    b.outer.push_back(static_cast<int>(b.inner.size()));
+  }
+  return b;
+}
+
+void check_plan(const TaylorPlan& plan, double h) {
+  if (too_stiff(plan))
+    throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan.steps) +
+                           " substeps of degree " + std::to_string(plan.degree) +
                            " (||h M|| too large, h = " + std::to_string(h) + " s)");
 }
 
+}  // namespace
+
+CascadeOperator::CascadeOperator(const CascadeModel& model) {
+  const Csr m = assemble_csr(model);
+  const int np = model.plant_dim();
+  rows_ = m.rows;
+  slots_ = static_cast<int>(model.blocks.size());
+  mu_ = m.rows > 0 ? m.trace() / m.rows : 0.0;
+  plant_ = plant_rows(m, np);
+  plant_bounds_ = plant_.abs_power_norms(mu_);
+  // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
+  const std::array<double, 10> whole = m.abs_power_norms(mu_);
+  int at = np;
+  for (int slot = 0; slot < slots_; ++slot) {
+    if (!model.blocks[slot]) {
+      absent_.push_back(slot);
+      continue;
+    }
+    const int d = model.blocks[slot]->dim();
+    const Csr rows = block_rows(m, np, at, at + d);
+    bounds_.push_back(block_power_bounds(rows, np, mu_, plant_bounds_));
+    for (int p = 1; p <= 9; ++p) bounds_.back()[p] = std::min(bounds_.back()[p], whole[p]);
+    blocks_.push_back(Block{slot, static_cast<int>(outer_.size()), d});
+    // Own columns local, the shift folded into the diagonal (added where F has none).
+    for (int r = 0; r < d; ++r) {
+      outer_.push_back(static_cast<int>(inner_.size()));
+      int k = rows.outer[r];
+      for (; k < rows.outer[r + 1] && rows.inner[k] < np; ++k) {
+        inner_.push_back(rows.inner[k]);
+        value_.push_back(rows.value[k]);
+      }
+      split_.push_back(static_cast<int>(inner_.size()));
+      bool diagonal = false;
+      for (; k < rows.outer[r + 1]; ++k) {
+        const int c = rows.inner[k] - np;
+        if (c > r && !diagonal) {
+          inner_.push_back(r);
+          value_.push_back(-mu_);
+          diagonal = true;
+        }
+        diagonal = diagonal || c == r;
+        inner_.push_back(c);
+        value_.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
+      }
+      if (!diagonal) {
+        inner_.push_back(r);
+        value_.push_back(-mu_);
+      }
+    }
+    at += d;
+  }
+  outer_.push_back(static_cast<int>(inner_.size()));
+}
+
+CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h)
+    : op_(std::move(op)), h_(h) {
+  // Every subsystem's own plan; the plant's terms are shared, so one number of
+  // substeps for all: of the subsystems' own counts, the one with the least work
+  // when each takes its least degree for it.
+  const CascadeOperator& o = *op_;
+  std::vector<int> candidates{taylor_plan(o.plant_bounds_, h).steps};
+  for (const auto& b : o.bounds_) candidates.push_back(taylor_plan(b, h).steps);
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (int steps : candidates) {
+    check_plan({1, steps}, h);
+    const int plant = taylor_degree(o.plant_bounds_, h, steps);
+    std::vector<int> degrees;
+    double work = static_cast<double>(plant) * o.plant_.value.size();
+    int top = plant;
+    for (std::size_t k = 0; k < o.bounds_.size(); ++k) {
+      degrees.push_back(taylor_degree(o.bounds_[k], h, steps));
+      top = std::max(top, degrees.back());
+      const auto& b = o.blocks_[k];
+      work +=
+          static_cast<double>(degrees.back()) * (o.outer_[b.first + b.rows] - o.outer_[b.first]);
+    }
+    work *= steps;
+    if (work < best) {
+      best = work;
+      products_ = work;
+      plant_degree_ = plant;
+      degrees_ = std::move(degrees);
+      plan_ = {top, steps};
+    }
+  }
+  check_plan(plan_, h);
+}
+
 // One block's rows through every term of a substep: u_0 = f[rows], u_j = c_j ((M -
-// mu I) [plant term j-1; u_{j-1}])[rows], f[rows] += u_j. Its columns are plant
-// columns (< plant_rows_) or its own rows.
-void CascadeTaylor::advance_block(int b, std::vector<double>& term, std::vector<double>& next) {
-  const int first = block_starts_[b], last = block_starts_[b + 1], n = last - first;
-  const int np = plant_rows_;
-  term.assign(f_.data() + first, f_.data() + last);
+// mu I) [plant term j-1; u_{j-1}])[rows], f[rows] += u_j, with the block's own degree.
+void CascadeTaylor::advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to,
+                                  std::vector<double>& term, std::vector<double>& next) const {
+  const CascadeOperator::Block& b = op_->blocks_[k];
+  const int n = b.rows;
+  term.assign(from.data(), from.data() + n);
   next.resize(n);
-  const int* o = m_.outer.data();
-  const int* in = m_.inner.data();
-  const double* v = m_.value.data();
-  for (int j = 1; j <= plan_.degree; ++j) {
+  to = from;
+  const int* o = op_->outer_.data() + b.first;
+  const int* sp = op_->split_.data() + b.first;
+  const int* in = op_->inner_.data();
+  const double* v = op_->value_.data();
+  for (int j = 1; j <= degrees_[k]; ++j) {
     const double c = h_ / (plan_.steps * j);
     const double* plant = plant_terms_.col(j - 1).data();
     for (int r = 0; r < n; ++r) {
-      double s = -mu_ * term[r];
-      for (int k = o[first + r]; k < o[first + r + 1]; ++k) {
-        const int col = in[k];
-        s += v[k] * (col < np ? plant[col] : term[col - first]);
-      }
+      double s = 0;
+      for (int e = o[r]; e < sp[r]; ++e) s += v[e] * plant[in[e]];
+      for (int e = sp[r]; e < o[r + 1]; ++e) s += v[e] * term[in[e]];
       next[r] = c * s;
     }
-    for (int r = 0; r < n; ++r) f_[first + r] += next[r];
+    for (int r = 0; r < n; ++r) to[r] += next[r];
     std::swap(term, next);
   }
 }
 
-void CascadeTaylor::advance(const CascadeModel& model, const CascadeState& from, CascadeState& to) {
+void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   // f = z; s times: v = f, then m terms v <- (h / (s j)) (M - mu I) v added to f;
-  // f *= e^{h mu / s}. Every planned term is taken (see expmv).
-  f_ = pack(model, from);
-  const int np = plant_rows_, blocks = static_cast<int>(block_starts_.size()) - 1;
-  const int workers = (g_threads > 1 && m_.rows > g_parallel_rows) ? g_threads : 1;
-  const double eta = std::exp(h_ * mu_ / plan_.steps);
+  // f *= e^{h mu / s}. Every planned term is taken (see expmv). Blocks advance their
+  // own state in place of f: from `from` in the first substep, in `to` after.
+  const CascadeOperator& op = *op_;
+  const int np = op.plant_.rows, blocks = static_cast<int>(op.blocks_.size());
+  const int workers = (g_threads > 1 && op.rows_ > g_parallel_rows) ? g_threads : 1;
+  const double eta = std::exp(h_ * op.mu_ / plan_.steps);
+  to.blocks.resize(op.slots_);
+  plant_f_ = from.plant;
   plant_terms_.resize(np, plan_.degree + 1);
-  Eigen::VectorXd previous(np), product(np);  // plant rows read plant columns only
+  Eigen::VectorXd previous(np), product(np);
   for (int step = 0; step < plan_.steps; ++step) {
-    plant_terms_.col(0) = f_.head(np);
+    plant_terms_.col(0) = plant_f_;
     for (int j = 1; j <= plan_.degree; ++j) {
       previous = plant_terms_.col(j - 1);
-      m_.multiply_rows(previous, mu_, 0, np, product);
+      op.plant_.multiply_rows(previous, op.mu_, 0, np, product);
       plant_terms_.col(j) = (h_ / (plan_.steps * j)) * product;
     }
 #pragma omp parallel num_threads(workers) if (workers > 1)
     {
       std::vector<double> term, next;
+      Eigen::VectorXd start;
 #pragma omp for schedule(static)
-      for (int b = 0; b < blocks; ++b) advance_block(b, term, next);
+      for (int k = 0; k < blocks; ++k) {
+        Eigen::VectorXd& out = to.blocks[op.blocks_[k].slot];
+        if (step == 0) {
+          advance_block(k, from.blocks[op.blocks_[k].slot], out, term, next);
+        } else {
+          start = out;
+          advance_block(k, start, out, term, next);
+        }
+        out *= eta;
+      }
     }
-    for (int j = 1; j <= plan_.degree; ++j) f_.head(np) += plant_terms_.col(j);
-    f_ *= eta;
+    for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j);
+    plant_f_ *= eta;
   }
-  to.blocks.resize(model.blocks.size());
-  unpack(model, f_, to);
+  to.plant = plant_f_;
+  for (int slot : op.absent_) to.blocks[slot].resize(0);
 }
 
 }  // namespace rescue::core

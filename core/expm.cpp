@@ -120,6 +120,18 @@ TaylorPlan taylor_plan(const std::array<double, kPMax + 2>& norms, double t) {
   return best;
 }
 
+int taylor_degree(const std::array<double, kPMax + 2>& norms, double t, int steps) {
+  const double at = std::abs(t) / steps;
+  if (norms[1] * at == 0) return 0;
+  auto d = [&](int p) { return at * std::pow(norms[p], 1.0 / p); };
+  for (const auto& [m, theta] : kTheta) {
+    if (norms[1] * at <= theta) return m;
+    for (int p = 2; p <= kPMax && p * (p - 1) <= m + 1; ++p)
+      if (std::max(d(p), d(p + 1)) <= theta) return m;
+  }
+  return kTheta.back().m;  // unreachable when steps >= the plan's own
+}
+
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b) {
   return action(a, t, b);
 }

@@ -102,43 +102,55 @@ class DensePropagator final : public Propagator {
   std::uint64_t revision_ = 0;
 };
 
-// Taylor steppers cached by model identity (plant content, block objects, step):
-// observers hand out the same block object for the same local model, so a
-// configuration that recurs costs no assembly and no norm bounds.
+// Taylor operators cached by model identity (plant content, block objects), and under
+// each its steppers by step length: observers hand out the same block object for the
+// same local model, so a configuration that recurs costs no assembly and no bounds,
+// and a new step length under a known configuration costs only its plans.
 class SparsePropagator final : public Propagator {
  public:
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
                const CascadeState& from, CascadeState& to) override {
-    if (revision != revision_ || !current_ || h != h_) select(model, revision, h);
-    current_->advance(model, from, to);
+    if (revision != revision_ || !current_) select(model, revision);
+    if (h != h_ || !stepper_) {
+      h_ = h;
+      auto& steps = current_->steps;
+      auto it = steps.find(std::bit_cast<std::uint64_t>(h));
+      if (it == steps.end()) {
+        if (steps.size() >= kMaxSteps) steps.clear();  // one-off lengths pile up
+        it = steps.emplace(std::bit_cast<std::uint64_t>(h), CascadeTaylor(current_->op, h)).first;
+      }
+      stepper_ = &it->second;
+    }
+    stepper_->advance(from, to);
   }
   std::string_view name() const override { return "sparse"; }
 
  private:
   struct Key {
-    std::uint64_t plant, h;
+    std::uint64_t plant;
     std::vector<const DrivenBlock*> blocks;
     bool operator==(const Key&) const = default;
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const {
-      std::uint64_t x = k.plant ^ (k.h * 0x9e3779b97f4a7c15ull);
+      std::uint64_t x = k.plant;
       for (const auto* b : k.blocks)
         x = (x ^ reinterpret_cast<std::uintptr_t>(b)) * 1099511628211ull;
       return static_cast<std::size_t>(x);
     }
   };
   struct Entry {
-    CascadeTaylor stepper;
+    std::shared_ptr<const CascadeOperator> op;
     std::shared_ptr<const Eigen::SparseMatrix<double>>
         plant;                                             // compared on a hit: no trust in hashes
     std::vector<std::shared_ptr<const DrivenBlock>> keep;  // block objects stay alive while cached
+    std::unordered_map<std::uint64_t, CascadeTaylor> steps;  // by the bits of h
   };
 
-  void select(const CascadeModel& model, std::uint64_t revision, double h) {
+  void select(const CascadeModel& model, std::uint64_t revision) {
     revision_ = revision;
-    h_ = h;
-    Key key{plant_hash(*model.plant), std::bit_cast<std::uint64_t>(h), {}};
+    stepper_ = nullptr;
+    Key key{plant_hash(*model.plant), {}};
     for (const auto& b : model.blocks) key.blocks.push_back(b.get());
     auto it = cache_.find(key);
     if (it != cache_.end() && !same_matrix(*it->second.plant, *model.plant)) {
@@ -147,10 +159,14 @@ class SparsePropagator final : public Propagator {
     }
     if (it == cache_.end()) {
       if (cache_.size() >= kMaxEntries) cache_.clear();
-      it = cache_.emplace(std::move(key), Entry{CascadeTaylor(model, h), model.plant, model.blocks})
+      it = cache_
+               .emplace(std::move(key), Entry{std::make_shared<const CascadeOperator>(model),
+                                              model.plant,
+                                              model.blocks,
+                                              {}})
                .first;
     }
-    current_ = &it->second.stepper;
+    current_ = &it->second;
   }
 
   static bool same_matrix(const Eigen::SparseMatrix<double>& a,
@@ -175,9 +191,10 @@ class SparsePropagator final : public Propagator {
     return x;
   }
 
-  static constexpr std::size_t kMaxEntries = 64;
+  static constexpr std::size_t kMaxEntries = 64, kMaxSteps = 16;
   std::unordered_map<Key, Entry, KeyHash> cache_;
-  CascadeTaylor* current_ = nullptr;
+  Entry* current_ = nullptr;
+  CascadeTaylor* stepper_ = nullptr;
   std::uint64_t revision_ = ~std::uint64_t{0};
   double h_ = 0;
 };

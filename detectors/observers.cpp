@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iterator>
 
+#include "core/cascade_operator.hpp"
 #include "core/roots.hpp"
 
 namespace rescue::detectors {
@@ -43,28 +44,28 @@ double ObserverDefence::threshold_at(const Observer& o, events::Time t) const {
   return detector_.threshold.at(events::to_seconds(t), t0);
 }
 
-void ObserverDefence::check_hurwitz(const core::DrivenBlock& block, const Observer& o,
-                                    events::Time t) {
-  // Keyed by the local graph relabelled 0..n-1 (the matrix depends on nothing else)
-  // plus a sentinel edge carrying n, so recurring local graphs are checked once.
+// Keyed by the local graph relabelled 0..n-1 (the matrix depends on nothing else)
+// plus a sentinel edge carrying n, so recurring local graphs are checked once.
+core::EdgeList ObserverDefence::hurwitz_key(const LocalModel& model) {
   core::EdgeList key;
-  const auto& nodes = o.model.nodes;
+  const auto& nodes = model.nodes;
   auto local = [&](int a) {
     return static_cast<int>(std::find(nodes.begin(), nodes.end(), a) - nodes.begin());
   };
-  for (const auto& e : o.model.edges) key.emplace_back(local(e.i), local(e.j));
+  for (const auto& e : model.edges) key.emplace_back(local(e.i), local(e.j));
   core::normalize(key);
   key.emplace_back(-1, static_cast<int>(nodes.size()));
-  auto it = hurwitz_.find(key);
-  const Eigen::MatrixXd f(block.F);
-  if (it == hurwitz_.end()) it = hurwitz_.emplace(key, spectral_abscissa(f) < 0).first;
-  if (it->second) return;
+  return key;
+}
+
+[[noreturn]] void ObserverDefence::not_hurwitz(const core::DrivenBlock& block, int agent,
+                                               events::Time t) {
   char msg[256];
   std::snprintf(
       msg, sizeof msg,
       "observer of agent %d at t = %.9g s: A^I - H C is not Hurwitz (spectral abscissa %.6g >= 0); "
       "the default gain is Hurwitz for hv > 0",
-      o.agent, events::to_seconds(t), spectral_abscissa(block.F));
+      agent, events::to_seconds(t), spectral_abscissa(Eigen::MatrixXd(block.F)));
   throw GainError(msg);
 }
 
@@ -93,15 +94,54 @@ std::vector<int> ObserverDefence::affected_agents(
 
 // The same local model always gives the same block object, so a configuration that
 // recurs (a DoS window ends, a mode returns) is recognised by the propagator's cache.
-std::shared_ptr<const core::DrivenBlock> ObserverDefence::interned_block(const Observer& o,
-                                                                         events::Time t) {
-  auto it = blocks_.find(o.model);
-  if (it != blocks_.end()) return it->second;
-  auto block = observer_block(o.model, protocol_, detector_.hv);
-  check_hurwitz(*block, o, t);
-  if (blocks_.size() >= kMaxInternedBlocks) blocks_.clear();
-  blocks_.emplace(o.model, block);
-  return block;
+// Models, blocks and Hurwitz tests are pure functions of the graph, so they are
+// computed in parallel; everything that touches the run is applied after, in agent
+// order, so the result does not depend on the thread count.
+std::vector<std::shared_ptr<const core::DrivenBlock>> ObserverDefence::blocks_for(
+    const std::vector<const LocalModel*>& models, const std::vector<int>& agents, events::Time t) {
+  const int n = static_cast<int>(models.size());
+  std::vector<std::shared_ptr<const core::DrivenBlock>> out(n);
+  std::vector<int> fresh;
+  for (int k = 0; k < n; ++k) {
+    auto it = blocks_.find(*models[k]);
+    if (it != blocks_.end()) {
+      out[k] = it->second;
+    } else {
+      fresh.push_back(k);
+    }
+  }
+  const int m = static_cast<int>(fresh.size());
+  std::vector<std::shared_ptr<core::DrivenBlock>> built(m);
+  std::vector<core::EdgeList> keys(m);
+  const int workers = parallel_workers(m);
+#pragma omp parallel for num_threads(workers) schedule(dynamic, 8) if (workers > 1)
+  for (int q = 0; q < m; ++q) {
+    built[q] = observer_block(*models[fresh[q]], protocol_, detector_.hv);
+    keys[q] = hurwitz_key(*models[fresh[q]]);
+  }
+  std::vector<int> untested;  // first index of each key not yet in hurwitz_
+  std::map<core::EdgeList, int> first;
+  for (int q = 0; q < m; ++q)
+    if (!hurwitz_.count(keys[q]) && first.emplace(keys[q], q).second) untested.push_back(q);
+  std::vector<char> stable(untested.size());
+  const int testers = parallel_workers(static_cast<int>(untested.size()));
+#pragma omp parallel for num_threads(testers) schedule(dynamic, 1) if (testers > 1)
+  for (int u = 0; u < static_cast<int>(untested.size()); ++u)
+    stable[u] = spectral_abscissa(Eigen::MatrixXd(built[untested[u]]->F)) < 0;
+  for (std::size_t u = 0; u < untested.size(); ++u)
+    hurwitz_.emplace(keys[untested[u]], stable[u] != 0);
+  for (int q = 0; q < m; ++q) {
+    if (!hurwitz_.at(keys[q])) not_hurwitz(*built[q], agents[fresh[q]], t);
+    if (blocks_.size() >= kMaxInternedBlocks) blocks_.clear();
+    blocks_.emplace(*models[fresh[q]], built[q]);
+    out[fresh[q]] = built[q];
+  }
+  return out;
+}
+
+int ObserverDefence::parallel_workers(int items) {
+  // core::parallel_rows() = 0 (tests) splits every loop, however small.
+  return items >= std::min(kParallelItems, core::parallel_rows()) ? core::block_threads() : 1;
 }
 
 void ObserverDefence::network_changed(events::Context& c) {
@@ -112,33 +152,46 @@ void ObserverDefence::network_changed(events::Context& c) {
   } else {
     for (const auto& o : observers_) candidates.push_back(o.agent);
   }
+  std::erase_if(candidates, [&](int agent) { return !index_.count(agent); });  // malicious
   configured_ = true;
   edges_ = c.network().edges();
   adjacency_ = adjacency;
+  const int n = static_cast<int>(candidates.size());
+  std::vector<LocalModel> models(n);
+  const int workers = parallel_workers(n);
+#pragma omp parallel for num_threads(workers) schedule(dynamic, 16) if (workers > 1)
+  for (int k = 0; k < n; ++k)
+    models[k] = detector_.kind == DetectorSpec::Kind::two_hop
+                    ? two_hop_model(candidates[k], adjacency)
+                    : one_hop_model(candidates[k], adjacency);
+  std::vector<int> changed, which;  // agents whose model changed, and their index in models
+  std::vector<const LocalModel*> changed_models;
+  for (int k = 0; k < n; ++k) {
+    const Observer& o = observers_[index_.at(candidates[k])];
+    if (o.initialised && models[k] == o.model) continue;
+    changed.push_back(candidates[k]);
+    which.push_back(k);
+    changed_models.push_back(&models[k]);
+  }
+  const auto blocks = blocks_for(changed_models, changed, c.now());
   std::vector<int> reset, replaced;
-  for (int agent : candidates) {
-    auto found = index_.find(agent);
-    if (found == index_.end()) continue;  // malicious: runs no observer
-    Observer& o = observers_[found->second];
-    LocalModel m = detector_.kind == DetectorSpec::Kind::two_hop
-                       ? two_hop_model(o.agent, adjacency)
-                       : one_hop_model(o.agent, adjacency);
-    if (o.initialised && m == o.model) continue;
+  for (std::size_t k = 0; k < changed.size(); ++k) {
+    Observer& o = observers_[index_.at(changed[k])];
+    LocalModel& m = models[which[k]];
     const bool new_nodes = !o.initialised || m.nodes != o.model.nodes;
     o.model = std::move(m);
-    auto block = interned_block(o, c.now());
     if (new_nodes) {
       // Re-initialise from the measurement: positions and own velocity, others 0.
-      const int n = static_cast<int>(o.model.nodes.size());
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
-      for (int k = 0; k < n; ++k) x[k] = c.position(o.model.nodes[k]);
-      x[n] = c.velocity(o.agent);
-      c.set_block(o.block, std::move(block), std::move(x));
+      const int d = static_cast<int>(o.model.nodes.size());
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * d);
+      for (int q = 0; q < d; ++q) x[q] = c.position(o.model.nodes[q]);
+      x[d] = c.velocity(o.agent);
+      c.set_block(o.block, blocks[k], std::move(x));
       o.initialised = true;
       o.reset_time = c.now();
       reset.push_back(o.agent);
     } else {
-      c.set_block_model(o.block, std::move(block));
+      c.set_block_model(o.block, blocks[k]);
       replaced.push_back(o.agent);
     }
   }
@@ -172,10 +225,21 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
 
 void ObserverDefence::sample(events::Time t, events::Context& c) {
   const std::int64_t index = t / detector_.sample_period;
-  std::vector<std::pair<int, int>> flagged;
-  for (const auto& o : observers_) {
+  // Every residual first (independent per observer, so in parallel), then the tests
+  // in observer order.
+  const int n = static_cast<int>(observers_.size());
+  first_residual_.resize(n + 1);
+  first_residual_[0] = 0;
+  for (int q = 0; q < n; ++q)
+    first_residual_[q + 1] = first_residual_[q] + observers_[q].model.one_hop;
+  residuals_.resize(first_residual_[n]);
+  thresholds_.resize(n);
+  const int workers = parallel_workers(first_residual_[n] / 8);
+#pragma omp parallel for num_threads(workers) schedule(static) if (workers > 1)
+  for (int q = 0; q < n; ++q) {
+    const Observer& o = observers_[q];
     const Eigen::VectorXd& x = c.block_state(o.block);
-    const double eps = threshold_at(o, t);
+    thresholds_[q] = threshold_at(o, t);
     for (int k = 1; k <= o.model.one_hop; ++k) {
       const int j = o.model.nodes[k];
       double r = c.position(j) - x[k];
@@ -186,6 +250,16 @@ void ObserverDefence::sample(events::Time t, events::Context& c) {
                                 static_cast<std::uint64_t>(index)});
         r += detector_.noise_std * rng.normal();
       }
+      residuals_[first_residual_[q] + k - 1] = r;
+    }
+  }
+  std::vector<std::pair<int, int>> flagged;
+  for (int q = 0; q < n; ++q) {
+    const Observer& o = observers_[q];
+    const double eps = thresholds_[q];
+    for (int k = 1; k <= o.model.one_hop; ++k) {
+      const int j = o.model.nodes[k];
+      const double r = residuals_[first_residual_[q] + k - 1];
       if (sink_) sink_(t, o.agent, j, r, eps);
       if (!(std::abs(r) > eps)) continue;
       if (!detected_.insert({o.agent, j}).second) continue;

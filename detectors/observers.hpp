@@ -46,12 +46,19 @@ class ObserverDefence final : public Defence {
     events::Time reset_time = 0;
   };
   void sample(events::Time t, events::Context& c);
-  std::shared_ptr<const core::DrivenBlock> interned_block(const Observer& o, events::Time t);
+  // The interned block of each model (agents[k] owns models[k]); throws GainError for
+  // the first, in that order, that is not Hurwitz.
+  std::vector<std::shared_ptr<const core::DrivenBlock>> blocks_for(
+      const std::vector<const LocalModel*>& models, const std::vector<int>& agents, events::Time t);
+  // Threads for a parallel loop over `items` independent pieces of per-agent work.
+  static int parallel_workers(int items);
+  static constexpr int kParallelItems = 64;
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
   double threshold_at(const Observer& o, events::Time t) const;
-  void check_hurwitz(const core::DrivenBlock& block, const Observer& o, events::Time t);
+  static core::EdgeList hurwitz_key(const LocalModel& model);
+  [[noreturn]] static void not_hurwitz(const core::DrivenBlock& block, int agent, events::Time t);
 
   DetectorSpec detector_;
   core::Protocol protocol_;
@@ -62,7 +69,7 @@ class ObserverDefence final : public Defence {
   std::set<core::Edge> cut_;
   std::vector<Detection> detections_;
   std::vector<Isolation> isolations_;
-  std::map<core::EdgeList, bool> hurwitz_;  // by local edge set and size, see check_hurwitz
+  std::map<core::EdgeList, bool> hurwitz_;  // by local edge set and size, see hurwitz_key
   struct ModelHash {
     std::size_t operator()(const LocalModel& m) const;
   };
@@ -72,6 +79,8 @@ class ObserverDefence final : public Defence {
   std::vector<std::vector<int>> adjacency_;  // and its neighbour lists
   bool configured_ = false;
   ResidualSink sink_;
+  std::vector<int> first_residual_;  // sample(): observer q's residuals start here
+  std::vector<double> residuals_, thresholds_;
 };
 
 }  // namespace rescue::detectors

@@ -7,7 +7,7 @@ function(rescue_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rescue_test(core_tests core_test.cpp)
+rescue_test(core_tests core_test.cpp cascade_operator_test.cpp)
 target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)

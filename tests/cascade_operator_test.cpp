@@ -1,0 +1,134 @@
+// The per-block Taylor stepper of core/cascade_operator.hpp against dense truths: the
+// power bounds of each block's subsystem against the exact 1-norms of its powers, and
+// whole steps against the dense exponential of the joint matrix, on random cascades
+// whose plant columns fan out to many blocks (the case the per-block degrees are for).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/cascade.hpp"
+#include "core/cascade_operator.hpp"
+#include "core/expm.hpp"
+
+using namespace rescue;
+
+namespace {
+
+// A plant of `np` states and `blocks` observers of `d` states, each fed by `fan`
+// plant columns with gains of size `gain` (large gains: a large 1-norm of the whole
+// cascade, but each block's subsystem stays small).
+core::CascadeModel random_cascade(int np, int blocks, int d, int fan, double gain, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> col(0, np - 1), own(0, d - 1);
+  std::vector<Eigen::Triplet<double>> p;
+  for (int r = 0; r < np; ++r) {
+    p.emplace_back(r, r, -1.5 + 0.5 * u(rng));
+    for (int k = 0; k < 3; ++k) p.emplace_back(r, col(rng), u(rng));
+  }
+  auto plant = std::make_shared<Eigen::SparseMatrix<double>>(np, np);
+  plant->setFromTriplets(p.begin(), p.end());
+  core::CascadeModel m;
+  m.plant = plant;
+  for (int b = 0; b < blocks; ++b) {
+    auto blk = std::make_shared<core::DrivenBlock>();
+    std::vector<Eigen::Triplet<double>> f;
+    for (int r = 0; r < d; ++r) {
+      if (r % 3 != 0) f.emplace_back(r, r, -3 + u(rng));  // some rows without a diagonal
+      for (int k = 0; k < 2; ++k) f.emplace_back(r, own(rng), 2 * u(rng));
+    }
+    blk->F.resize(d, d);
+    blk->F.setFromTriplets(f.begin(), f.end());
+    for (int k = 0; k < fan; ++k) blk->input.emplace_back(own(rng), col(rng), gain * u(rng));
+    m.blocks.push_back(b == 1 ? nullptr : blk);  // an unused slot too
+  }
+  return m;
+}
+
+core::CascadeState random_state(const core::CascadeModel& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  core::CascadeState s;
+  s.plant = Eigen::VectorXd::NullaryExpr(m.plant_dim(), [&] { return u(rng); });
+  for (const auto& b : m.blocks)
+    s.blocks.push_back(b ? Eigen::VectorXd::NullaryExpr(b->dim(), [&] { return u(rng); })
+                         : Eigen::VectorXd());
+  return s;
+}
+
+}  // namespace
+
+TEST(CascadeOperator, BlockPowerBoundsDominateTheExactNormsOfEachSubsystem) {
+  const auto m = random_cascade(12, 5, 6, 8, 20.0, 7);
+  const Eigen::SparseMatrix<double> joint = core::joint_matrix(m);
+  const double mu = Eigen::MatrixXd(joint).trace() / joint.rows();
+  const core::Csr all = core::assemble_csr(m);
+  core::Csr plant;
+  plant.rows = plant.cols = m.plant_dim();
+  plant.outer.assign(all.outer.begin(), all.outer.begin() + m.plant_dim() + 1);
+  plant.inner.assign(all.inner.begin(), all.inner.begin() + all.outer[m.plant_dim()]);
+  plant.value.assign(all.value.begin(), all.value.begin() + all.outer[m.plant_dim()]);
+  const auto plant_bounds = plant.abs_power_norms(mu);
+  int slot = 0, at = m.plant_dim();
+  for (const auto& b : m.blocks) {
+    if (!b) {
+      ++slot;
+      continue;
+    }
+    // The block's subsystem densely: [[P, 0], [G, F]] - mu I.
+    const Eigen::MatrixXd sub =
+        Eigen::MatrixXd(core::joint_matrix(m, slot)) -
+        mu * Eigen::MatrixXd::Identity(m.plant_dim() + b->dim(), m.plant_dim() + b->dim());
+    core::Csr rows;
+    rows.rows = b->dim();
+    rows.outer.push_back(0);
+    for (int r = at; r < at + b->dim(); ++r) {
+      for (int k = all.outer[r]; k < all.outer[r + 1]; ++k) {
+        const int c = all.inner[k];
+        rows.inner.push_back(c < m.plant_dim() ? c : c - at + m.plant_dim());
+        rows.value.push_back(all.value[k]);
+      }
+      rows.outer.push_back(static_cast<int>(rows.inner.size()));
+    }
+    const auto bound = core::block_power_bounds(rows, m.plant_dim(), mu, plant_bounds);
+    Eigen::MatrixXd power = sub, abs_power = sub.cwiseAbs();
+    for (int p = 1; p <= 9; ++p) {
+      const double exact = power.cwiseAbs().colwise().sum().maxCoeff();
+      const double abs_exact = abs_power.colwise().sum().maxCoeff();
+      EXPECT_GE(bound[p], abs_exact * (1 - 1e-12)) << "block " << slot << " p " << p;
+      EXPECT_GE(abs_exact, exact * (1 - 1e-12));
+      power = power * sub;
+      abs_power = abs_power * sub.cwiseAbs();
+    }
+    // ...and far below the whole cascade's, which sums every block a column feeds.
+    const auto whole = all.abs_power_norms(mu);
+    EXPECT_LT(bound[1], whole[1]);
+    at += b->dim();
+    ++slot;
+  }
+}
+
+TEST(CascadeOperator, PerBlockStepsMatchTheDenseJointExponential) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto m = random_cascade(20, 8, 6, 15, 30.0, seed);
+    const auto from = random_state(m, seed + 10);
+    const Eigen::MatrixXd joint(core::joint_matrix(m));
+    for (double h : {0.01, 0.1, 0.7}) {  // one substep, and several
+      core::CascadeTaylor stepper(m, h);
+      core::CascadeState to;
+      stepper.advance(from, to);
+      const Eigen::VectorXd want = core::expm(joint, h) * core::pack(m, from);
+      const Eigen::VectorXd got = core::pack(m, to);
+      EXPECT_LE((got - want).lpNorm<Eigen::Infinity>(), 1e-13 * want.lpNorm<Eigen::Infinity>())
+          << "seed " << seed << " h " << h << " steps " << stepper.plan().steps;
+      EXPECT_EQ(to.blocks[1].size(), 0);  // the unused slot stays empty
+      // Never more work than the whole cascade's one plan, and here (fan-out) less.
+      const core::Csr all = core::assemble_csr(m);
+      const core::TaylorPlan whole =
+          core::taylor_plan(all.abs_power_norms(joint.trace() / joint.rows()), h);
+      EXPECT_LT(stepper.products(),
+                static_cast<double>(whole.degree) * whole.steps * all.value.size())
+          << "h " << h;
+    }
+  }
+}
