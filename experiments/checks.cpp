@@ -28,6 +28,14 @@ int CheckReport::violations() const {
   }));
 }
 
+std::vector<std::string> check_labels(bool dynamics) {
+  std::vector<std::string> labels = {"prop:graph_bounds", "thm:robustness-to-disconection",
+                                     "lemma:net_level_obs", "prop:observability_local"};
+  if (dynamics)
+    labels.insert(labels.end(), {"prop:convergence_PE_like", "thm:detectability_local"});
+  return labels;
+}
+
 double default_window(const Scenario& sc) {
   const auto& spec = *sc.simulation;
   const double horizon = events::to_seconds(spec.horizon);

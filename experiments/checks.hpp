@@ -100,6 +100,10 @@ struct CheckReport {
 // else horizon / 10; never more than the horizon.
 double default_window(const Scenario& scenario);
 
+// The labels run_checks reports, in report order: the four graph checks, then with
+// `dynamics` prop:convergence_PE_like and thm:detectability_local.
+std::vector<std::string> check_labels(bool dynamics);
+
 // Runs every check. Throws core::InputError for bad options (window outside
 // (0, horizon], delta outside (0, 1], F < 0, beta < 1, lambda_x < 0).
 CheckReport run_checks(const Scenario& scenario, const CheckOptions& options = {});
