@@ -22,6 +22,7 @@ add_library(rescue_experiments
   campaign.cpp
   campaign_resolve.cpp
   campaign_record.cpp
+  campaign_checks.cpp
   campaign_stats.cpp
   campaign_report.cpp
   sqlite_db.cpp

@@ -1,6 +1,7 @@
 #include "experiments/campaign.hpp"
 
 #include "core/input_error.hpp"
+#include "experiments/campaign_checks.hpp"
 #include "experiments/json_reader.hpp"
 #include "experiments/scenario.hpp"
 
@@ -229,7 +230,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
   const ordered_json ordered = ordered_json::parse(c.text);  // the file's key order
   const JsonReader r(j, path);
   r.allow_only({"name", "description", "scenario", "repetitions", "seed", "set", "sweep",
-                "randomize", "placement"});
+                "randomize", "placement", "checks"});
   c.name = r.at("name").string();
   if (auto d = r.find("description")) d->string();
   c.repetitions = static_cast<int>(r.at("repetitions").integer(1, kMaxRepetitions));
@@ -255,6 +256,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
           "expected the scenario to hold attack templates in \"attacks\" (placement assigns "
           "them to the chosen agents)");
   }
+  if (auto k = r.find("checks")) c.checks = read_campaign_checks(*k);
   count_points(c.sweep, path, c.repetitions);
   return c;
 }

@@ -1,9 +1,23 @@
 #pragma once
 // A campaign file (DESIGN.md section 6, README "Campaigns") loaded into an immutable,
 // validated Campaign: a base scenario, sweep axes (cartesian product, first key slowest),
-// per-run random draws and an optional adversary placement. Errors are core::InputError
-// naming the campaign file, the key (e.g. sweep["network.dos.bernoulli.p"]) and what
-// was expected.
+// per-run random draws, an optional adversary placement and optional theorem checks.
+// Errors are core::InputError naming the campaign file, the key (e.g.
+// sweep["network.dos.bernoulli.p"]) and what was expected.
+//
+// "checks" (optional, default false): run experiments/checks.hpp's run_checks on every
+// run's resolved scenario and record each check's status as a metric.
+//   true   the graph checks only (CheckOptions.dynamics = false: no second simulation):
+//          prop:graph_bounds, thm:robustness-to-disconection, lemma:net_level_obs,
+//          prop:observability_local;
+//   {"dynamics": bool, "window": s, "delta": d, "F": n, "time_limit": s}
+//          the same with CheckOptions set (dynamics, default false, adds
+//          prop:convergence_PE_like and thm:detectability_local, which simulate the run
+//          again attack-free; window <= every run's horizon, delta in (0, 1], F >= 0,
+//          time_limit > 0 s per exact r-robustness search, default 60).
+// results.csv then has a column check:LABEL per check (holds / violated /
+// not_applicable) and summary.json a holds rate per check (experiments/campaign_report.hpp).
+// A check that throws fails its run (a row with the error), never the campaign.
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -13,6 +27,7 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "experiments/checks.hpp"
 #include "experiments/json_path.hpp"
 #include "experiments/placement.hpp"
 
@@ -55,6 +70,7 @@ struct Campaign {
   std::vector<SweepAxis> sweep;
   std::vector<Randomization> randomize;
   std::optional<Placement> placement;
+  std::optional<CheckOptions> checks;  // theorem checks on every run (absent: none)
 
   std::size_t points() const;  // product of the sweep axes' sizes (1 without a sweep)
   std::size_t runs() const { return points() * static_cast<std::size_t>(repetitions); }

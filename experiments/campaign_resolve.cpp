@@ -90,8 +90,16 @@ Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
 }
 
 void validate_campaign(const Campaign& c) {
-  for (std::size_t point = 0; point < c.points(); ++point)
-    parse_resolved(c, resolve_run(c, point * static_cast<std::size_t>(c.repetitions)));
+  for (std::size_t point = 0; point < c.points(); ++point) {
+    const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
+    const Scenario scenario = parse_resolved(c, r);
+    const double horizon = events::to_seconds(scenario.simulation->horizon);
+    if (c.checks && c.checks->window && *c.checks->window > horizon)
+      throw core::InputError(c.file, "checks.window",
+                             "expected a window no longer than the horizon of every run; " +
+                                 describe(r) + " has horizon " + ordered_json(horizon).dump() +
+                                 " s");
+  }
 }
 
 }  // namespace rescue::experiments
