@@ -59,17 +59,19 @@ RunMetrics run_metrics(const ordered_json& summary, const Scenario& scenario) {
 }
 
 ordered_json metrics_to_json(const RunMetrics& m) {
-  return {{"adversaries", m.adversaries},
-          {"detected_pairs", m.detected_pairs},
-          {"true_pairs", m.true_pairs},
-          {"false_alarms", m.false_alarms},
-          {"cooperative_links", m.cooperative_links},
-          {"missed", m.missed},
-          {"isolated_all", m.isolated_all},
-          {"first_detection_time", optional_number(m.first_detection_time)},
-          {"mean_time_to_detection", optional_number(m.mean_time_to_detection)},
-          {"cooperative_consensus_error", m.cooperative_consensus_error},
-          {"fingerprint", m.fingerprint}};
+  ordered_json j = {{"adversaries", m.adversaries},
+                    {"detected_pairs", m.detected_pairs},
+                    {"true_pairs", m.true_pairs},
+                    {"false_alarms", m.false_alarms},
+                    {"cooperative_links", m.cooperative_links},
+                    {"missed", m.missed},
+                    {"isolated_all", m.isolated_all},
+                    {"first_detection_time", optional_number(m.first_detection_time)},
+                    {"mean_time_to_detection", optional_number(m.mean_time_to_detection)},
+                    {"cooperative_consensus_error", m.cooperative_consensus_error},
+                    {"fingerprint", m.fingerprint}};
+  if (m.checks) j["checks"] = outcomes_to_json(*m.checks);
+  return j;
 }
 
 RunMetrics metrics_from_json(const ordered_json& j) {
@@ -85,6 +87,7 @@ RunMetrics metrics_from_json(const ordered_json& j) {
   m.mean_time_to_detection = number_or_empty(j.at("mean_time_to_detection"));
   m.cooperative_consensus_error = j.at("cooperative_consensus_error").get<double>();
   m.fingerprint = j.at("fingerprint").get<std::string>();
+  if (j.contains("checks")) m.checks = outcomes_from_json(j.at("checks"));
   return m;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/campaign_checks.hpp"
 #include "experiments/scenario.hpp"
 
 namespace rescue::experiments {
@@ -25,9 +26,13 @@ struct RunMetrics {
   std::optional<double> mean_time_to_detection;  // over detected pairs: time - attack start, s
   double cooperative_consensus_error = 0;
   std::string fingerprint;
+  // The theorem checks of the run's scenario, in report order, when the campaign asks for
+  // them ("checks"); absent otherwise (and in stores written before checks existed).
+  std::optional<std::vector<CheckOutcome>> checks;
 };
 
-// The metrics of a run from its summary (experiments/run.hpp) and its scenario.
+// The metrics of a run from its summary (experiments/run.hpp) and its scenario (without
+// checks: the runner adds them).
 RunMetrics run_metrics(const nlohmann::ordered_json& summary, const Scenario& scenario);
 
 struct RunRecord {

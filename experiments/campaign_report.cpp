@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "experiments/atomic_file.hpp"
+#include "experiments/campaign_checks.hpp"
 #include "experiments/campaign_stats.hpp"
 
 namespace rescue::experiments {
@@ -119,7 +120,28 @@ const std::vector<std::pair<const char*, Getter>>& mean_metrics() {
   return metrics;
 }
 
-ordered_json point_metrics(const std::vector<const RunMetrics*>& runs) {
+// Per check: the runs where it holds, is violated, does not apply, and the holds rate over
+// the runs where it applies (Wilson).
+void add_check_rates(ordered_json& j, const std::vector<std::string>& labels,
+                     const std::vector<const RunMetrics*>& runs) {
+  for (const auto& label : labels) {
+    double holds = 0, violated = 0, not_applicable = 0;
+    for (const RunMetrics* m : runs) {
+      const std::string s = check_field(m->checks, label);
+      holds += s == "holds";
+      violated += s == "violated";
+      not_applicable += s == "not_applicable";
+    }
+    ordered_json r = rate(holds, holds + violated);
+    r["holds"] = holds;
+    r["violated"] = violated;
+    r["not_applicable"] = not_applicable;
+    j[check_column(label)] = std::move(r);
+  }
+}
+
+ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
+                           const std::vector<std::string>& checks) {
   double detected = 0, exposed = 0, alarms = 0, alarm_chances = 0, alarmed_runs = 0, isolated = 0;
   for (const RunMetrics* m : runs) {
     detected += m->detected_pairs;
@@ -141,6 +163,7 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs) {
       if (auto x = get(*m)) samples.push_back(*x);
     j[name] = mean(samples);
   }
+  add_check_rates(j, checks, runs);
   return j;
 }
 
@@ -149,7 +172,9 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs) {
 std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& records) {
   std::vector<std::string> row = {"run", "point", "repetition", "seed"};
   row.insert(row.end(), info.sweep.begin(), info.sweep.end());
-  row.insert(row.end(), std::begin(kMetricColumns), std::end(kMetricColumns));
+  row.insert(row.end(), std::begin(kMetricColumns), std::begin(kMetricColumns) + kMetricFields);
+  for (const auto& label : info.checks) row.push_back(check_column(label));
+  row.insert(row.end(), std::begin(kMetricColumns) + kMetricFields, std::end(kMetricColumns));
   std::string out;
   append_row(out, row);
   for (const auto& r : records) {
@@ -160,6 +185,8 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
     const auto fields = r.metrics ? metric_fields(*r.metrics)
                                   : std::vector<std::string>(kMetricFields, std::string());
     row.insert(row.end(), fields.begin(), fields.end());
+    for (const auto& label : info.checks)
+      row.push_back(r.metrics ? check_field(r.metrics->checks, label) : "");
     row.push_back(r.error);
     row.push_back(number(r.wall_time_s));
     append_row(out, row);
@@ -181,9 +208,13 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
   j["sweep"] = info.sweep;
   j["intervals"] = {
       {"wilson",
-       "95% Wilson score interval of a proportion: detection_rate = detected_pairs / true_pairs "
-       "and false_alarm_rate = false_alarms / (2 cooperative_links), pooled over the point's "
-       "runs; false_alarm_run_rate and isolation_rate per run"},
+       std::string(
+           "95% Wilson score interval of a proportion: detection_rate = detected_pairs / "
+           "true_pairs and false_alarm_rate = false_alarms / (2 cooperative_links), pooled over "
+           "the point's runs; false_alarm_run_rate and isolation_rate per run") +
+           (info.checks.empty() ? ""
+                                : "; check:LABEL = runs where the theorem check holds / runs "
+                                  "where it applies (holds or violated)")},
       {"student_t",
        "95% Student t interval of a mean over the point's runs that have a value: mean +- "
        "t(0.975, n-1) sd / sqrt(n)"}};
@@ -204,7 +235,7 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
     if (runs == 0) continue;
     p["runs"] = runs;
     p["failures"] = failed;
-    p["metrics"] = point_metrics(ok);
+    p["metrics"] = point_metrics(ok, info.checks);
     points.push_back(std::move(p));
   }
   j["points"] = std::move(points);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "experiments/atomic_file.hpp"
+#include "experiments/campaign_checks.hpp"
 #include "experiments/campaign_cluster.hpp"
 #include "experiments/campaign_report.hpp"
 #include "experiments/campaign_resolve.hpp"
@@ -161,7 +162,9 @@ RunRecord execute_run(const Campaign& c, std::size_t run, bool trace) {
     RunOptions options;
     if (trace) options.trace = &trace_text;
     const auto summary = run_scenario(scenario, options);
-    record.metrics = run_metrics(summary, scenario);
+    RunMetrics metrics = run_metrics(summary, scenario);
+    if (c.checks) metrics.checks = campaign_checks(scenario, *c.checks);
+    record.metrics = std::move(metrics);
     record.summary = summary.dump();
     record.trace = trace_text.str();
   } catch (const std::exception& e) {

@@ -42,8 +42,8 @@ class PeerFailure : public std::runtime_error {
 // lowest rank that found it; the others throw PeerFailure).
 CampaignRunReport run_campaign(const CampaignRunOptions& options);
 
-// One run, end to end: resolve, validate, simulate, measure. Never throws: a failure
-// becomes the record's error.
+// One run, end to end: resolve, validate, simulate, measure (and the theorem checks when
+// the campaign asks for them). Never throws: a failure becomes the record's error.
 RunRecord execute_run(const Campaign& campaign, std::size_t run, bool trace);
 
 }  // namespace rescue::experiments

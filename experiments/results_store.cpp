@@ -63,6 +63,7 @@ void write_meta(sqlite::Database& db, const CampaignInfo& info) {
   put("points", std::to_string(info.points));
   put("repetitions", std::to_string(info.repetitions));
   put("sweep", ordered_json(info.sweep).dump());
+  if (!info.checks.empty()) put("checks", ordered_json(info.checks).dump());
 }
 
 CampaignInfo read_meta(sqlite::Database& db) {
@@ -85,6 +86,8 @@ CampaignInfo read_meta(sqlite::Database& db) {
     info.points = std::stoull(meta.at("points"));
     info.repetitions = std::stoi(meta.at("repetitions"));
     info.sweep = ordered_json::parse(meta.at("sweep")).get<std::vector<std::string>>();
+    if (meta.count("checks"))
+      info.checks = ordered_json::parse(meta.at("checks")).get<std::vector<std::string>>();
   } catch (const std::exception& e) {
     throw core::InputError(db.path(), "meta",
                            std::string("damaged campaign metadata: ") + e.what());
@@ -114,7 +117,15 @@ struct ResultsStore::Impl {
 };
 
 CampaignInfo describe_campaign(const Campaign& c) {
-  return {c.name, c.file, c.sha256, c.text, c.runs(), c.points(), c.repetitions, c.sweep_paths()};
+  return {c.name,
+          c.file,
+          c.sha256,
+          c.text,
+          c.runs(),
+          c.points(),
+          c.repetitions,
+          c.sweep_paths(),
+          c.checks ? check_labels(c.checks->dynamics) : std::vector<std::string>{}};
 }
 
 ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

@@ -21,6 +21,9 @@ struct CampaignInfo {
   std::size_t runs = 0, points = 0;
   int repetitions = 0;
   std::vector<std::string> sweep;  // swept paths, in the file's order
+  // Labels of the theorem checks every run records, in report order; empty when the
+  // campaign runs none (meta key "checks", absent from stores of such campaigns).
+  std::vector<std::string> checks;
 };
 
 CampaignInfo describe_campaign(const Campaign& campaign);

@@ -347,10 +347,10 @@ TEST(CampaignMetrics, CountDetectedPairsAndTimeFromAttackStart) {
 }
 
 TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
-  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}};
+  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}};
   RunRecord ok, failed;
   ok.values = {{"network.dos", {{"windows", {{1, 2}}}}}};
-  ok.metrics = RunMetrics{{4}, 3, 4, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff"};
+  ok.metrics = RunMetrics{{4}, 3, 4, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff", std::nullopt};
   ok.wall_time_s = 0.5;
   failed.run = failed.point = 1;
   failed.seed = 18446744073709551615ull;
@@ -376,7 +376,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
 
 TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   const auto dir = test_support::scratch("store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}};
+  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}, {}};
   RunRecord r;
   r.run = 2;
   r.point = 1;
@@ -430,7 +430,8 @@ TEST(RunRecord, SerializesLosslessly) {
   r.repetition = 1;
   r.seed = 18446744073709551615ull;
   r.values = {{"a.b", {{"c", 1}}}};
-  r.metrics = RunMetrics{{1, 2}, 1, 2, 3, 4, 5, false, std::nullopt, 0.1, 1.0 / 3, "f"};
+  r.metrics =
+      RunMetrics{{1, 2}, 1, 2, 3, 4, 5, false, std::nullopt, 0.1, 1.0 / 3, "f", std::nullopt};
   r.error = "";
   r.wall_time_s = 0.125;
   r.scenario = "{\"x\":1}";

@@ -148,7 +148,9 @@ void add_campaign_commands(CLI::App& app) {
       ->required();
   p->add_option("--y", plot_args->y,
                 "Metric of summary.json, e.g. detection_rate, false_alarm_rate, "
-                "mean_time_to_detection, cooperative_consensus_error");
+                "mean_time_to_detection, cooperative_consensus_error, or with \"checks\" "
+                "check:LABEL (the rate at which a theorem check holds), e.g. "
+                "check:prop:graph_bounds");
   p->add_option("-o,--output", plot_args->output, "Output file stem (default DIR/<metric>)");
   p->add_flag("--roc", plot_args->roc, "ROC curve over the threshold swept at --x");
   p->callback([plot_args] { plot(*plot_args); });
