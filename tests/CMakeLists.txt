@@ -61,3 +61,7 @@ target_link_libraries(zda_tests PRIVATE rescue_experiments)
 rescue_test(checks_tests checks_test.cpp)
 target_link_libraries(checks_tests PRIVATE rescue_experiments)
 add_dependencies(checks_tests rescue)
+
+rescue_test(campaign_checks_tests campaign_checks_test.cpp campaign_checks_e2e_test.cpp)
+target_link_libraries(campaign_checks_tests PRIVATE rescue_experiments)
+add_dependencies(campaign_checks_tests rescue)
