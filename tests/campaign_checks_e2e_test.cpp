@@ -11,6 +11,7 @@
 
 #include "campaign_checks_support.hpp"
 #include "experiments/checks.hpp"
+#include "experiments/results_store.hpp"
 
 using namespace rescue;
 using namespace rescue::experiments;
@@ -124,6 +125,28 @@ TEST_F(ChecksCampaign, SameRowsAndSummaryWithTwoThreads) {
   EXPECT_EQ(rows_without_wall_time(two / "results.csv"),
             rows_without_wall_time(reference() / "results.csv"));
   EXPECT_EQ(slurp(two / "summary.json"), slurp(reference() / "summary.json"));
+}
+
+TEST_F(ChecksCampaign, TwoMpiRanksGatherTheSameRowsAndStoredOutcomes) {
+  const std::string mpirun = RESCUE_MPIEXEC;
+  if (mpirun.empty()) GTEST_SKIP() << "built without MPI, or no mpirun on this machine";
+  const auto ranks = dir() / "mpi2";
+  const auto r = run_rescue(
+      "campaign run " + campaign().string() + " --out " + ranks.string() + " --jobs 1 --quiet",
+      "ASAN_OPTIONS=detect_leaks=0 " + mpirun + " -np 2 --oversubscribe --allow-run-as-root");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(rows_without_wall_time(ranks / "results.csv"),
+            rows_without_wall_time(reference() / "results.csv"));
+  // Rank 1's runs crossed as serialized records: their outcomes, reasons and numbers too.
+  const auto gathered = ResultsStore::open_for_reading(ranks).records();
+  const auto local = ResultsStore::open_for_reading(reference()).records();
+  ASSERT_EQ(gathered.size(), local.size());
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    ASSERT_TRUE(gathered[k].metrics && gathered[k].metrics->checks) << k;
+    EXPECT_EQ(outcomes_to_json(*gathered[k].metrics->checks),
+              outcomes_to_json(*local[k].metrics->checks))
+        << k;
+  }
 }
 
 TEST_F(ChecksCampaign, PlotsACheckHoldsRate) {
