@@ -13,16 +13,16 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// A connected random geometric graph with about `degree` mean degree: the radius
-// that gives it in the unit square (boundary effects ignored), grown by 3% per
-// attempt until the draw is connected.
+// A connected random geometric graph on the unit torus with mean degree about
+// `degree` at every n (no boundary to thin it): new draws until one is connected,
+// the radius grown by 3% only after every 16 failed draws (sparse small teams).
 graph::Graph connected_geometric(int n, double degree, std::uint64_t seed) {
-  double radius = std::sqrt(degree / (std::numbers::pi * (n - 1)));
+  double radius = std::min(0.5, std::sqrt(degree / (std::numbers::pi * (n - 1))));
   for (int attempt = 0;; ++attempt) {
-    graph::Graph g = graph::random_geometric(
+    graph::Graph g = graph::random_geometric_torus(
         n, radius, core::derive_seed(seed, {static_cast<std::uint64_t>(attempt)}));
     if (graph::is_connected(g)) return g;
-    if (attempt % 4 == 3) radius *= 1.03;
+    if (attempt % 16 == 15) radius = std::min(0.5, radius * 1.03);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Reproducible large scenarios for the scale figures: N agents on M connected
-// sparse modes (random geometric or r-robust preferential attachment), periodic
+// sparse modes (random geometric on the torus, mean degree about `degree` at every N;
+// or r-robust preferential attachment), periodic
 // switching, Bernoulli DoS, F ramp attackers and the 2-hop detector.
 #include <nlohmann/json.hpp>
 

@@ -68,6 +68,45 @@ Graph random_geometric(int n, double radius, std::uint64_t seed) {
   return g;
 }
 
+Graph random_geometric_torus(int n, double radius, std::uint64_t seed) {
+  require(n >= 0, "random_geometric_torus: n must be >= 0");
+  require(radius >= 0.0 && radius <= 0.5, "random_geometric_torus: radius must be in [0, 1/2]");
+  auto rng = stream(seed, Kind::geometric);
+  std::vector<double> x(n), y(n);
+  for (int i = 0; i < n; ++i) x[i] = rng.uniform(), y[i] = rng.uniform();
+  const double r2 = radius * radius;
+  auto wrap = [](double d) {
+    d = std::abs(d);
+    return std::min(d, 1.0 - d);
+  };
+  auto close = [&](int i, int j) {
+    const double dx = wrap(x[i] - x[j]), dy = wrap(y[i] - y[j]);
+    return dx * dx + dy * dy <= r2;
+  };
+  Graph g{n, {}};
+  // Bucket grid with cells of side >= radius, wrapping; below 3 cells a side every
+  // pair is tested (neighbouring cells would repeat).
+  const int cells = radius > 0 ? std::min(1024, static_cast<int>(1.0 / radius)) : 1;
+  if (cells < 3) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (close(i, j)) g.edges.emplace_back(i, j);
+    return g;
+  }
+  std::vector<std::vector<int>> bucket(static_cast<std::size_t>(cells) * cells);
+  auto cell = [&](double c) { return std::min(cells - 1, static_cast<int>(c * cells)); };
+  for (int i = 0; i < n; ++i) bucket[cell(x[i]) * cells + cell(y[i])].push_back(i);
+  for (int i = 0; i < n; ++i) {
+    const int cx = cell(x[i]), cy = cell(y[i]);
+    for (int a = cx - 1; a <= cx + 1; ++a)
+      for (int b = cy - 1; b <= cy + 1; ++b)
+        for (int j : bucket[((a + cells) % cells) * cells + (b + cells) % cells])
+          if (j > i && close(i, j)) g.edges.emplace_back(i, j);
+  }
+  core::normalize(g.edges);
+  return g;
+}
+
 Graph random_regular(int n, int k, std::uint64_t seed) {
   require(n >= 0 && k >= 0 && (k < n || n == 0), "random_regular: need 0 <= k < n");
   require((static_cast<long long>(n) * k) % 2 == 0, "random_regular: n*k must be even");

@@ -14,6 +14,9 @@ Graph erdos_renyi(int n, double p, std::uint64_t seed);
 
 // n points uniform in the unit square, an edge when their distance is <= radius.
 Graph random_geometric(int n, double radius, std::uint64_t seed);
+// The same points on the unit torus (distances wrap around): no boundary, so every
+// node's expected degree is pi radius^2 (n - 1) for radius <= 1/2, whatever n.
+Graph random_geometric_torus(int n, double radius, std::uint64_t seed);
 
 // Uniform-ish random k-regular graph: stubs paired at random, unsuitable pairs
 // (loops, repeated edges) redrawn, a restart when no suitable pair is left

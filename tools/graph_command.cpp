@@ -126,6 +126,9 @@ void add_generate(CLI::App& graph) {
   kind("geometric", "Random geometric graph: n uniform points in the unit square", true,
        {"nodes", "radius"},
        [](const GenParams& q) { return graph::random_geometric(q.nodes, q.radius, q.seed); });
+  kind("geometric-torus", "Random geometric graph on the unit torus (no boundary), radius <= 1/2",
+       true, {"nodes", "radius"},
+       [](const GenParams& q) { return graph::random_geometric_torus(q.nodes, q.radius, q.seed); });
   kind("regular", "Random k-regular graph (pairing with restarts)", true, {"nodes", "degree"},
        [](const GenParams& q) { return graph::random_regular(q.nodes, q.degree, q.seed); });
   kind("pa-robust", "Preferential attachment that is r-robust (LeBlanc et al. 2013)", true,

@@ -19,8 +19,9 @@ void add_scenario_commands(CLI::App& app) {
   auto* gen = scenario->add_subcommand(
       "generate",
       "Write a connected sparse switching scenario: N agents on M modes (random geometric graphs "
-      "with\n"
-      "about D mean degree, each connected; or r-robust preferential attachment), periodic "
+      "on the\n"
+      "unit torus with about D mean degree at every N, each connected; or r-robust preferential "
+      "attachment), periodic "
       "switching and\n"
       "Bernoulli DoS sized for about --events network events, F replace-mode ramp attackers on "
       "random agents,\n"

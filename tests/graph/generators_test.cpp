@@ -1,6 +1,9 @@
 // Generators: determinism, structure, parameter checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "graph/connectivity.hpp"
 #include "graph/generators.hpp"
 #include "tests/graph/test_util.hpp"
@@ -37,6 +40,27 @@ TEST(Generators, GeometricRadiusExtremes) {
   EXPECT_LT(random_geometric(200, 0.05, 2).edges.size(),
             random_geometric(200, 0.1, 2).edges.size());
   for (const auto& e : random_geometric(200, 0.1, 2).edges) EXPECT_LT(e.i, e.j);
+}
+
+TEST(Generators, TorusGeometricHasNoBoundary) {
+  // Mean degree pi r^2 (n - 1) at every n: 8 +- 4% for n = 2000 (sd ~ 0.06), where the
+  // square loses ~5% to its boundary.
+  const int n = 2000;
+  const double r = std::sqrt(8.0 / (3.14159265358979 * (n - 1)));
+  const Graph g = random_geometric_torus(n, r, 5);
+  EXPECT_TRUE(is_simple(g));
+  EXPECT_NEAR(2.0 * g.edges.size() / n, 8.0, 0.32);
+  EXPECT_GT(2.0 * g.edges.size() / n, 2.0 * random_geometric(n, r, 5).edges.size() / n);
+  // Radius 0.33 (3 wrapped cells a side) within 0.34 (every pair tested), same points:
+  // a subset, and the degree of a surface without boundary (pi 0.33^2 299 = 102.3;
+  // without the wrap it would be ~40% lower).
+  const Graph bucketed = random_geometric_torus(300, 0.33, 2),
+              all = random_geometric_torus(300, 0.34, 2);
+  EXPECT_TRUE(std::includes(all.edges.begin(), all.edges.end(), bucketed.edges.begin(),
+                            bucketed.edges.end()));
+  EXPECT_NEAR(2.0 * bucketed.edges.size() / 300, 102.3, 4.0);
+  EXPECT_THROW(random_geometric_torus(10, 0.6, 1), std::invalid_argument);
+  EXPECT_EQ(random_geometric_torus(60, 0.2, 3).edges, random_geometric_torus(60, 0.2, 3).edges);
 }
 
 TEST(Generators, RegularDegrees) {
