@@ -195,7 +195,8 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   slots_ = static_cast<int>(model.blocks.size());
   mu_ = m.rows > 0 ? m.trace() / m.rows : 0.0;
   plant_ = plant_rows(m, np);
-  plant_bounds_ = plant_.abs_power_norms(mu_);
+  const std::array<double, 10> plant_bounds = plant_.abs_power_norms(mu_);
+  plant_roots_ = power_roots(plant_bounds);
   // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
   const std::array<double, 10> whole = m.abs_power_norms(mu_);
   int at = np;
@@ -206,8 +207,9 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
     }
     const int d = model.blocks[slot]->dim();
     const Csr rows = block_rows(m, np, at, at + d);
-    bounds_.push_back(block_power_bounds(rows, np, mu_, plant_bounds_));
-    for (int p = 1; p <= 9; ++p) bounds_.back()[p] = std::min(bounds_.back()[p], whole[p]);
+    std::array<double, 10> bound = block_power_bounds(rows, np, mu_, plant_bounds);
+    for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
+    roots_.push_back(power_roots(bound));
     blocks_.push_back(Block{slot, static_cast<int>(outer_.size()), d});
     // Own columns local, the shift folded into the diagonal (added where F has none).
     for (int r = 0; r < d; ++r) {
@@ -246,19 +248,19 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
   // substeps for all: of the subsystems' own counts, the one with the least work
   // when each takes its least degree for it.
   const CascadeOperator& o = *op_;
-  std::vector<int> candidates{taylor_plan(o.plant_bounds_, h).steps};
-  for (const auto& b : o.bounds_) candidates.push_back(taylor_plan(b, h).steps);
+  std::vector<int> candidates{taylor_plan_from_roots(o.plant_roots_, h).steps};
+  for (const auto& b : o.roots_) candidates.push_back(taylor_plan_from_roots(b, h).steps);
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   double best = std::numeric_limits<double>::infinity();
   for (int steps : candidates) {
     check_plan({1, steps}, h);
-    const int plant = taylor_degree(o.plant_bounds_, h, steps);
+    const int plant = taylor_degree_from_roots(o.plant_roots_, h, steps);
     std::vector<int> degrees;
     double work = static_cast<double>(plant) * o.plant_.value.size();
     int top = plant;
-    for (std::size_t k = 0; k < o.bounds_.size(); ++k) {
-      degrees.push_back(taylor_degree(o.bounds_[k], h, steps));
+    for (std::size_t k = 0; k < o.roots_.size(); ++k) {
+      degrees.push_back(taylor_degree_from_roots(o.roots_[k], h, steps));
       top = std::max(top, degrees.back());
       const auto& b = o.blocks_[k];
       work +=

@@ -63,9 +63,11 @@ class CascadeOperator {
   std::vector<Block> blocks_;
   std::vector<int> absent_;  // slots without a block
   int rows_ = 0, slots_ = 0;
-  double mu_ = 0;                               // the shift, trace / rows
-  std::array<double, 10> plant_bounds_{};       // || |P - mu I|^p ||_1
-  std::vector<std::array<double, 10>> bounds_;  // block_power_bounds per block
+  double mu_ = 0;  // the shift, trace / rows
+  // power_roots of || |P - mu I|^p ||_1 and of each block's block_power_bounds (capped
+  // by the whole cascade's, which bound every principal subsystem too).
+  std::array<double, 10> plant_roots_{};
+  std::vector<std::array<double, 10>> roots_;
 };
 
 // exp(h M) for one configuration and step length: the plans (one number of substeps,

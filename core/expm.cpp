@@ -100,14 +100,24 @@ TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t) {
   return taylor_plan(abs_power_norms(a), t);
 }
 
+std::array<double, kPMax + 2> power_roots(const std::array<double, kPMax + 2>& norms) {
+  std::array<double, kPMax + 2> roots{};
+  roots[1] = norms[1];
+  for (int p = 2; p <= kPMax + 1; ++p) roots[p] = std::pow(norms[p], 1.0 / p);
+  return roots;
+}
+
 TaylorPlan taylor_plan(const std::array<double, kPMax + 2>& norms, double t) {
+  return taylor_plan_from_roots(power_roots(norms), t);
+}
+
+TaylorPlan taylor_plan_from_roots(const std::array<double, kPMax + 2>& roots, double t) {
   const double at = std::abs(t);
-  if (norms[1] * at == 0) return {0, 1};
-  TaylorPlan best = taylor_plan(norms[1] * at);
+  if (roots[1] * at == 0) return {0, 1};
+  TaylorPlan best = taylor_plan(roots[1] * at);
   double best_cost = static_cast<double>(best.degree) * best.steps;
-  auto d = [&](int p) { return at * std::pow(norms[p], 1.0 / p); };
   for (int p = 2; p <= kPMax; ++p) {
-    const double alpha = std::max(d(p), d(p + 1));
+    const double alpha = at * std::max(roots[p], roots[p + 1]);
     for (const auto& [m, theta] : kTheta) {
       if (p * (p - 1) > m + 1) continue;
       const double s = steps_for(alpha / theta);
@@ -121,13 +131,16 @@ TaylorPlan taylor_plan(const std::array<double, kPMax + 2>& norms, double t) {
 }
 
 int taylor_degree(const std::array<double, kPMax + 2>& norms, double t, int steps) {
+  return taylor_degree_from_roots(power_roots(norms), t, steps);
+}
+
+int taylor_degree_from_roots(const std::array<double, kPMax + 2>& roots, double t, int steps) {
   const double at = std::abs(t) / steps;
-  if (norms[1] * at == 0) return 0;
-  auto d = [&](int p) { return at * std::pow(norms[p], 1.0 / p); };
+  if (roots[1] * at == 0) return 0;
   for (const auto& [m, theta] : kTheta) {
-    if (norms[1] * at <= theta) return m;
+    if (roots[1] * at <= theta) return m;
     for (int p = 2; p <= kPMax && p * (p - 1) <= m + 1; ++p)
-      if (std::max(d(p), d(p + 1)) <= theta) return m;
+      if (at * std::max(roots[p], roots[p + 1]) <= theta) return m;
   }
   return kTheta.back().m;  // unreachable when steps >= the plan's own
 }

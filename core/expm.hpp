@@ -34,5 +34,10 @@ TaylorPlan taylor_plan(const std::array<double, 10>& norms, double t);
 // The least degree that meets the same criterion with `steps` substeps fixed (steps at
 // least the plan's own, so one exists); 0 if t A = 0.
 int taylor_degree(const std::array<double, 10>& norms, double t, int steps);
+// The same from roots[p] = norms[p]^(1/p) (power_roots), for plans made many times
+// from the same bounds.
+std::array<double, 10> power_roots(const std::array<double, 10>& norms);
+TaylorPlan taylor_plan_from_roots(const std::array<double, 10>& roots, double t);
+int taylor_degree_from_roots(const std::array<double, 10>& roots, double t, int steps);
 
 }  // namespace rescue::core

@@ -158,12 +158,24 @@ void ObserverDefence::network_changed(events::Context& c) {
   adjacency_ = adjacency;
   const int n = static_cast<int>(candidates.size());
   std::vector<LocalModel> models(n);
-  const int workers = parallel_workers(n);
+  // A network seen before (a mode that returns, the end of a DoS window) has its
+  // models already; otherwise they are computed, in parallel.
+  const std::uint64_t key = edges_hash(edges_);
+  auto known = network_models_.find(key);
+  if (known != network_models_.end() && known->second.edges != edges_)
+    known = network_models_.end();
+  const bool seen = known != network_models_.end();
+  const int workers = seen ? 1 : parallel_workers(n);
 #pragma omp parallel for num_threads(workers) schedule(dynamic, 16) if (workers > 1)
-  for (int k = 0; k < n; ++k)
-    models[k] = detector_.kind == DetectorSpec::Kind::two_hop
-                    ? two_hop_model(candidates[k], adjacency)
-                    : one_hop_model(candidates[k], adjacency);
+  for (int k = 0; k < n; ++k) {
+    if (seen) {
+      models[k] = known->second.models[index_.at(candidates[k])];
+    } else {
+      models[k] = detector_.kind == DetectorSpec::Kind::two_hop
+                      ? two_hop_model(candidates[k], adjacency)
+                      : one_hop_model(candidates[k], adjacency);
+    }
+  }
   std::vector<int> changed, which;  // agents whose model changed, and their index in models
   std::vector<const LocalModel*> changed_models;
   for (int k = 0; k < n; ++k) {
@@ -195,8 +207,23 @@ void ObserverDefence::network_changed(events::Context& c) {
       replaced.push_back(o.agent);
     }
   }
+  if (!seen) {
+    if (network_models_.size() >= kMaxNetworks) network_models_.clear();
+    NetworkModels& entry = network_models_[key];
+    entry.edges = edges_;
+    entry.models.clear();
+    for (const auto& o : observers_) entry.models.push_back(o.model);
+  }
   if (!reset.empty()) c.record({c.now(), "observer_reset", reset, {}, {}, {}});
   if (!replaced.empty()) c.record({c.now(), "observer_model", replaced, {}, {}, {}});
+}
+
+std::uint64_t ObserverDefence::edges_hash(const core::EdgeList& edges) {
+  std::uint64_t h = 1469598103934665603ull ^ edges.size();
+  for (const auto& e : edges)
+    h = (h ^ ((static_cast<std::uint64_t>(e.i) << 32) | static_cast<std::uint32_t>(e.j))) *
+        1099511628211ull;
+  return h;
 }
 
 double ObserverDefence::crossing_time(const events::Context& c, const Observer& o, int k,
@@ -206,10 +233,10 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
   for (const auto& seg : c.recent_segments()) {
     // Only segments since the last re-initialisation share the current node order.
     if (seg.end <= previous || seg.end > t || seg.start < o.reset_time) continue;
-    const int np = seg.model.plant_dim();
+    const int np = seg.model->plant_dim();
     // g(tau) = |p~_j - p^_j| - eps on this segment's closed-form trajectory.
     auto g = [&](double tau) {
-      const Eigen::VectorXd z = core::evaluate(seg.model, seg.state, tau, o.block);
+      const Eigen::VectorXd z = core::evaluate(*seg.model, seg.state, tau, o.block);
       const double r = z[j] - z[np + k];
       return std::abs(r) - threshold_at(o, seg.start + events::from_seconds(tau));
     };

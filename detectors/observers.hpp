@@ -79,6 +79,14 @@ class ObserverDefence final : public Defence {
   std::vector<std::vector<int>> adjacency_;  // and its neighbour lists
   bool configured_ = false;
   ResidualSink sink_;
+  // Every observer's model (by observer index) for networks seen before, by edges_hash.
+  struct NetworkModels {
+    core::EdgeList edges;
+    std::vector<LocalModel> models;
+  };
+  static std::uint64_t edges_hash(const core::EdgeList& edges);
+  static constexpr std::size_t kMaxNetworks = 64;
+  std::unordered_map<std::uint64_t, NetworkModels> network_models_;
   std::vector<int> first_residual_;  // sample(): observer q's residuals start here
   std::vector<double> residuals_, thresholds_;
 };

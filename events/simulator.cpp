@@ -136,6 +136,7 @@ const core::CascadeModel& Context::model() {
   }
   if (plant_dirty_ || blocks_dirty_) {
     model_.blocks = blocks_;
+    shared_model_.reset();
     ++revision_;
     plant_dirty_ = blocks_dirty_ = false;
   }
@@ -189,7 +190,8 @@ void Simulator::advance_to(Time t) {
   Segment& seg = c.recent_.back();
   seg.start = c.now_;
   seg.end = t;
-  seg.model = model;
+  if (!c.shared_model_) c.shared_model_ = std::make_shared<const core::CascadeModel>(model);
+  seg.model = c.shared_model_;
   std::swap(seg.state, c.state_);
   try {
     propagator_->advance(model, c.revision_, to_seconds(t - c.now_), seg.state, c.state_);

@@ -65,8 +65,8 @@ class TraceSink {
 // A propagated interval, kept so detectors can root-find inside it.
 struct Segment {
   Time start = 0, end = 0;
-  core::CascadeModel model;
-  core::CascadeState state;  // at `start`
+  std::shared_ptr<const core::CascadeModel> model;  // shared: a segment per step copies no blocks
+  core::CascadeState state;                         // at `start`
 };
 
 // A run failed numerically (non-finite state): stops the run, names time and event.
@@ -133,6 +133,7 @@ class Context {
   std::vector<std::shared_ptr<const core::DrivenBlock>> blocks_;
   core::CascadeState state_;
   core::CascadeModel model_;
+  std::shared_ptr<const core::CascadeModel> shared_model_;  // model_ as of the last revision
   bool plant_dirty_ = true, blocks_dirty_ = true;
   std::uint64_t revision_ = 0;
   std::deque<Segment> recent_;
