@@ -33,7 +33,12 @@ int parallel_rows() {
 Csr assemble_csr(const CascadeModel& model) {
   Csr a;
   a.rows = a.cols = model.dim();
+  std::size_t nnz = model.plant->nonZeros();
+  for (const auto& blk : model.blocks)
+    if (blk) nnz += blk->F.nonZeros() + blk->input.size();
   a.outer.reserve(a.rows + 1);
+  a.inner.reserve(nnz);
+  a.value.reserve(nnz);
   a.outer.push_back(0);
   const Eigen::SparseMatrix<double, Eigen::RowMajor> plant = *model.plant;
   for (int r = 0; r < plant.rows(); ++r) {
@@ -113,9 +118,13 @@ std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double
                                           const std::array<double, 10>& plant_bounds) {
   // w = 1' |F - mu I|^k over the block's columns; g[k] = || w_k |G| ||_inf.
   const int n = rows.rows;
-  std::vector<double> w(n, 1.0), next(n), g_sum(static_cast<std::size_t>(plant_dim) + 1, 0.0);
+  std::vector<double> w(n, 1.0), next(n);
+  // Sums per plant column: a scratch kept zero between calls (only touched entries
+  // are reset), so a block costs its own entries, not the plant's size.
+  thread_local std::vector<double> g_sum;
+  thread_local std::vector<int> touched;
+  if (g_sum.size() < static_cast<std::size_t>(plant_dim)) g_sum.resize(plant_dim, 0.0);
   std::array<double, 10> g{}, out{};
-  std::vector<int> touched;
   for (int p = 1; p <= 9; ++p) {
     std::fill(next.begin(), next.end(), 0.0);
     touched.clear();
@@ -162,12 +171,13 @@ Csr plant_rows(const Csr& m, int np) {
   return p;
 }
 
-// Rows [first, last) of m, own columns as local index + np.
-Csr block_rows(const Csr& m, int np, int first, int last) {
-  Csr b;
+// b = rows [first, last) of m, own columns as local index + np.
+void block_rows(const Csr& m, int np, int first, int last, Csr& b) {
   b.rows = last - first;
   b.cols = np + b.rows;
-  b.outer.push_back(0);
+  b.outer.assign(1, 0);
+  b.inner.clear();
+  b.value.clear();
   for (int r = first; r < last; ++r) {
     for (int k = m.outer[r]; k < m.outer[r + 1]; ++k) {
       const int c = m.inner[k];
@@ -176,7 +186,6 @@ Csr block_rows(const Csr& m, int np, int first, int last) {
     }
     b.outer.push_back(static_cast<int>(b.inner.size()));
   }
-  return b;
 }
 
 void check_plan(const TaylorPlan& plan, double h) {
@@ -199,14 +208,19 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   plant_roots_ = power_roots(plant_bounds);
   // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
   const std::array<double, 10> whole = m.abs_power_norms(mu_);
+  outer_.reserve(m.rows - np + 1);
+  split_.reserve(m.rows - np);
+  inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
+  value_.reserve(m.value.size() + (m.rows - np));
   int at = np;
+  Csr rows;  // one block's rows, reused
   for (int slot = 0; slot < slots_; ++slot) {
     if (!model.blocks[slot]) {
       absent_.push_back(slot);
       continue;
     }
     const int d = model.blocks[slot]->dim();
-    const Csr rows = block_rows(m, np, at, at + d);
+    block_rows(m, np, at, at + d, rows);
     std::array<double, 10> bound = block_power_bounds(rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
     roots_.push_back(power_roots(bound));
@@ -247,20 +261,31 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
   // Every subsystem's own plan; the plant's terms are shared, so one number of
   // substeps for all: of the subsystems' own counts, the one with the least work
   // when each takes its least degree for it.
+  // One substep whenever every subsystem has a degree for it: theta_m / m grows with m,
+  // so splitting a step never saves terms then (and any degree meeting the criterion
+  // is as exact).
   const CascadeOperator& o = *op_;
-  std::vector<int> candidates{taylor_plan_from_roots(o.plant_roots_, h).steps};
-  for (const auto& b : o.roots_) candidates.push_back(taylor_plan_from_roots(b, h).steps);
+  bool single = taylor_degree_from_roots(o.plant_roots_, h, 1) >= 0;
+  for (std::size_t k = 0; single && k < o.roots_.size(); ++k)
+    single = taylor_degree_from_roots(o.roots_[k], h, 1) >= 0;
+  std::vector<int> candidates{1};
+  if (!single) {
+    candidates = {taylor_plan_from_roots(o.plant_roots_, h).steps};
+    for (const auto& b : o.roots_) candidates.push_back(taylor_plan_from_roots(b, h).steps);
+  }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   double best = std::numeric_limits<double>::infinity();
   for (int steps : candidates) {
     check_plan({1, steps}, h);
     const int plant = taylor_degree_from_roots(o.plant_roots_, h, steps);
+    if (plant < 0) continue;
     std::vector<int> degrees;
     double work = static_cast<double>(plant) * o.plant_.value.size();
     int top = plant;
     for (std::size_t k = 0; k < o.roots_.size(); ++k) {
       degrees.push_back(taylor_degree_from_roots(o.roots_[k], h, steps));
+      if (degrees.back() < 0) work = std::numeric_limits<double>::infinity();
       top = std::max(top, degrees.back());
       const auto& b = o.blocks_[k];
       work +=
@@ -275,6 +300,8 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
       plan_ = {top, steps};
     }
   }
+  if (!(best < std::numeric_limits<double>::infinity()))
+    throw PropagationError("no Taylor plan for the step h = " + std::to_string(h) + " s");
   check_plan(plan_, h);
 }
 

@@ -142,7 +142,7 @@ int taylor_degree_from_roots(const std::array<double, kPMax + 2>& roots, double 
     for (int p = 2; p <= kPMax && p * (p - 1) <= m + 1; ++p)
       if (at * std::max(roots[p], roots[p + 1]) <= theta) return m;
   }
-  return kTheta.back().m;  // unreachable when steps >= the plan's own
+  return -1;  // none: more substeps are needed
 }
 
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b) {

@@ -6,7 +6,11 @@ then paper Example 2. Prints wall time, CPU time, events per second, peak memory
 the exponent b of wall ~ N^b fitted by least squares on the four team sizes.
 
     python3 bench/scale/scale.py [--rescue build/tools/rescue] [--threads 1]
-                                 [--agents 125,250,500,1000] [--seed 1] [--json FILE]
+                                 [--agents 125,250,500,1000] [--seed 1] [--repeat R]
+                                 [--json FILE]
+
+With --repeat R each case runs R times and the fastest run is reported (this VM's
+speed varies by up to 1.6x from run to run; the minimum is the machine's own speed).
 """
 import argparse
 import json
@@ -44,6 +48,7 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--agents", default="125,250,500,1000")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--repeat", type=int, default=1, help="runs per case; the fastest is reported")
     ap.add_argument("--json", help="also write the rows to this file")
     a = ap.parse_args()
     rows = []
@@ -59,7 +64,8 @@ def main():
             cases.append((f"generated N={n}", n, path))
         cases.append(("example2", 84, os.path.join(root, "experiments/paper/example2.json")))
         for name, n, path in cases:
-            summary, wall, cpu, mib = run(a.rescue, path, a.threads)
+            summary, wall, cpu, mib = min((run(a.rescue, path, a.threads) for _ in range(a.repeat)),
+                                          key=lambda r: r[1])
             events = summary["events"]["total"]
             rows.append({"scenario": name, "agents": n, "events": events, "wall_s": wall, "cpu_s": cpu,
                          "peak_mib": mib, "threads": a.threads, "propagation": summary.get("propagation")})
