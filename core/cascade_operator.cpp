@@ -13,7 +13,7 @@ namespace rescue::core {
 namespace {
 
 int g_threads = 1;
-int g_parallel_rows = 1024;  // below this a product is not worth splitting
+int g_parallel_rows = 16384;  // below this a step is not worth splitting
 
 }  // namespace
 

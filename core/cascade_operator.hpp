@@ -101,8 +101,10 @@ class CascadeTaylor {
 // The number of threads products are spread over (default 1; the command line sets it).
 void set_block_threads(int threads);
 int block_threads();
-// Systems with at most this many rows run on one thread (default 1024: below it a
-// split costs more than it saves). Tests lower it to exercise the parallel blocks on
+// Systems with at most this many rows run on one thread (default 16384: on this 2-core
+// VM a parallel region per step costs ~50 us of thread wake-up, which the 5,000-row
+// N = 125 scale scenario loses (1.97 s on one thread, 2.49 s on two) and the 21,000-row
+// N = 500 one wins (11.0 s, 9.7 s)). Tests lower it to exercise the parallel blocks on
 // small systems (0: every parallel loop of the run, the detectors' too); results are
 // bit-identical either way.
 void set_parallel_rows(int rows);

@@ -261,7 +261,8 @@ void ObserverDefence::sample(events::Time t, events::Context& c) {
     first_residual_[q + 1] = first_residual_[q] + observers_[q].model.one_hop;
   residuals_.resize(first_residual_[n]);
   thresholds_.resize(n);
-  const int workers = parallel_workers(first_residual_[n] / 8);
+  // A residual is a few flops: only very large teams repay a parallel region here.
+  const int workers = parallel_workers(first_residual_[n] / kResidualsPerItem);
 #pragma omp parallel for num_threads(workers) schedule(static) if (workers > 1)
   for (int q = 0; q < n; ++q) {
     const Observer& o = observers_[q];

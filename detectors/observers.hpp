@@ -53,6 +53,7 @@ class ObserverDefence final : public Defence {
   // Threads for a parallel loop over `items` independent pieces of per-agent work.
   static int parallel_workers(int items);
   static constexpr int kParallelItems = 64;
+  static constexpr int kResidualsPerItem = 256;  // residual tests go parallel from 16384
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
