@@ -1,5 +1,6 @@
 #include "core/cascade_operator.hpp"
 
+#include <omp.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -351,12 +352,12 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
       op.plant_.multiply_rows(previous, op.mu_, 0, np, product);
       plant_terms_.col(j) = (h_ / (plan_.steps * j)) * product;
     }
-#pragma omp parallel num_threads(workers) if (workers > 1)
-    {
+    // Blocks [first, last) with one thread's scratch. A serial run skips OpenMP
+    // entirely: even a one-thread region costs a team set-up per step.
+    auto advance_blocks = [&](int first, int last) {
       std::vector<double> term, next;
       Eigen::VectorXd start;
-#pragma omp for schedule(static)
-      for (int k = 0; k < blocks; ++k) {
+      for (int k = first; k < last; ++k) {
         Eigen::VectorXd& out = to.blocks[op.blocks_[k].slot];
         if (step == 0) {
           advance_block(k, from.blocks[op.blocks_[k].slot], out, term, next);
@@ -366,6 +367,15 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
         }
         out *= eta;
       }
+    };
+    if (workers > 1) {
+#pragma omp parallel num_threads(workers)
+      {
+        const int id = omp_get_thread_num(), team = omp_get_num_threads();
+        advance_blocks(blocks * id / team, blocks * (id + 1) / team);
+      }
+    } else {
+      advance_blocks(0, blocks);
     }
     for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j);
     plant_f_ *= eta;

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "core/cascade_operator.hpp"
+#include "core/parallel.hpp"
 #include "core/roots.hpp"
 
 namespace rescue::detectors {
@@ -114,20 +115,19 @@ std::vector<std::shared_ptr<const core::DrivenBlock>> ObserverDefence::blocks_fo
   std::vector<std::shared_ptr<core::DrivenBlock>> built(m);
   std::vector<core::EdgeList> keys(m);
   const int workers = parallel_workers(m);
-#pragma omp parallel for num_threads(workers) schedule(dynamic, 8) if (workers > 1)
-  for (int q = 0; q < m; ++q) {
+  core::parallel_for(m, workers, 8, [&](int q) {
     built[q] = observer_block(*models[fresh[q]], protocol_, detector_.hv);
     keys[q] = hurwitz_key(*models[fresh[q]]);
-  }
+  });
   std::vector<int> untested;  // first index of each key not yet in hurwitz_
   std::map<core::EdgeList, int> first;
   for (int q = 0; q < m; ++q)
     if (!hurwitz_.count(keys[q]) && first.emplace(keys[q], q).second) untested.push_back(q);
   std::vector<char> stable(untested.size());
   const int testers = parallel_workers(static_cast<int>(untested.size()));
-#pragma omp parallel for num_threads(testers) schedule(dynamic, 1) if (testers > 1)
-  for (int u = 0; u < static_cast<int>(untested.size()); ++u)
+  core::parallel_for(static_cast<int>(untested.size()), testers, 1, [&](int u) {
     stable[u] = spectral_abscissa(Eigen::MatrixXd(built[untested[u]]->F)) < 0;
+  });
   for (std::size_t u = 0; u < untested.size(); ++u)
     hurwitz_.emplace(keys[untested[u]], stable[u] != 0);
   for (int q = 0; q < m; ++q) {
@@ -166,8 +166,7 @@ void ObserverDefence::network_changed(events::Context& c) {
     known = network_models_.end();
   const bool seen = known != network_models_.end();
   const int workers = seen ? 1 : parallel_workers(n);
-#pragma omp parallel for num_threads(workers) schedule(dynamic, 16) if (workers > 1)
-  for (int k = 0; k < n; ++k) {
+  core::parallel_for(n, workers, 16, [&](int k) {
     if (seen) {
       models[k] = known->second.models[index_.at(candidates[k])];
     } else {
@@ -175,7 +174,7 @@ void ObserverDefence::network_changed(events::Context& c) {
                       ? two_hop_model(candidates[k], adjacency)
                       : one_hop_model(candidates[k], adjacency);
     }
-  }
+  });
   std::vector<int> changed, which;  // agents whose model changed, and their index in models
   std::vector<const LocalModel*> changed_models;
   for (int k = 0; k < n; ++k) {
@@ -263,8 +262,7 @@ void ObserverDefence::sample(events::Time t, events::Context& c) {
   thresholds_.resize(n);
   // A residual is a few flops: only very large teams repay a parallel region here.
   const int workers = parallel_workers(first_residual_[n] / kResidualsPerItem);
-#pragma omp parallel for num_threads(workers) schedule(static) if (workers > 1)
-  for (int q = 0; q < n; ++q) {
+  core::parallel_for(n, workers, 64, [&](int q) {
     const Observer& o = observers_[q];
     const Eigen::VectorXd& x = c.block_state(o.block);
     thresholds_[q] = threshold_at(o, t);
@@ -280,7 +278,7 @@ void ObserverDefence::sample(events::Time t, events::Context& c) {
       }
       residuals_[first_residual_[q] + k - 1] = r;
     }
-  }
+  });
   std::vector<std::pair<int, int>> flagged;
   for (int q = 0; q < n; ++q) {
     const Observer& o = observers_[q];
