@@ -130,10 +130,6 @@ TaylorPlan taylor_plan_from_roots(const std::array<double, kPMax + 2>& roots, do
   return best;
 }
 
-int taylor_degree(const std::array<double, kPMax + 2>& norms, double t, int steps) {
-  return taylor_degree_from_roots(power_roots(norms), t, steps);
-}
-
 int taylor_degree_from_roots(const std::array<double, kPMax + 2>& roots, double t, int steps) {
   const double at = std::abs(t) / steps;
   if (roots[1] * at == 0) return 0;

@@ -31,12 +31,10 @@ TaylorPlan taylor_plan(double norm1);                                    // from
 TaylorPlan taylor_plan(const Eigen::SparseMatrix<double>& a, double t);  // with the ||A^p|| bounds
 // From norms[p] >= ||A^p||_1, p = 1..9 (norms[0] unused).
 TaylorPlan taylor_plan(const std::array<double, 10>& norms, double t);
-// The least degree that meets the same criterion with `steps` substeps fixed; 0 if
-// t A = 0, -1 if no degree of the table does (too few substeps; never when steps is at
-// least the plan's own).
-int taylor_degree(const std::array<double, 10>& norms, double t, int steps);
-// The same from roots[p] = norms[p]^(1/p) (power_roots), for plans made many times
-// from the same bounds.
+// From roots[p] = norms[p]^(1/p) (power_roots), for plans made many times from the
+// same bounds: the plan, and the least degree that meets the same criterion with
+// `steps` substeps fixed (0 if t A = 0; -1 if no degree of the table does: too few
+// substeps, never when steps is at least the plan's own).
 std::array<double, 10> power_roots(const std::array<double, 10>& norms);
 TaylorPlan taylor_plan_from_roots(const std::array<double, 10>& roots, double t);
 int taylor_degree_from_roots(const std::array<double, 10>& roots, double t, int steps);
