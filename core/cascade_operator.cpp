@@ -74,15 +74,14 @@ Csr assemble_csr(const CascadeModel& model) {
   return a;
 }
 
-void Csr::multiply_rows(const Eigen::VectorXd& x, double shift, int first, int last,
-                        Eigen::VectorXd& y) const {
+void Csr::multiply_rows(const double* x, double shift, double scale, double* y) const {
   const int* o = outer.data();
   const int* in = inner.data();
   const double* v = value.data();
-  for (int r = first; r < last; ++r) {
+  for (int r = 0; r < rows; ++r) {
     double s = -shift * x[r];
     for (int k = o[r]; k < o[r + 1]; ++k) s += v[k] * x[in[k]];
-    y[r] = s;
+    y[r] = scale * s;
   }
 }
 
@@ -209,52 +208,81 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   plant_roots_ = power_roots(plant_bounds);
   // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
   const std::array<double, 10> whole = m.abs_power_norms(mu_);
-  outer_.reserve(m.rows - np + 1);
-  split_.reserve(m.rows - np);
+  order_.reserve(m.rows - np);
   inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
   value_.reserve(m.value.size() + (m.rows - np));
-  int at = np;
+  int at = np, widest = 0;
   Csr rows;  // one block's rows, reused
+  std::vector<int> row_inner;
+  std::vector<double> row_value;
+  std::vector<int> row_start, position;
   for (int slot = 0; slot < slots_; ++slot) {
     if (!model.blocks[slot]) {
       absent_.push_back(slot);
       continue;
     }
     const int d = model.blocks[slot]->dim();
+    widest = std::max(widest, d);
     block_rows(m, np, at, at + d, rows);
     std::array<double, 10> bound = block_power_bounds(rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
     roots_.push_back(power_roots(bound));
-    blocks_.push_back(Block{slot, static_cast<int>(outer_.size()), d});
-    // Own columns local, the shift folded into the diagonal (added where F has none).
+    // Each row's entries, own columns block-local, the shift folded into the diagonal
+    // (added where F has none, in column order).
+    row_inner.clear();
+    row_value.clear();
+    row_start.assign(1, 0);
     for (int r = 0; r < d; ++r) {
-      outer_.push_back(static_cast<int>(inner_.size()));
       int k = rows.outer[r];
       for (; k < rows.outer[r + 1] && rows.inner[k] < np; ++k) {
-        inner_.push_back(rows.inner[k]);
-        value_.push_back(rows.value[k]);
+        row_inner.push_back(rows.inner[k]);
+        row_value.push_back(rows.value[k]);
       }
-      split_.push_back(static_cast<int>(inner_.size()));
       bool diagonal = false;
       for (; k < rows.outer[r + 1]; ++k) {
         const int c = rows.inner[k] - np;
         if (c > r && !diagonal) {
-          inner_.push_back(r);
-          value_.push_back(-mu_);
+          row_inner.push_back(np + r);
+          row_value.push_back(-mu_);
           diagonal = true;
         }
         diagonal = diagonal || c == r;
-        inner_.push_back(c);
-        value_.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
+        row_inner.push_back(np + c);
+        row_value.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
       }
       if (!diagonal) {
-        inner_.push_back(r);
-        value_.push_back(-mu_);
+        row_inner.push_back(np + r);
+        row_value.push_back(-mu_);
+      }
+      row_start.push_back(static_cast<int>(row_inner.size()));
+    }
+    // Rows by length (stably), then own columns renumbered to the stored positions.
+    Block blk{slot,         static_cast<int>(order_.size()), d, 0, static_cast<int>(groups_.size()),
+              row_start[d], static_cast<int>(inner_.size())};
+    const auto first_row = order_.end() - order_.begin();
+    for (int r = 0; r < d; ++r) order_.push_back(r);
+    std::stable_sort(order_.begin() + first_row, order_.end(), [&](int x, int y) {
+      return row_start[x + 1] - row_start[x] < row_start[y + 1] - row_start[y];
+    });
+    position.assign(d, 0);
+    for (int q = 0; q < d; ++q) position[order_[first_row + q]] = q;
+    for (int q = 0; q < d; ++q) {
+      const int r = order_[first_row + q], length = row_start[r + 1] - row_start[r];
+      if (groups_.size() == static_cast<std::size_t>(blk.first_group) ||
+          groups_.back().length != length)
+        groups_.push_back(Group{length, 0});
+      ++groups_.back().count;
+      for (int e = row_start[r]; e < row_start[r + 1]; ++e) {
+        const int c = row_inner[e];
+        inner_.push_back(c < np ? c : np + position[c - np]);
+        value_.push_back(row_value[e]);
       }
     }
+    blk.groups = static_cast<int>(groups_.size()) - blk.first_group;
+    blocks_.push_back(blk);
     at += d;
   }
-  outer_.push_back(static_cast<int>(inner_.size()));
+  stride_ = np + widest;
 }
 
 CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h)
@@ -289,8 +317,7 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
       if (degrees.back() < 0) work = std::numeric_limits<double>::infinity();
       top = std::max(top, degrees.back());
       const auto& b = o.blocks_[k];
-      work +=
-          static_cast<double>(degrees.back()) * (o.outer_[b.first + b.rows] - o.outer_[b.first]);
+      work += static_cast<double>(degrees.back()) * b.entries;
     }
     work *= steps;
     if (work < best) {
@@ -306,31 +333,98 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
   check_plan(plan_, h);
 }
 
+namespace {
+
+// `count` stored rows of `length` entries: t = c (row . base), out[q] = t, sum[q] += t.
+// Summed in each row's own order from 0, as a row-by-row product sums them.
+template <int length>
+inline void rows_of(int count, const int* in, const double* v, const double* base, double c,
+                    double* out, double* sum) {
+  for (int q = 0; q < count; ++q, in += length, v += length) {
+    double s = 0;
+    for (int e = 0; e < length; ++e) s += v[e] * base[in[e]];
+    const double t = c * s;
+    out[q] = t;
+    sum[q] += t;
+  }
+}
+
+void rows_any(int length, int count, const int* in, const double* v, const double* base, double c,
+              double* out, double* sum) {
+  for (int q = 0; q < count; ++q, in += length, v += length) {
+    double s = 0;
+    for (int e = 0; e < length; ++e) s += v[e] * base[in[e]];
+    const double t = c * s;
+    out[q] = t;
+    sum[q] += t;
+  }
+}
+
+// One run of rows, through a loop of fixed length where there is one.
+inline void run_of_rows(int length, int count, const int* in, const double* v, const double* base,
+                        double c, double* out, double* sum) {
+  switch (length) {
+#define RESCUE_ROWS_OF(L) \
+  case L:                 \
+    return rows_of<L>(count, in, v, base, c, out, sum);
+    RESCUE_ROWS_OF(1)
+    RESCUE_ROWS_OF(2)
+    RESCUE_ROWS_OF(3)
+    RESCUE_ROWS_OF(4)
+    RESCUE_ROWS_OF(5)
+    RESCUE_ROWS_OF(6)
+    RESCUE_ROWS_OF(7)
+    RESCUE_ROWS_OF(8)
+    RESCUE_ROWS_OF(9)
+    RESCUE_ROWS_OF(10)
+    RESCUE_ROWS_OF(11)
+    RESCUE_ROWS_OF(12)
+    RESCUE_ROWS_OF(13)
+    RESCUE_ROWS_OF(14)
+    RESCUE_ROWS_OF(15)
+    RESCUE_ROWS_OF(16)
+#undef RESCUE_ROWS_OF
+    default:
+      return rows_any(length, count, in, v, base, c, out, sum);
+  }
+}
+
+}  // namespace
+
 // One block's rows through every term of a substep: u_0 = f[rows], u_j = c_j ((M -
 // mu I) [plant term j-1; u_{j-1}])[rows], f[rows] += u_j, with the block's own degree.
+// `work` holds the plant's terms as columns of op.stride_ (see plant_terms_); u_j is
+// written below the plant's j-th term. The block's rows are in their stored order
+// inside, in the model's order in `from` and `to`.
 void CascadeTaylor::advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to,
-                                  std::vector<double>& term, std::vector<double>& next) const {
-  const CascadeOperator::Block& b = op_->blocks_[k];
-  const int n = b.rows;
-  term.assign(from.data(), from.data() + n);
-  next.resize(n);
-  to = from;
-  const int* o = op_->outer_.data() + b.first;
-  const int* sp = op_->split_.data() + b.first;
-  const int* in = op_->inner_.data();
-  const double* v = op_->value_.data();
+                                  double* work) const {
+  const CascadeOperator& op = *op_;
+  const CascadeOperator::Block& b = op.blocks_[k];
+  const int n = b.rows, np = op.plant_.rows, stride = op.stride_;
+  const int* order = op.order_.data() + b.first;
+  double* f = work + static_cast<std::size_t>(plan_.degree + 1) * stride + np;
+  for (int q = 0; q < n; ++q) f[q] = work[np + q] = from[order[q]];
+  const CascadeOperator::Group* groups = op.groups_.data() + b.first_group;
+  const int* in0 = op.inner_.data() + b.first_entry;
+  const double* v0 = op.value_.data() + b.first_entry;
   for (int j = 1; j <= degrees_[k]; ++j) {
     const double c = h_ / (plan_.steps * j);
-    const double* plant = plant_terms_.col(j - 1).data();
-    for (int r = 0; r < n; ++r) {
-      double s = 0;
-      for (int e = o[r]; e < sp[r]; ++e) s += v[e] * plant[in[e]];
-      for (int e = sp[r]; e < o[r + 1]; ++e) s += v[e] * term[in[e]];
-      next[r] = c * s;
+    const double* base = work + static_cast<std::size_t>(j - 1) * stride;
+    double* out = work + static_cast<std::size_t>(j) * stride + np;
+    const int* in = in0;
+    const double* v = v0;
+    double* s = f;
+    for (int g = 0; g < b.groups; ++g) {
+      const auto [length, count] = groups[g];
+      run_of_rows(length, count, in, v, base, c, out, s);
+      in += length * count;
+      v += length * count;
+      out += count;
+      s += count;
     }
-    for (int r = 0; r < n; ++r) to[r] += next[r];
-    std::swap(term, next);
   }
+  to.resize(n);
+  for (int q = 0; q < n; ++q) to[order[q]] = f[q];
 }
 
 void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
@@ -343,27 +437,23 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   const double eta = std::exp(h_ * op.mu_ / plan_.steps);
   to.blocks.resize(op.slots_);
   plant_f_ = from.plant;
-  plant_terms_.resize(np, plan_.degree + 1);
-  Eigen::VectorXd previous(np), product(np);
+  plant_terms_.resize(op.stride_, plan_.degree + 2);
   for (int step = 0; step < plan_.steps; ++step) {
-    plant_terms_.col(0) = plant_f_;
-    for (int j = 1; j <= plan_.degree; ++j) {
-      previous = plant_terms_.col(j - 1);
-      op.plant_.multiply_rows(previous, op.mu_, 0, np, product);
-      plant_terms_.col(j) = (h_ / (plan_.steps * j)) * product;
-    }
-    // Blocks [first, last) with one thread's scratch. A serial run skips OpenMP
-    // entirely: even a one-thread region costs a team set-up per step.
-    auto advance_blocks = [&](int first, int last) {
-      std::vector<double> term, next;
+    plant_terms_.col(0).head(np) = plant_f_;
+    for (int j = 1; j <= plan_.degree; ++j)
+      op.plant_.multiply_rows(plant_terms_.col(j - 1).data(), op.mu_, h_ / (plan_.steps * j),
+                              plant_terms_.col(j).data());
+    // Blocks [first, last) in one workspace. A serial run skips OpenMP entirely: even a
+    // one-thread region costs a team set-up per step.
+    auto advance_blocks = [&](int first, int last, double* work) {
       Eigen::VectorXd start;
       for (int k = first; k < last; ++k) {
         Eigen::VectorXd& out = to.blocks[op.blocks_[k].slot];
         if (step == 0) {
-          advance_block(k, from.blocks[op.blocks_[k].slot], out, term, next);
+          advance_block(k, from.blocks[op.blocks_[k].slot], out, work);
         } else {
           start = out;
-          advance_block(k, start, out, term, next);
+          advance_block(k, start, out, work);
         }
         out *= eta;
       }
@@ -372,12 +462,20 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
 #pragma omp parallel num_threads(workers)
       {
         const int id = omp_get_thread_num(), team = omp_get_num_threads();
-        advance_blocks(blocks * id / team, blocks * (id + 1) / team);
+        Eigen::MatrixXd copy;
+        double* work = plant_terms_.data();
+        if (id > 0) {
+          copy.resize(op.stride_, plan_.degree + 2);
+          for (int j = 0; j <= plan_.degree; ++j)
+            copy.col(j).head(np) = plant_terms_.col(j).head(np);
+          work = copy.data();
+        }
+        advance_blocks(blocks * id / team, blocks * (id + 1) / team, work);
       }
     } else {
-      advance_blocks(0, blocks);
+      advance_blocks(0, blocks, plant_terms_.data());
     }
-    for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j);
+    for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j).head(np);
     plant_f_ *= eta;
   }
   to.plant = plant_f_;

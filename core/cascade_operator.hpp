@@ -21,9 +21,9 @@ struct Csr {
   int rows = 0, cols = 0;
   std::vector<int> outer, inner;
   std::vector<double> value;
-  // y[r] = ((A - shift I) x)[r] for rows r in [first, last).
-  void multiply_rows(const Eigen::VectorXd& x, double shift, int first, int last,
-                     Eigen::VectorXd& y) const;
+  // y = scale ((A - shift I) x), each row summed from its shift term on (x, y: `rows`
+  // entries, not overlapping).
+  void multiply_rows(const double* x, double shift, double scale, double* y) const;
   double trace() const;
   // || |A - shift I|^p ||_1 for p = 1..9 (upper bounds of ||(A - shift I)^p||_1).
   std::array<double, 10> abs_power_norms(double shift) const;
@@ -51,17 +51,29 @@ class CascadeOperator {
  private:
   friend class CascadeTaylor;
   struct Block {
-    int slot = 0;   // index in CascadeModel::blocks
-    int first = 0;  // its first row in outer_
-    int rows = 0;   // its dimension
+    int slot = 0;                      // index in CascadeModel::blocks
+    int first = 0;                     // its first row in order_ (and in the rows' entry offsets)
+    int rows = 0;                      // its dimension
+    int groups = 0, first_group = 0;   // its runs of equal-length rows in groups_
+    int entries = 0, first_entry = 0;  // its nonzeros, from inner_[first_entry]
+  };
+  struct Group {
+    int length = 0, count = 0;  // `count` consecutive rows of `length` entries each
   };
   Csr plant_;  // the plant's rows, unshifted
-  // Every block row: plant entries in [outer_[r], split_[r]), own entries (local
-  // columns, the shift folded into the diagonal) in [split_[r], outer_[r + 1]).
-  std::vector<int> outer_, split_, inner_;
+  // Every block's rows, reordered by their number of entries so that a run of rows of
+  // one length goes through one fixed-length loop (no row-length branch to mispredict).
+  // order_[first + q] is the block-local row stored at position q. A row keeps its
+  // entries in the model's order (plant entries first), so each sum adds the same
+  // products in the same order as a row-by-row product would. Columns index a step's
+  // workspace column: plant columns as they are, own columns at plant_dim + position.
+  // The shift is folded into the diagonal.
+  std::vector<int> order_, inner_;
   std::vector<double> value_;
+  std::vector<Group> groups_;
   std::vector<Block> blocks_;
   std::vector<int> absent_;  // slots without a block
+  int stride_ = 0;           // a workspace column: the plant, then the largest block
   int rows_ = 0, slots_ = 0;
   double mu_ = 0;  // the shift, trace / rows
   // power_roots of || |P - mu I|^p ||_1 and of each block's block_power_bounds (capped
@@ -86,16 +98,18 @@ class CascadeTaylor {
   double products() const { return products_; }
 
  private:
-  void advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to,
-                     std::vector<double>& term, std::vector<double>& next) const;
+  void advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to, double* work) const;
   std::shared_ptr<const CascadeOperator> op_;
   double h_;
   int plant_degree_ = 0;
   double products_ = 0;
   std::vector<int> degrees_;
   TaylorPlan plan_;
-  Eigen::VectorXd plant_f_;      // the plant's result being accumulated
-  Eigen::MatrixXd plant_terms_;  // column j: the plant's j-th term of the current substep
+  Eigen::VectorXd plant_f_;  // the plant's result being accumulated
+  // Column j <= degree: the plant's j-th term of the current substep (rows [0,
+  // plant_dim)), then the j-th term of the block being advanced; the last column holds
+  // the block's sum. The workspace of advance_block (other threads use copies).
+  Eigen::MatrixXd plant_terms_;
 };
 
 // The number of threads products are spread over (default 1; the command line sets it).
