@@ -210,17 +210,21 @@ std::unique_ptr<Propagator> make_sparse_propagator() {
 
 namespace {
 
-// Chooses per configuration: the cascade (dense per-block exponentials) for small
-// systems, the structured Taylor series (sparse) above kCascadeLimit states. The dense
-// joint exponential is never the fastest (Example 1: 10.7 ms dense, 4.2 ms cascade per
-// run) and stays available as the reference method.
+// Chooses per configuration by the multiply-adds of one step: the cascade's dense
+// products (Phi_pp, and Phi_kk and Phi_kp of each block) against the Taylor series'
+// terms (about kTypicalDegree of them per nonzero; the sample steps of both paper
+// examples take 9 to 11). Sparse observer graphs make the Taylor series cheaper even
+// for small teams (Example 1: 3.1 ms against 3.9 ms a run; Example 2's DoS windows,
+// 340 states: 5,600 against 65,000 per step); the cascade keeps small dense systems
+// (above kCascadeLimit states it is never taken). The dense joint exponential is
+// never the fastest and stays available as the reference method.
 class AutomaticPropagator final : public Propagator {
  public:
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
                const CascadeState& from, CascadeState& to) override {
     if (revision != revision_ || !chosen_) {
       revision_ = revision;
-      chosen_ = model.dim() <= kCascadeLimit ? cascade_.get() : sparse_.get();
+      chosen_ = prefers_cascade(model) ? cascade_.get() : sparse_.get();
       used_sparse_ = used_sparse_ || chosen_ == sparse_.get();
     }
     chosen_->advance(model, revision, h, from, to);
@@ -228,6 +232,19 @@ class AutomaticPropagator final : public Propagator {
   std::string_view name() const override { return used_sparse_ ? "sparse" : "cascade"; }
 
  private:
+  static constexpr double kTypicalDegree = 10;
+  static bool prefers_cascade(const CascadeModel& model) {
+    if (model.dim() > kCascadeLimit) return false;
+    const double np = model.plant_dim();
+    double dense = np * np, taylor = static_cast<double>(model.plant->nonZeros());
+    for (const auto& b : model.blocks) {
+      if (!b) continue;
+      dense += b->dim() * (b->dim() + np);
+      taylor += static_cast<double>(b->F.nonZeros() + b->input.size());
+    }
+    return dense <= kTypicalDegree * taylor;
+  }
+
   std::unique_ptr<Propagator> cascade_ = make_cascade_propagator(),
                               sparse_ = make_sparse_propagator();
   Propagator* chosen_ = nullptr;

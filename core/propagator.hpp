@@ -52,7 +52,8 @@ std::unique_ptr<Propagator> make_sparse_propagator();
 // [I; 0] and small per-block exponentials; per step plant and block products only.
 std::unique_ptr<Propagator> make_cascade_propagator(std::size_t cache_bytes = std::size_t{2} << 30);
 
-// automatic: cascade for joint systems up to kCascadeLimit states, sparse above.
+// automatic: per configuration, the cascade where its dense per-step products are fewer
+// than the Taylor series' (never above kCascadeLimit states), sparse otherwise.
 enum class PropagationMethod { automatic, dense, sparse, cascade };
 inline constexpr int kCascadeLimit = 400;
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method);

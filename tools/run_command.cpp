@@ -101,8 +101,9 @@ void add_run_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--propagation", args->propagation,
                   "Closed-form propagation: dense (cached joint expm), cascade (plant-to-observer "
-                  "blocks), sparse (Taylor expm action, no matrix formed), auto (cascade up to 400 "
-                  "states, sparse above)")
+                  "blocks), sparse (Taylor expm action, no matrix formed), auto (per network "
+                  "configuration, whichever needs fewer multiply-adds per step; cascade only up "
+                  "to 400 states)")
       ->check(CLI::IsMember({"auto", "dense", "cascade", "sparse"}))
       ->capture_default_str();
   cmd->callback([args] { run(*args); });
