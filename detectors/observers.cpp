@@ -114,14 +114,16 @@ std::vector<std::shared_ptr<const core::DrivenBlock>> ObserverDefence::blocks_fo
   const int m = static_cast<int>(fresh.size());
   std::vector<std::shared_ptr<core::DrivenBlock>> built(m);
   std::vector<core::EdgeList> keys(m);
+  // The eigenvalue test only where the gains do not make F Hurwitz by construction.
+  const bool certified = hurwitz_by_construction(protocol_, detector_.hv);
   const int workers = parallel_workers(m);
   core::parallel_for(m, workers, 8, [&](int q) {
     built[q] = observer_block(*models[fresh[q]], protocol_, detector_.hv);
-    keys[q] = hurwitz_key(*models[fresh[q]]);
+    if (!certified) keys[q] = hurwitz_key(*models[fresh[q]]);
   });
   std::vector<int> untested;  // first index of each key not yet in hurwitz_
   std::map<core::EdgeList, int> first;
-  for (int q = 0; q < m; ++q)
+  for (int q = 0; q < m && !certified; ++q)
     if (!hurwitz_.count(keys[q]) && first.emplace(keys[q], q).second) untested.push_back(q);
   std::vector<char> stable(untested.size());
   const int testers = parallel_workers(static_cast<int>(untested.size()));
@@ -131,7 +133,7 @@ std::vector<std::shared_ptr<const core::DrivenBlock>> ObserverDefence::blocks_fo
   for (std::size_t u = 0; u < untested.size(); ++u)
     hurwitz_.emplace(keys[untested[u]], stable[u] != 0);
   for (int q = 0; q < m; ++q) {
-    if (!hurwitz_.at(keys[q])) not_hurwitz(*built[q], agents[fresh[q]], t);
+    if (!certified && !hurwitz_.at(keys[q])) not_hurwitz(*built[q], agents[fresh[q]], t);
     if (blocks_.size() >= kMaxInternedBlocks) blocks_.clear();
     blocks_.emplace(*models[fresh[q]], built[q]);
     out[fresh[q]] = built[q];

@@ -2,6 +2,8 @@
 // rules, same-instant ordering), thresholds, isolation, DP-MSR.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "detectors/dp_msr.hpp"
@@ -87,6 +89,40 @@ TEST(LocalModel, DefaultGainIsHurwitzAndNonPositiveGainIsNot) {
   EXPECT_GE(detectors::spectral_abscissa(Eigen::MatrixXd(
                 detectors::observer_block(detectors::two_hop_model(0, adj), pr, -10)->F)),
             0);
+}
+
+// The certificate that lets reconfiguration skip the eigenvalue test, checked
+// against the eigenvalues on random graphs and gains (it must never say Hurwitz
+// where F is not), and refused where it does not apply.
+TEST(LocalModel, HurwitzByConstructionAgreesWithTheEigenvalues) {
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int certified = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 3 + trial % 9;
+    core::EdgeList edges;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (unit(rng) < 0.4) edges.emplace_back(i, j);
+    const auto adj = core::adjacency(n, edges);
+    const core::Protocol pr{n, 0.05 + 3 * unit(rng), 0.05 + 4 * unit(rng), false};
+    const double hv = trial % 4 == 3 ? -0.5 * unit(rng) : 0.01 + 5 * unit(rng);
+    const bool claim = detectors::hurwitz_by_construction(pr, hv);
+    EXPECT_EQ(claim, hv > 0);
+    for (int i = 0; i < n; ++i)
+      for (const auto& model :
+           {detectors::two_hop_model(i, adj), detectors::one_hop_model(i, adj)}) {
+        const double a = detectors::spectral_abscissa(
+            Eigen::MatrixXd(detectors::observer_block(model, pr, hv)->F));
+        if (claim) {
+          EXPECT_LT(a, 0) << "trial " << trial << " agent " << i;
+          ++certified;
+        }
+      }
+  }
+  EXPECT_GT(certified, 500);
+  EXPECT_FALSE(detectors::hurwitz_by_construction({4, 1.0, 3.0, false}, 0.0));
+  EXPECT_FALSE(detectors::hurwitz_by_construction({4, 1.0, 0.0, false}, 2.0));
 }
 
 TEST(Observer, ErrorOnACompleteGraphIsExactlyTheErrorDynamics) {
