@@ -114,6 +114,55 @@ std::array<double, 10> Csr::abs_power_norms(double shift) const {
   return out;
 }
 
+std::vector<double> power_of_two_balance(const Csr& m, int max_exponent) {
+  // Osborne's iteration for the 1-norm (Parlett & Reinsch 1969, as LAPACK's dgebal):
+  // in turn, d_i <- 2^f d_i bringing the off-diagonal row and column sums of D^-1 |m| D
+  // together, taken where it lowers their total by 5%.
+  const int n = m.rows;
+  std::vector<int> start(n + 1, 0), from, at;  // the columns of m: rows in `from`
+  for (int q = 0; q < m.outer[n]; ++q) ++start[m.inner[q] + 1];
+  for (int j = 0; j < n; ++j) start[j + 1] += start[j];
+  from.resize(m.outer[n]);
+  at.resize(m.outer[n]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int i = 0; i < n; ++i)
+    for (int q = m.outer[i]; q < m.outer[i + 1]; ++q) {
+      from[fill[m.inner[q]]] = i;
+      at[fill[m.inner[q]]++] = q;
+    }
+  std::vector<int> e(n, 0);  // d_i = 2^e_i
+  for (int sweep = 0; sweep < 16 && max_exponent > 0; ++sweep) {
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      double r = 0, c = 0;
+      for (int q = m.outer[i]; q < m.outer[i + 1]; ++q)
+        if (m.inner[q] != i) r += std::ldexp(std::abs(m.value[q]), e[m.inner[q]] - e[i]);
+      for (int k = start[i]; k < start[i + 1]; ++k)
+        if (from[k] != i) c += std::ldexp(std::abs(m.value[at[k]]), e[i] - e[from[k]]);
+      if (!(r > 0 && c > 0)) continue;
+      // d_i *= 2^f divides row i's sum by 2^f and multiplies column i's by 2^f.
+      const int f = static_cast<int>(std::lround(0.5 * std::log2(r / c)));
+      const int to = std::clamp(e[i] + f, -max_exponent, max_exponent);
+      if (to == e[i]) continue;
+      if (std::ldexp(r, e[i] - to) + std::ldexp(c, to - e[i]) < 0.95 * (r + c)) {
+        e[i] = to;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  std::vector<double> d(n);
+  for (int i = 0; i < n; ++i) d[i] = std::ldexp(1.0, e[i]);
+  return d;
+}
+
+Csr similar(const Csr& m, const std::vector<double>& d) {
+  Csr s = m;
+  for (int i = 0; i < m.rows; ++i)
+    for (int q = m.outer[i]; q < m.outer[i + 1]; ++q) s.value[q] *= d[m.inner[q]] / d[i];
+  return s;
+}
+
 std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double mu,
                                           const std::array<double, 10>& plant_bounds) {
   // w = 1' |F - mu I|^k over the block's columns; g[k] = || w_k |G| ||_inf.
@@ -202,12 +251,24 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   const int np = model.plant_dim();
   rows_ = m.rows;
   slots_ = static_cast<int>(model.blocks.size());
-  mu_ = m.rows > 0 ? m.trace() / m.rows : 0.0;
   plant_ = plant_rows(m, np);
-  const std::array<double, 10> plant_bounds = plant_.abs_power_norms(mu_);
-  plant_roots_ = power_roots(plant_bounds);
+  // Degrees are chosen from the bounds of the balanced D^-1 M D (Al-Mohy & Higham 2011,
+  // sec. 3: balancing may reduce the norms); D is a power of two per state, so the series
+  // evaluated on M is the balanced one, digit for digit. The shift trace / n is taken
+  // only where it lowers the 1-norm (its purpose; a double integrator's positions have
+  // no diagonal, and a shift would add one entry to each of their rows).
+  // Each (balancing, shift) is kept only where it lowers the 1-norm, as expmv does.
+  Csr ms = similar(m, power_of_two_balance(m, kBalanceExponent));
+  if (!(ms.abs_power_norms(0.0)[1] < m.abs_power_norms(0.0)[1])) ms = m;
+  const double trace_mean = m.rows > 0 ? m.trace() / m.rows : 0.0;
+  std::array<double, 10> whole = ms.abs_power_norms(trace_mean);
+  const std::array<double, 10> unshifted = ms.abs_power_norms(0.0);
+  mu_ = whole[1] < unshifted[1] ? trace_mean : 0.0;
+  if (mu_ == 0.0) whole = unshifted;
   // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
-  const std::array<double, 10> whole = m.abs_power_norms(mu_);
+  const std::array<double, 10> plant_bounds = plant_rows(ms, np).abs_power_norms(mu_);
+  plant_roots_ = power_roots(plant_bounds);
+  Csr scaled_rows;
   order_.reserve(m.rows - np);
   inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
   value_.reserve(m.value.size() + (m.rows - np));
@@ -224,7 +285,8 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
     const int d = model.blocks[slot]->dim();
     widest = std::max(widest, d);
     block_rows(m, np, at, at + d, rows);
-    std::array<double, 10> bound = block_power_bounds(rows, np, mu_, plant_bounds);
+    block_rows(ms, np, at, at + d, scaled_rows);
+    std::array<double, 10> bound = block_power_bounds(scaled_rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
     roots_.push_back(power_roots(bound));
     // Each row's entries, own columns block-local, the shift folded into the diagonal
@@ -241,7 +303,7 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
       bool diagonal = false;
       for (; k < rows.outer[r + 1]; ++k) {
         const int c = rows.inner[k] - np;
-        if (c > r && !diagonal) {
+        if (c > r && !diagonal && mu_ != 0.0) {
           row_inner.push_back(np + r);
           row_value.push_back(-mu_);
           diagonal = true;
@@ -250,7 +312,7 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
         row_inner.push_back(np + c);
         row_value.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
       }
-      if (!diagonal) {
+      if (!diagonal && mu_ != 0.0) {
         row_inner.push_back(np + r);
         row_value.push_back(-mu_);
       }
@@ -455,7 +517,7 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
           start = out;
           advance_block(k, start, out, work);
         }
-        out *= eta;
+        if (eta != 1.0) out *= eta;  // (1 without a shift)
       }
     };
     if (workers > 1) {
@@ -476,7 +538,7 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
       advance_blocks(0, blocks, plant_terms_.data());
     }
     for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j).head(np);
-    plant_f_ *= eta;
+    if (eta != 1.0) plant_f_ *= eta;
   }
   to.plant = plant_f_;
   for (int slot : op.absent_) to.blocks[slot].resize(0);

@@ -29,6 +29,16 @@ struct Csr {
   std::array<double, 10> abs_power_norms(double shift) const;
 };
 
+// A diagonal of powers of two d_i in [2^-max_exponent, 2^max_exponent] that balances
+// |m|: D^-1 |m| D has off-diagonal row and column sums brought together (Osborne's
+// iteration, as LAPACK's dgebal). Being powers of two, scaling by it is exact.
+std::vector<double> power_of_two_balance(const Csr& m, int max_exponent);
+// D^-1 m D for the diagonal d.
+Csr similar(const Csr& m, const std::vector<double>& d);
+// The balancing's range: factors of 2 at most, so the norm the degrees are chosen in,
+// ||D^-1 X D||_1, is within 4x of ||X||_1.
+inline constexpr int kBalanceExponent = 1;
+
 // The whole cascade in CSR over [plant; present blocks], rows in order.
 Csr assemble_csr(const CascadeModel& model);
 
@@ -75,9 +85,10 @@ class CascadeOperator {
   std::vector<int> absent_;  // slots without a block
   int stride_ = 0;           // a workspace column: the plant, then the largest block
   int rows_ = 0, slots_ = 0;
-  double mu_ = 0;  // the shift, trace / rows
+  double mu_ = 0;  // the shift: trace / rows where it lowers the 1-norm, else 0
   // power_roots of || |P - mu I|^p ||_1 and of each block's block_power_bounds (capped
-  // by the whole cascade's, which bound every principal subsystem too).
+  // by the whole cascade's, which bound every principal subsystem too), all of the
+  // balanced D^-1 M D where balancing lowers the norm.
   std::array<double, 10> plant_roots_{};
   std::vector<std::array<double, 10>> roots_;
 };

@@ -132,3 +132,80 @@ TEST(CascadeOperator, PerBlockStepsMatchTheDenseJointExponential) {
     }
   }
 }
+
+TEST(CascadeOperator, BalancingIsPowersOfTwoInRangeExactAndLowersTheNorm) {
+  // Double-integrator rows: p' = v, v' = -k p - g v with k large; a position scale
+  // against a velocity scale of sqrt(k) is what balancing finds.
+  core::Csr m;
+  m.rows = m.cols = 8;
+  m.outer.push_back(0);
+  for (int a = 0; a < 4; ++a) {
+    m.inner.push_back(2 * a + 1);
+    m.value.push_back(1.0);
+    m.outer.push_back(static_cast<int>(m.inner.size()));
+    m.inner.insert(m.inner.end(), {2 * a, 2 * a + 1, (2 * a + 2) % 8});
+    m.value.insert(m.value.end(), {-30.0 - a, -3.0, 4.0});
+    m.outer.push_back(static_cast<int>(m.inner.size()));
+  }
+  for (int k : {1, 3}) {
+    const auto d = core::power_of_two_balance(m, k);
+    ASSERT_EQ(d.size(), 8u);
+    for (double x : d) {
+      int e = 0;
+      EXPECT_EQ(std::frexp(x, &e), 0.5);  // a power of two
+      EXPECT_LE(std::abs(e - 1), k);
+    }
+    const core::Csr s = core::similar(m, d);
+    EXPECT_LT(s.abs_power_norms(0)[1], m.abs_power_norms(0)[1]) << k;
+    std::vector<double> inverse;
+    for (double x : d) inverse.push_back(1 / x);
+    EXPECT_EQ(core::similar(s, inverse).value, m.value);  // exact both ways
+  }
+  const auto none = core::power_of_two_balance(m, 0);
+  EXPECT_EQ(none, std::vector<double>(8, 1.0));
+}
+
+TEST(CascadeOperator, SecondOrderObserversMatchTheDenseJointExponential) {
+  // The testbed's own shape: a consensus plant [[0, I], [-L, -gamma I]] on a ring and
+  // observers [[0, I], [-K, -D]] with large stiffness fed by plant positions. No
+  // diagonal on the position rows (the shift is not taken) and velocity scales far
+  // from the positions' (balancing changes the degrees).
+  const int n = 10, d = 6;
+  std::vector<Eigen::Triplet<double>> p;
+  for (int i = 0; i < n; ++i) {
+    p.emplace_back(i, n + i, 1.0);
+    p.emplace_back(n + i, i, -2.0);
+    p.emplace_back(n + i, (i + 1) % n, 1.0);
+    p.emplace_back(n + i, (i + n - 1) % n, 1.0);
+    p.emplace_back(n + i, n + i, -3.0);
+  }
+  auto plant = std::make_shared<Eigen::SparseMatrix<double>>(2 * n, 2 * n);
+  plant->setFromTriplets(p.begin(), p.end());
+  core::CascadeModel m;
+  m.plant = plant;
+  for (int b = 0; b < 5; ++b) {
+    auto blk = std::make_shared<core::DrivenBlock>();
+    std::vector<Eigen::Triplet<double>> f;
+    for (int k = 0; k < d / 2; ++k) {
+      f.emplace_back(k, d / 2 + k, 1.0);
+      f.emplace_back(d / 2 + k, k, -(20.0 + 3 * b));
+      f.emplace_back(d / 2 + k, (k + 1) % (d / 2), 1.0);
+      f.emplace_back(d / 2 + k, d / 2 + k, -3.0 - (k == 0 ? 2.0 : 0.0));
+      blk->input.emplace_back(d / 2 + k, (2 * b + k) % n, 15.0 + b);
+    }
+    blk->F.resize(d, d);
+    blk->F.setFromTriplets(f.begin(), f.end());
+    m.blocks.push_back(blk);
+  }
+  const auto from = random_state(m, 5);
+  const Eigen::MatrixXd joint(core::joint_matrix(m));
+  for (double h : {0.01, 0.1, 0.7}) {
+    core::CascadeTaylor stepper(m, h);
+    core::CascadeState to;
+    stepper.advance(from, to);
+    const Eigen::VectorXd want = core::expm(joint, h) * core::pack(m, from);
+    EXPECT_LE((core::pack(m, to) - want).lpNorm<Eigen::Infinity>(),
+              1e-13 * want.lpNorm<Eigen::Infinity>())
+        << "h " << h << " steps " << stepper.plan().steps;
+  }
+}
