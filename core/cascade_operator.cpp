@@ -74,23 +74,26 @@ Csr assemble_csr(const CascadeModel& model) {
   return a;
 }
 
-void Csr::multiply_rows(const double* x, double shift, double scale, double* y) const {
-  const int* o = outer.data();
-  const int* in = inner.data();
-  const double* v = value.data();
-  for (int r = 0; r < rows; ++r) {
-    double s = -shift * x[r];
-    for (int k = o[r]; k < o[r + 1]; ++k) s += v[k] * x[in[k]];
-    y[r] = scale * s;
-  }
-}
-
 double Csr::trace() const {
   double t = 0;
   for (int r = 0; r < rows; ++r)
     for (int k = outer[r]; k < outer[r + 1]; ++k)
       if (inner[k] == r) t += value[k];
   return t;
+}
+
+double Csr::abs_norm(double shift) const {
+  std::vector<double> column(cols, 0.0);
+  for (int r = 0; r < rows; ++r) {
+    bool diagonal = false;
+    for (int k = outer[r]; k < outer[r + 1]; ++k) {
+      const bool d = inner[k] == r;
+      diagonal = diagonal || d;
+      column[inner[k]] += std::abs(value[k] - (d ? shift : 0.0));
+    }
+    if (!diagonal) column[r] += std::abs(shift);
+  }
+  return cols ? *std::max_element(column.begin(), column.end()) : 0.0;
 }
 
 std::array<double, 10> Csr::abs_power_norms(double shift) const {
@@ -237,6 +240,34 @@ void block_rows(const Csr& m, int np, int first, int last, Csr& b) {
   }
 }
 
+// Rows [0, n) of (start, in, val) stored by their number of entries, stably: appends
+// their order (stored position -> row) and runs of equal length, and their entries in
+// their own order with each column through column(c), which may read `position`
+// (row -> stored position, filled first). Returns the number of runs.
+template <class Column>
+int store_by_length(const std::vector<int>& start, const std::vector<int>& in,
+                    const std::vector<double>& val, std::vector<int>& order,
+                    std::vector<RowRun>& runs, std::vector<int>& inner, std::vector<double>& value,
+                    std::vector<int>& position, Column column) {
+  const int n = static_cast<int>(start.size()) - 1;
+  const std::size_t first = order.size(), first_run = runs.size();
+  for (int r = 0; r < n; ++r) order.push_back(r);
+  std::stable_sort(order.begin() + first, order.end(),
+                   [&](int x, int y) { return start[x + 1] - start[x] < start[y + 1] - start[y]; });
+  position.assign(n, 0);
+  for (int q = 0; q < n; ++q) position[order[first + q]] = q;
+  for (int q = 0; q < n; ++q) {
+    const int r = order[first + q], length = start[r + 1] - start[r];
+    if (runs.size() == first_run || runs.back().length != length) runs.push_back({length, 0});
+    ++runs.back().count;
+    for (int e = start[r]; e < start[r + 1]; ++e) {
+      inner.push_back(column(in[e]));
+      value.push_back(val[e]);
+    }
+  }
+  return static_cast<int>(runs.size() - first_run);
+}
+
 void check_plan(const TaylorPlan& plan, double h) {
   if (too_stiff(plan))
     throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan.steps) +
@@ -259,24 +290,35 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   // no diagonal, and a shift would add one entry to each of their rows).
   // Each (balancing, shift) is kept only where it lowers the 1-norm, as expmv does.
   Csr ms = similar(m, power_of_two_balance(m, kBalanceExponent));
-  if (!(ms.abs_power_norms(0.0)[1] < m.abs_power_norms(0.0)[1])) ms = m;
+  if (!(ms.abs_norm(0.0) < m.abs_norm(0.0))) ms = m;
   const double trace_mean = m.rows > 0 ? m.trace() / m.rows : 0.0;
-  std::array<double, 10> whole = ms.abs_power_norms(trace_mean);
-  const std::array<double, 10> unshifted = ms.abs_power_norms(0.0);
-  mu_ = whole[1] < unshifted[1] ? trace_mean : 0.0;
-  if (mu_ == 0.0) whole = unshifted;
+  mu_ = ms.abs_norm(trace_mean) < ms.abs_norm(0.0) ? trace_mean : 0.0;
+  const std::array<double, 10> whole = ms.abs_power_norms(mu_);
   // A block's subsystem is a principal submatrix: the whole cascade's bounds hold too.
   const std::array<double, 10> plant_bounds = plant_rows(ms, np).abs_power_norms(mu_);
   plant_roots_ = power_roots(plant_bounds);
-  Csr scaled_rows;
+  // The plant's rows (the shift term first), then each block's, stored by length.
+  std::vector<int> row_start{0}, row_inner, plant_position;
+  std::vector<double> row_value;
+  for (int r = 0; r < np; ++r) {
+    if (mu_ != 0.0) {
+      row_inner.push_back(r);
+      row_value.push_back(-mu_);
+    }
+    row_inner.insert(row_inner.end(), plant_.inner.begin() + plant_.outer[r],
+                     plant_.inner.begin() + plant_.outer[r + 1]);
+    row_value.insert(row_value.end(), plant_.value.begin() + plant_.outer[r],
+                     plant_.value.begin() + plant_.outer[r + 1]);
+    row_start.push_back(static_cast<int>(row_inner.size()));
+  }
+  store_by_length(row_start, row_inner, row_value, plant_order_, plant_groups_, plant_inner_,
+                  plant_value_, plant_position, [&](int c) { return plant_position[c]; });
   order_.reserve(m.rows - np);
   inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
   value_.reserve(m.value.size() + (m.rows - np));
   int at = np, widest = 0;
-  Csr rows;  // one block's rows, reused
-  std::vector<int> row_inner;
-  std::vector<double> row_value;
-  std::vector<int> row_start, position;
+  Csr rows, scaled_rows;  // one block's rows, reused
+  std::vector<int> position;
   for (int slot = 0; slot < slots_; ++slot) {
     if (!model.blocks[slot]) {
       absent_.push_back(slot);
@@ -289,8 +331,8 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
     std::array<double, 10> bound = block_power_bounds(scaled_rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
     roots_.push_back(power_roots(bound));
-    // Each row's entries, own columns block-local, the shift folded into the diagonal
-    // (added where F has none, in column order).
+    // Each row's entries, own columns block-local + np, the shift folded into the
+    // diagonal (added where F has none, in column order).
     row_inner.clear();
     row_value.clear();
     row_start.assign(1, 0);
@@ -318,29 +360,11 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
       }
       row_start.push_back(static_cast<int>(row_inner.size()));
     }
-    // Rows by length (stably), then own columns renumbered to the stored positions.
     Block blk{slot,         static_cast<int>(order_.size()), d, 0, static_cast<int>(groups_.size()),
               row_start[d], static_cast<int>(inner_.size())};
-    const auto first_row = order_.end() - order_.begin();
-    for (int r = 0; r < d; ++r) order_.push_back(r);
-    std::stable_sort(order_.begin() + first_row, order_.end(), [&](int x, int y) {
-      return row_start[x + 1] - row_start[x] < row_start[y + 1] - row_start[y];
-    });
-    position.assign(d, 0);
-    for (int q = 0; q < d; ++q) position[order_[first_row + q]] = q;
-    for (int q = 0; q < d; ++q) {
-      const int r = order_[first_row + q], length = row_start[r + 1] - row_start[r];
-      if (groups_.size() == static_cast<std::size_t>(blk.first_group) ||
-          groups_.back().length != length)
-        groups_.push_back(Group{length, 0});
-      ++groups_.back().count;
-      for (int e = row_start[r]; e < row_start[r + 1]; ++e) {
-        const int c = row_inner[e];
-        inner_.push_back(c < np ? c : np + position[c - np]);
-        value_.push_back(row_value[e]);
-      }
-    }
-    blk.groups = static_cast<int>(groups_.size()) - blk.first_group;
+    blk.groups =
+        store_by_length(row_start, row_inner, row_value, order_, groups_, inner_, value_, position,
+                        [&](int c) { return c < np ? plant_position[c] : np + position[c - np]; });
     blocks_.push_back(blk);
     at += d;
   }
@@ -372,7 +396,7 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
     const int plant = taylor_degree_from_roots(o.plant_roots_, h, steps);
     if (plant < 0) continue;
     std::vector<int> degrees;
-    double work = static_cast<double>(plant) * o.plant_.value.size();
+    double work = static_cast<double>(plant) * o.plant_value_.size();
     int top = plant;
     for (std::size_t k = 0; k < o.roots_.size(); ++k) {
       degrees.push_back(taylor_degree_from_roots(o.roots_[k], h, steps));
@@ -451,6 +475,19 @@ inline void run_of_rows(int length, int count, const int* in, const double* v, c
   }
 }
 
+// Stored rows through one term: runs of fixed length, `out` and `sum` advancing by row.
+void multiply_runs(const RowRun* runs, int count, const int* in, const double* v,
+                   const double* base, double c, double* out, double* sum) {
+  for (int g = 0; g < count; ++g) {
+    const auto [length, rows] = runs[g];
+    run_of_rows(length, rows, in, v, base, c, out, sum);
+    in += length * rows;
+    v += length * rows;
+    out += rows;
+    sum += rows;
+  }
+}
+
 }  // namespace
 
 // One block's rows through every term of a substep: u_0 = f[rows], u_j = c_j ((M -
@@ -466,24 +503,14 @@ void CascadeTaylor::advance_block(int k, const Eigen::VectorXd& from, Eigen::Vec
   const int* order = op.order_.data() + b.first;
   double* f = work + static_cast<std::size_t>(plan_.degree + 1) * stride + np;
   for (int q = 0; q < n; ++q) f[q] = work[np + q] = from[order[q]];
-  const CascadeOperator::Group* groups = op.groups_.data() + b.first_group;
+  const RowRun* groups = op.groups_.data() + b.first_group;
   const int* in0 = op.inner_.data() + b.first_entry;
   const double* v0 = op.value_.data() + b.first_entry;
   for (int j = 1; j <= degrees_[k]; ++j) {
     const double c = h_ / (plan_.steps * j);
     const double* base = work + static_cast<std::size_t>(j - 1) * stride;
     double* out = work + static_cast<std::size_t>(j) * stride + np;
-    const int* in = in0;
-    const double* v = v0;
-    double* s = f;
-    for (int g = 0; g < b.groups; ++g) {
-      const auto [length, count] = groups[g];
-      run_of_rows(length, count, in, v, base, c, out, s);
-      in += length * count;
-      v += length * count;
-      out += count;
-      s += count;
-    }
+    multiply_runs(groups, b.groups, in0, v0, base, c, out, f);
   }
   to.resize(n);
   for (int q = 0; q < n; ++q) to[order[q]] = f[q];
@@ -492,19 +519,24 @@ void CascadeTaylor::advance_block(int k, const Eigen::VectorXd& from, Eigen::Vec
 void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   // f = z; s times: v = f, then m terms v <- (h / (s j)) (M - mu I) v added to f;
   // f *= e^{h mu / s}. Every planned term is taken (see expmv). Blocks advance their
-  // own state in place of f: from `from` in the first substep, in `to` after.
+  // own state in place of f: from `from` in the first substep, in `to` after. The
+  // plant's terms and sum are kept in its stored order (plant_order_).
   const CascadeOperator& op = *op_;
   const int np = op.plant_.rows, blocks = static_cast<int>(op.blocks_.size());
   const int workers = (g_threads > 1 && op.rows_ > g_parallel_rows) ? g_threads : 1;
   const double eta = std::exp(h_ * op.mu_ / plan_.steps);
   to.blocks.resize(op.slots_);
-  plant_f_ = from.plant;
   plant_terms_.resize(op.stride_, plan_.degree + 2);
+  plant_f_.resize(np);
+  plant_spare_.resize(np);
+  for (int q = 0; q < np; ++q) plant_f_[q] = from.plant[op.plant_order_[q]];
   for (int step = 0; step < plan_.steps; ++step) {
     plant_terms_.col(0).head(np) = plant_f_;
-    for (int j = 1; j <= plan_.degree; ++j)
-      op.plant_.multiply_rows(plant_terms_.col(j - 1).data(), op.mu_, h_ / (plan_.steps * j),
-                              plant_terms_.col(j).data());
+    for (int j = 1; j <= plan_.degree; ++j)  // terms past the plant's degree feed blocks only
+      multiply_runs(op.plant_groups_.data(), static_cast<int>(op.plant_groups_.size()),
+                    op.plant_inner_.data(), op.plant_value_.data(), plant_terms_.col(j - 1).data(),
+                    h_ / (plan_.steps * j), plant_terms_.col(j).data(),
+                    (j <= plant_degree_ ? plant_f_ : plant_spare_).data());
     // Blocks [first, last) in one workspace. A serial run skips OpenMP entirely: even a
     // one-thread region costs a team set-up per step.
     auto advance_blocks = [&](int first, int last, double* work) {
@@ -537,10 +569,10 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
     } else {
       advance_blocks(0, blocks, plant_terms_.data());
     }
-    for (int j = 1; j <= plant_degree_; ++j) plant_f_ += plant_terms_.col(j).head(np);
     if (eta != 1.0) plant_f_ *= eta;
   }
-  to.plant = plant_f_;
+  to.plant.resize(np);
+  for (int q = 0; q < np; ++q) to.plant[op.plant_order_[q]] = plant_f_[q];
   for (int slot : op.absent_) to.blocks[slot].resize(0);
 }
 

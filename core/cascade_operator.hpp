@@ -21,10 +21,9 @@ struct Csr {
   int rows = 0, cols = 0;
   std::vector<int> outer, inner;
   std::vector<double> value;
-  // y = scale ((A - shift I) x), each row summed from its shift term on (x, y: `rows`
-  // entries, not overlapping).
-  void multiply_rows(const double* x, double shift, double scale, double* y) const;
   double trace() const;
+  // ||A - shift I||_1 (square).
+  double abs_norm(double shift) const;
   // || |A - shift I|^p ||_1 for p = 1..9 (upper bounds of ||(A - shift I)^p||_1).
   std::array<double, 10> abs_power_norms(double shift) const;
 };
@@ -51,6 +50,11 @@ Csr assemble_csr(const CascadeModel& model);
 std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double mu,
                                           const std::array<double, 10>& plant_bounds);
 
+// `count` consecutive stored rows of `length` entries each.
+struct RowRun {
+  int length = 0, count = 0;
+};
+
 // One configuration's cascade laid out for Taylor steps (per-block rows, shift,
 // power bounds): built once, shared by every step length taken under it.
 class CascadeOperator {
@@ -67,10 +71,12 @@ class CascadeOperator {
     int groups = 0, first_group = 0;   // its runs of equal-length rows in groups_
     int entries = 0, first_entry = 0;  // its nonzeros, from inner_[first_entry]
   };
-  struct Group {
-    int length = 0, count = 0;  // `count` consecutive rows of `length` entries each
-  };
   Csr plant_;  // the plant's rows, unshifted
+  // The plant's rows stored the same way (the shift term first, every column a stored
+  // position): the workspace holds plant terms in plant_order_'s order.
+  std::vector<int> plant_order_, plant_inner_;
+  std::vector<double> plant_value_;
+  std::vector<RowRun> plant_groups_;
   // Every block's rows, reordered by their number of entries so that a run of rows of
   // one length goes through one fixed-length loop (no row-length branch to mispredict).
   // order_[first + q] is the block-local row stored at position q. A row keeps its
@@ -80,7 +86,7 @@ class CascadeOperator {
   // The shift is folded into the diagonal.
   std::vector<int> order_, inner_;
   std::vector<double> value_;
-  std::vector<Group> groups_;
+  std::vector<RowRun> groups_;
   std::vector<Block> blocks_;
   std::vector<int> absent_;  // slots without a block
   int stride_ = 0;           // a workspace column: the plant, then the largest block
@@ -116,7 +122,8 @@ class CascadeTaylor {
   double products_ = 0;
   std::vector<int> degrees_;
   TaylorPlan plan_;
-  Eigen::VectorXd plant_f_;  // the plant's result being accumulated
+  Eigen::VectorXd plant_f_;      // the plant's result being accumulated (stored order)
+  Eigen::VectorXd plant_spare_;  // where terms past the plant's degree are summed
   // Column j <= degree: the plant's j-th term of the current substep (rows [0,
   // plant_dim)), then the j-th term of the block being advanced; the last column holds
   // the block's sum. The workspace of advance_block (other threads use copies).
