@@ -71,4 +71,8 @@ Eigen::VectorXd evaluate(const CascadeModel& model, const CascadeState& state, d
   return expmv(joint_matrix(model, select), tau, pack(model, state, select));
 }
 
+JointTrajectory::JointTrajectory(const CascadeModel& model, const CascadeState& state, int select)
+    : action_(select == kPlantOnly ? *model.plant : joint_matrix(model, select)),
+      start_(select == kPlantOnly ? state.plant : pack(model, state, select)) {}
+
 }  // namespace rescue::core

@@ -7,6 +7,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/expm.hpp"
+
 namespace rescue::core {
 
 struct DrivenBlock {
@@ -42,5 +44,16 @@ void unpack(const CascadeModel& model, const Eigen::VectorXd& z, CascadeState& s
 // exponential; for witnesses and root finding).
 Eigen::VectorXd evaluate(const CascadeModel& model, const CascadeState& state, double tau,
                          int select = kAllBlocks);
+// evaluate(model, state, tau, select) for many tau: the joint view assembled and its
+// bounds computed once (the same values, bit for bit).
+class JointTrajectory {
+ public:
+  JointTrajectory(const CascadeModel& model, const CascadeState& state, int select = kAllBlocks);
+  Eigen::VectorXd operator()(double tau) const { return action_(tau, start_); }
+
+ private:
+  ExpmAction action_;
+  Eigen::VectorXd start_;
+};
 
 }  // namespace rescue::core

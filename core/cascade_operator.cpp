@@ -133,15 +133,18 @@ std::vector<double> power_of_two_balance(const Csr& m, int max_exponent) {
       from[fill[m.inner[q]]] = i;
       at[fill[m.inner[q]]++] = q;
     }
-  std::vector<int> e(n, 0);  // d_i = 2^e_i
+  std::vector<int> e(n, 0);                       // d_i = 2^e_i
+  std::vector<double> two(4 * max_exponent + 1);  // 2^(x - 2 max_exponent), exact
+  for (int x = 0; x <= 4 * max_exponent; ++x) two[x] = std::ldexp(1.0, x - 2 * max_exponent);
+  const double* pow2 = two.data() + 2 * max_exponent;
   for (int sweep = 0; sweep < 16 && max_exponent > 0; ++sweep) {
     bool changed = false;
     for (int i = 0; i < n; ++i) {
       double r = 0, c = 0;
       for (int q = m.outer[i]; q < m.outer[i + 1]; ++q)
-        if (m.inner[q] != i) r += std::ldexp(std::abs(m.value[q]), e[m.inner[q]] - e[i]);
+        if (m.inner[q] != i) r += std::abs(m.value[q]) * pow2[e[m.inner[q]] - e[i]];
       for (int k = start[i]; k < start[i + 1]; ++k)
-        if (from[k] != i) c += std::ldexp(std::abs(m.value[at[k]]), e[i] - e[from[k]]);
+        if (from[k] != i) c += std::abs(m.value[at[k]]) * pow2[e[i] - e[from[k]]];
       if (!(r > 0 && c > 0)) continue;
       // d_i *= 2^f divides row i's sum by 2^f and multiplies column i's by 2^f.
       const int f = static_cast<int>(std::lround(0.5 * std::log2(r / c)));

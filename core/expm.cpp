@@ -142,7 +142,38 @@ int taylor_degree_from_roots(const std::array<double, kPMax + 2>& roots, double 
 }
 
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b) {
-  return action(a, t, b);
+  return ExpmAction(a)(t, b);
+}
+
+ExpmAction::ExpmAction(const Eigen::SparseMatrix<double>& a) {
+  const int n = static_cast<int>(a.rows());
+  if (n == 0) return;
+  mu_ = a.diagonal().sum() / n;
+  Eigen::SparseMatrix<double> identity(n, n);
+  identity.setIdentity();
+  shifted_ = a - mu_ * identity;
+  roots_ = power_roots(abs_power_norms(shifted_));
+}
+
+Eigen::VectorXd ExpmAction::operator()(double t, const Eigen::VectorXd& b) const {
+  // As action() for matrices, with the plan from the stored bounds.
+  if (shifted_.rows() == 0 || t == 0) return b;
+  const TaylorPlan plan = taylor_plan_from_roots(roots_, t);
+  if (too_stiff(plan))
+    throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan.steps) +
+                           " substeps of degree " + std::to_string(plan.degree) +
+                           " (||t A|| too large, t = " + std::to_string(t) + " s)");
+  const double eta = std::exp(t * mu_ / plan.steps);
+  Eigen::VectorXd f = b, v = b;
+  for (int step = 0; step < plan.steps; ++step) {
+    for (int j = 1; j <= plan.degree; ++j) {
+      v = (t / (plan.steps * j)) * (shifted_ * v);
+      f += v;
+    }
+    f *= eta;
+    v = f;
+  }
+  return f;
 }
 Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b) {
   // Row-major operands: each nonzero a_ik becomes one vectorised row update.

@@ -17,6 +17,19 @@ Eigen::MatrixXd expm(const Eigen::MatrixXd& a, double t = 1.0);
 Eigen::VectorXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::VectorXd& b);
 Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b);
 
+// exp(t A) b for many t and one A (root finding on a trajectory): the shift and the
+// power bounds are computed once; expmv(a, t, b) is ExpmAction(a)(t, b).
+class ExpmAction {
+ public:
+  explicit ExpmAction(const Eigen::SparseMatrix<double>& a);
+  Eigen::VectorXd operator()(double t, const Eigen::VectorXd& b) const;
+
+ private:
+  Eigen::SparseMatrix<double> shifted_;  // A - mu I, mu = trace / n
+  double mu_ = 0;
+  std::array<double, 10> roots_{};  // power_roots of || |A - mu I|^p ||_1
+};
+
 // Taylor degree m and number of steps s of the algorithm for t A (exposed for tests).
 struct TaylorPlan {
   int degree = 0, steps = 1;

@@ -236,8 +236,9 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
     if (seg.end <= previous || seg.end > t || seg.start < o.reset_time) continue;
     const int np = seg.model->plant_dim();
     // g(tau) = |p~_j - p^_j| - eps on this segment's closed-form trajectory.
+    const core::JointTrajectory trajectory(*seg.model, seg.state, o.block);
     auto g = [&](double tau) {
-      const Eigen::VectorXd z = core::evaluate(*seg.model, seg.state, tau, o.block);
+      const Eigen::VectorXd z = trajectory(tau);
       const double r = z[j] - z[np + k];
       return std::abs(r) - threshold_at(o, seg.start + events::from_seconds(tau));
     };
@@ -264,10 +265,13 @@ void ObserverDefence::sample(events::Time t, events::Context& c) {
   thresholds_.resize(n);
   // A residual is a few flops: only very large teams repay a parallel region here.
   const int workers = parallel_workers(first_residual_[n] / kResidualsPerItem);
+  // Counted from the start, the threshold is one number for every observer.
+  const bool shared = detector_.threshold.since != Threshold::Since::reset;
+  const double common = shared && n > 0 ? threshold_at(observers_[0], t) : 0.0;
   core::parallel_for(n, workers, 64, [&](int q) {
     const Observer& o = observers_[q];
     const Eigen::VectorXd& x = c.block_state(o.block);
-    thresholds_[q] = threshold_at(o, t);
+    thresholds_[q] = shared ? common : threshold_at(o, t);
     for (int k = 1; k <= o.model.one_hop; ++k) {
       const int j = o.model.nodes[k];
       double r = c.position(j) - x[k];

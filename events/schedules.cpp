@@ -85,7 +85,8 @@ std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t
   const int n = c.spec().agents();
   const core::CascadeModel& model = c.model();
   const core::CascadeState& state = c.state();
-  auto plant_at = [&](double tau) { return core::evaluate(model, state, tau, core::kPlantOnly); };
+  const core::JointTrajectory plant_trajectory(model, state, core::kPlantOnly);
+  auto plant_at = [&](double tau) { return plant_trajectory(tau); };
   const core::EdgeList& base = c.network().base();
   // g < 0 while the pair keeps its current link state; crossing: g reaches 0.
   auto g_of = [&](const Eigen::VectorXd& z, int i, int j, bool on) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -77,6 +78,43 @@ TEST(Expm, ActionMatchesDenseExponential) {
     const Eigen::VectorXd dense = expm(a, t) * b;
     const Eigen::VectorXd action = expmv(a.sparseView(), t, b);
     EXPECT_LT((dense - action).norm(), 1e-12 * dense.norm()) << "t=" << t;
+  }
+}
+
+TEST(Expm, ReusedActionKeepsNoStateAndJointTrajectoryIsEvaluate) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Random(25, 25);
+  a.diagonal().array() -= 2.0;
+  const Eigen::SparseMatrix<double> s = a.sparseView();
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(25);
+  const ExpmAction action(s);  // reused for every t, in a scrambled order
+  for (double t : {0.37, 0.0, 3.0, 1e-4, 0.01, 0.37}) {
+    const Eigen::VectorXd fresh = ExpmAction(s)(t, b), got = action(t, b);
+    EXPECT_EQ(std::memcmp(fresh.data(), got.data(), sizeof(double) * 25), 0) << "t=" << t;
+    EXPECT_LT((got - expm(a, t) * b).norm(), 1e-12 * std::max(1.0, got.norm())) << "t=" << t;
+  }
+  // The plant alone, one block, every block: the same values as evaluate().
+  CascadeModel m;
+  Eigen::MatrixXd p = Eigen::MatrixXd::Random(6, 6);
+  p.diagonal().array() -= 1.0;
+  m.plant = std::make_shared<Eigen::SparseMatrix<double>>(p.sparseView());
+  CascadeState z;
+  z.plant = Eigen::VectorXd::Random(6);
+  for (int k = 0; k < 2; ++k) {
+    auto blk = std::make_shared<DrivenBlock>();
+    const Eigen::MatrixXd f = Eigen::MatrixXd::Random(3, 3) - 2 * Eigen::MatrixXd::Identity(3, 3);
+    blk->F = f.sparseView();
+    blk->input = {{0, 1 + k, 2.0}, {2, 4, -1.0}};
+    m.blocks.push_back(blk);
+    z.blocks.push_back(Eigen::VectorXd::Random(3));
+  }
+  for (int select : {kPlantOnly, 1, kAllBlocks}) {
+    const JointTrajectory trajectory(m, z, select);
+    for (double tau : {0.0, 0.2, 1.5}) {
+      const Eigen::VectorXd want = evaluate(m, z, tau, select), got = trajectory(tau);
+      ASSERT_EQ(want.size(), got.size());
+      EXPECT_EQ(std::memcmp(want.data(), got.data(), sizeof(double) * want.size()), 0)
+          << "select " << select << " tau " << tau;
+    }
   }
 }
 
