@@ -147,7 +147,7 @@ int ObserverDefence::parallel_workers(int items) {
 }
 
 void ObserverDefence::network_changed(events::Context& c) {
-  const auto adjacency = core::adjacency(c.spec().agents(), c.network().edges());
+  const auto& adjacency = c.network().adjacency();
   std::vector<int> candidates;
   if (configured_) {
     candidates = affected_agents(edges_, c.network().edges(), adjacency);

@@ -26,6 +26,7 @@ class NetworkState {
   int agents() const { return n_; }
   const core::EdgeList& edges() const { return effective_; }
   const std::vector<int>& neighbours(int i) const { return adj_[i]; }
+  const std::vector<std::vector<int>>& adjacency() const { return adj_; }  // of edges()
   const core::EdgeList& base() const { return base_; }
   const core::EdgeList& isolated() const { return isolated_; }
   const core::EdgeList& lost() const { return lost_; }
