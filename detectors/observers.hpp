@@ -52,8 +52,10 @@ class ObserverDefence final : public Defence {
       const std::vector<const LocalModel*>& models, const std::vector<int>& agents, events::Time t);
   // Threads for a parallel loop over `items` independent pieces of per-agent work.
   static int parallel_workers(int items);
-  static constexpr int kParallelItems = 64;
-  static constexpr int kResidualsPerItem = 256;  // residual tests go parallel from 16384
+  // From 512 agents (a parallel region costs this VM about as much as 64 agents'
+  // models: the N = 125 scale case ran 1.7 s on two threads with 64, 1.4 s with 512).
+  static constexpr int kParallelItems = 512;
+  static constexpr int kResidualsPerItem = 32;  // residual tests go parallel from 16384
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
