@@ -9,8 +9,9 @@ the exponent b of wall ~ N^b fitted by least squares on the four team sizes.
                                  [--agents 125,250,500,1000] [--seed 1] [--repeat R]
                                  [--json FILE]
 
-With --repeat R each case runs R times and the fastest run is reported (this VM's
-speed varies by up to 1.6x from run to run; the minimum is the machine's own speed).
+With --repeat R every case runs once per round, R rounds, and each case's fastest run
+is reported (this VM's speed varies by up to 1.6x from run to run; the minimum is the
+machine's own speed; rounds keep a slow phase from landing on one case only).
 """
 import argparse
 import json
@@ -63,9 +64,16 @@ def main():
                             "-o", path], check=True)
             cases.append((f"generated N={n}", n, path))
         cases.append(("example2", 84, os.path.join(root, "experiments/paper/example2.json")))
+        # Rounds over every case (not R runs of one case, then the next): a slow phase of
+        # the VM then slows one run of each case instead of all runs of one case.
+        best = {}
+        for _ in range(a.repeat):
+            for name, n, path in cases:
+                r = run(a.rescue, path, a.threads)
+                if name not in best or r[1] < best[name][1]:
+                    best[name] = r
         for name, n, path in cases:
-            summary, wall, cpu, mib = min((run(a.rescue, path, a.threads) for _ in range(a.repeat)),
-                                          key=lambda r: r[1])
+            summary, wall, cpu, mib = best[name]
             events = summary["events"]["total"]
             rows.append({"scenario": name, "agents": n, "events": events, "wall_s": wall, "cpu_s": cpu,
                          "peak_mib": mib, "threads": a.threads, "propagation": summary.get("propagation")})
