@@ -3,10 +3,8 @@
 #include <omp.h>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
-#include <map>
+#include <type_traits>
 
 #include "core/propagator.hpp"
 
@@ -425,21 +423,11 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
 namespace {
 
 // `count` stored rows of `length` entries: t = c (row . base), out[q] = t, sum[q] += t.
-// Summed in each row's own order from 0, as a row-by-row product sums them.
-template <int length>
-inline void rows_of(int count, const int* in, const double* v, const double* base, double c,
-                    double* out, double* sum) {
-  for (int q = 0; q < count; ++q, in += length, v += length) {
-    double s = 0;
-    for (int e = 0; e < length; ++e) s += v[e] * base[in[e]];
-    const double t = c * s;
-    out[q] = t;
-    sum[q] += t;
-  }
-}
-
-void rows_any(int length, int count, const int* in, const double* v, const double* base, double c,
-              double* out, double* sum) {
+// Summed in each row's own order from 0, as a row-by-row product sums them. `Length`
+// is an int, or a std::integral_constant for a loop of fixed length.
+template <class Length>
+inline void rows_of(Length length, int count, const int* in, const double* v, const double* base,
+                    double c, double* out, double* sum) {
   for (int q = 0; q < count; ++q, in += length, v += length) {
     double s = 0;
     for (int e = 0; e < length; ++e) s += v[e] * base[in[e]];
@@ -455,7 +443,7 @@ inline void run_of_rows(int length, int count, const int* in, const double* v, c
   switch (length) {
 #define RESCUE_ROWS_OF(L) \
   case L:                 \
-    return rows_of<L>(count, in, v, base, c, out, sum);
+    return rows_of(std::integral_constant<int, L>{}, count, in, v, base, c, out, sum);
     RESCUE_ROWS_OF(1)
     RESCUE_ROWS_OF(2)
     RESCUE_ROWS_OF(3)
@@ -474,7 +462,7 @@ inline void run_of_rows(int length, int count, const int* in, const double* v, c
     RESCUE_ROWS_OF(16)
 #undef RESCUE_ROWS_OF
     default:
-      return rows_any(length, count, in, v, base, c, out, sum);
+      return rows_of(length, count, in, v, base, c, out, sum);
   }
 }
 

@@ -39,23 +39,16 @@ std::array<double, kPMax + 2> abs_power_norms(const Eigen::SparseMatrix<double>&
   return out;
 }
 
+// f = exp(t (S + mu I)) b by the plan for t S: s substeps of m terms, then e^{t mu / s}.
+// All planned terms are taken: the paper's early stop compares terms with the whole
+// vector's norm, which truncates small components beside a huge one (an attacker at
+// 1e62) -- the plan's bound then holds for every component.
 template <class Sparse, class Dense>
-Dense action(const Sparse& a, double t, const Dense& b) {
-  const int n = static_cast<int>(a.rows());
-  if (n == 0 || t == 0) return b;
-  // Shift by mu = trace/n (Al-Mohy & Higham, section 3.1) to reduce the norm.
-  const double mu = a.diagonal().sum() / n;
-  Sparse identity(n, n);
-  identity.setIdentity();
-  const Sparse shifted = a - mu * identity;
-  const TaylorPlan plan = taylor_plan(Eigen::SparseMatrix<double>(shifted), t);
+Dense series(const Sparse& shifted, double mu, const TaylorPlan& plan, double t, const Dense& b) {
   if (too_stiff(plan))
     throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan.steps) +
                            " substeps of degree " + std::to_string(plan.degree) +
                            " (||t A|| too large, t = " + std::to_string(t) + " s)");
-  // All planned terms are taken: the paper's early stop compares terms with the
-  // whole vector's norm, which truncates small components beside a huge one (an
-  // attacker at 1e62) -- the plan's bound then holds for every component.
   const double eta = std::exp(t * mu / plan.steps);
   Dense f = b, v = b;
   for (int step = 0; step < plan.steps; ++step) {
@@ -67,6 +60,18 @@ Dense action(const Sparse& a, double t, const Dense& b) {
     v = f;
   }
   return f;
+}
+
+template <class Sparse, class Dense>
+Dense action(const Sparse& a, double t, const Dense& b) {
+  const int n = static_cast<int>(a.rows());
+  if (n == 0 || t == 0) return b;
+  // Shift by mu = trace/n (Al-Mohy & Higham, section 3.1) to reduce the norm.
+  const double mu = a.diagonal().sum() / n;
+  Sparse identity(n, n);
+  identity.setIdentity();
+  const Sparse shifted = a - mu * identity;
+  return series(shifted, mu, taylor_plan(Eigen::SparseMatrix<double>(shifted), t), t, b);
 }
 
 // ceil(x) steps, at least 1, clamped so the int conversion is defined for any x
@@ -156,25 +161,10 @@ ExpmAction::ExpmAction(const Eigen::SparseMatrix<double>& a) {
 }
 
 Eigen::VectorXd ExpmAction::operator()(double t, const Eigen::VectorXd& b) const {
-  // As action() for matrices, with the plan from the stored bounds.
   if (shifted_.rows() == 0 || t == 0) return b;
-  const TaylorPlan plan = taylor_plan_from_roots(roots_, t);
-  if (too_stiff(plan))
-    throw PropagationError("step too stiff for the Taylor series: " + std::to_string(plan.steps) +
-                           " substeps of degree " + std::to_string(plan.degree) +
-                           " (||t A|| too large, t = " + std::to_string(t) + " s)");
-  const double eta = std::exp(t * mu_ / plan.steps);
-  Eigen::VectorXd f = b, v = b;
-  for (int step = 0; step < plan.steps; ++step) {
-    for (int j = 1; j <= plan.degree; ++j) {
-      v = (t / (plan.steps * j)) * (shifted_ * v);
-      f += v;
-    }
-    f *= eta;
-    v = f;
-  }
-  return f;
+  return series(shifted_, mu_, taylor_plan_from_roots(roots_, t), t, b);
 }
+
 Eigen::MatrixXd expmv(const Eigen::SparseMatrix<double>& a, double t, const Eigen::MatrixXd& b) {
   // Row-major operands: each nonzero a_ik becomes one vectorised row update.
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
