@@ -7,9 +7,15 @@ add_library(rescue_core
   propagator.cpp
   cascade_propagator.cpp
   cascade_operator.cpp
+  row_runs.cpp
+  row_runs_avx2.cpp
   roots.cpp
   zero_dynamics.cpp
 )
+# The row kernel's AVX2 build (chosen at run time, where the CPU has AVX2).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  set_source_files_properties(row_runs_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+endif()
 find_package(OpenMP REQUIRED)
 target_link_libraries(rescue_core PUBLIC Eigen3::Eigen Boost::headers OpenMP::OpenMP_CXX)
 # Eigen must not parallelise its own products: our block loops are the parallelism,

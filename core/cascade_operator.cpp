@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "core/propagator.hpp"
 
@@ -214,6 +213,13 @@ std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double
 
 namespace {
 
+// The estimate of ||M_k|| that taylor_degree_from_roots compares with theta_m for every
+// degree m from 5 to 10 (p(p - 1) <= m + 1 there): blocks in its order take
+// nondecreasing degrees, whatever the step, wherever those degrees are 5 to 10.
+double degree_key(const std::array<double, 10>& roots) {
+  return std::min({roots[1], std::max(roots[2], roots[3]), std::max(roots[3], roots[4])});
+}
+
 // The plant's rows alone (they read plant columns only).
 Csr plant_rows(const Csr& m, int np) {
   Csr p;
@@ -242,16 +248,16 @@ void block_rows(const Csr& m, int np, int first, int last, Csr& b) {
 }
 
 // Rows [0, n) of (start, in, val) stored by their number of entries, stably: appends
-// their order (stored position -> row) and runs of equal length, and their entries in
-// their own order with each column through column(c), which may read `position`
-// (row -> stored position, filled first). Returns the number of runs.
+// their order (stored position -> row) and runs of equal length, and their entries, each
+// column through column(c), which may read `position` (row -> stored position, filled
+// first), laid out by interleave_run. Returns the number of runs.
 template <class Column>
 int store_by_length(const std::vector<int>& start, const std::vector<int>& in,
                     const std::vector<double>& val, std::vector<int>& order,
                     std::vector<RowRun>& runs, std::vector<int>& inner, std::vector<double>& value,
                     std::vector<int>& position, Column column) {
   const int n = static_cast<int>(start.size()) - 1;
-  const std::size_t first = order.size(), first_run = runs.size();
+  const std::size_t first = order.size(), first_run = runs.size(), first_entry = inner.size();
   for (int r = 0; r < n; ++r) order.push_back(r);
   std::stable_sort(order.begin() + first, order.end(),
                    [&](int x, int y) { return start[x + 1] - start[x] < start[y + 1] - start[y]; });
@@ -265,6 +271,10 @@ int store_by_length(const std::vector<int>& start, const std::vector<int>& in,
       inner.push_back(column(in[e]));
       value.push_back(val[e]);
     }
+  }
+  for (std::size_t g = first_run, at = first_entry; g < runs.size(); ++g) {
+    interleave_run(runs[g], inner.data() + at, value.data() + at);
+    at += static_cast<std::size_t>(runs[g].length) * runs[g].count;
   }
   return static_cast<int>(runs.size() - first_run);
 }
@@ -314,60 +324,96 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   }
   store_by_length(row_start, row_inner, row_value, plant_order_, plant_groups_, plant_inner_,
                   plant_value_, plant_position, [&](int c) { return plant_position[c]; });
-  order_.reserve(m.rows - np);
-  inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
-  value_.reserve(m.value.size() + (m.rows - np));
-  int at = np, widest = 0;
+  // Each present block's rows (own columns block-local + np, the shift folded into the
+  // diagonal, added where F has none, in column order) and its power bounds.
+  struct Rows {
+    std::vector<int> start{0}, inner;
+    std::vector<double> value;
+  };
+  std::vector<Rows> block_rows_of;
   Csr rows, scaled_rows;  // one block's rows, reused
-  std::vector<int> position;
-  for (int slot = 0; slot < slots_; ++slot) {
+  for (int slot = 0, at = np; slot < slots_; ++slot) {
     if (!model.blocks[slot]) {
       absent_.push_back(slot);
       continue;
     }
     const int d = model.blocks[slot]->dim();
-    widest = std::max(widest, d);
     block_rows(m, np, at, at + d, rows);
     block_rows(ms, np, at, at + d, scaled_rows);
     std::array<double, 10> bound = block_power_bounds(scaled_rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
-    roots_.push_back(power_roots(bound));
-    // Each row's entries, own columns block-local + np, the shift folded into the
-    // diagonal (added where F has none, in column order).
-    row_inner.clear();
-    row_value.clear();
-    row_start.assign(1, 0);
+    blocks_.push_back({slot, d, power_roots(bound)});
+    Rows& own = block_rows_of.emplace_back();
     for (int r = 0; r < d; ++r) {
       int k = rows.outer[r];
       for (; k < rows.outer[r + 1] && rows.inner[k] < np; ++k) {
-        row_inner.push_back(rows.inner[k]);
-        row_value.push_back(rows.value[k]);
+        own.inner.push_back(rows.inner[k]);
+        own.value.push_back(rows.value[k]);
       }
       bool diagonal = false;
       for (; k < rows.outer[r + 1]; ++k) {
         const int c = rows.inner[k] - np;
         if (c > r && !diagonal && mu_ != 0.0) {
-          row_inner.push_back(np + r);
-          row_value.push_back(-mu_);
+          own.inner.push_back(np + r);
+          own.value.push_back(-mu_);
           diagonal = true;
         }
         diagonal = diagonal || c == r;
-        row_inner.push_back(np + c);
-        row_value.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
+        own.inner.push_back(np + c);
+        own.value.push_back(rows.value[k] - (c == r ? mu_ : 0.0));
       }
       if (!diagonal && mu_ != 0.0) {
-        row_inner.push_back(np + r);
-        row_value.push_back(-mu_);
+        own.inner.push_back(np + r);
+        own.value.push_back(-mu_);
       }
-      row_start.push_back(static_cast<int>(row_inner.size()));
+      own.start.push_back(static_cast<int>(own.inner.size()));
     }
-    Block blk{slot,         static_cast<int>(order_.size()), d, 0, static_cast<int>(groups_.size()),
-              row_start[d], static_cast<int>(inner_.size())};
-    blk.groups =
-        store_by_length(row_start, row_inner, row_value, order_, groups_, inner_, value_, position,
-                        [&](int c) { return c < np ? plant_position[c] : np + position[c - np]; });
-    blocks_.push_back(blk);
     at += d;
+  }
+  // Chunks: blocks in the order of their bounds (so that, whatever the step, the blocks
+  // of a chunk mostly take one degree), taken together up to kChunkRows rows. A chunk's
+  // rows are stored by length together: its runs are long enough for the vector lanes.
+  std::vector<int> by_bound(blocks_.size());
+  for (std::size_t k = 0; k < blocks_.size(); ++k) by_bound[k] = static_cast<int>(k);
+  std::stable_sort(by_bound.begin(), by_bound.end(), [&](int x, int y) {
+    return degree_key(blocks_[x].roots) < degree_key(blocks_[y].roots);
+  });
+  inner_.reserve(m.value.size() + (m.rows - np));  // room for added diagonals
+  value_.reserve(m.value.size() + (m.rows - np));
+  int widest = 0;
+  std::vector<int> start, inner, position;
+  std::vector<double> value;
+  for (std::size_t next = 0; next < by_bound.size();) {
+    Chunk chunk;
+    chunk.first = static_cast<int>(order_.size());
+    chunk.first_member = static_cast<int>(members_.size());
+    chunk.first_group = static_cast<int>(groups_.size());
+    chunk.first_entry = static_cast<int>(inner_.size());
+    start.assign(1, 0);
+    inner.clear();
+    value.clear();
+    for (; next < by_bound.size(); ++next) {
+      const int k = by_bound[next], d = blocks_[k].rows;
+      if (chunk.rows > 0 && chunk.rows + d > kChunkRows) break;
+      const Rows& own = block_rows_of[k];
+      for (int r = 0; r < d; ++r) {
+        for (int e = own.start[r]; e < own.start[r + 1]; ++e) {
+          const int c = own.inner[e];
+          inner.push_back(c < np ? c : c + chunk.rows);
+          value.push_back(own.value[e]);
+        }
+        start.push_back(static_cast<int>(inner.size()));
+      }
+      members_.push_back(k);
+      ++chunk.members;
+      chunk.rows += d;
+    }
+    chunk.groups =
+        store_by_length(start, inner, value, order_, groups_, inner_, value_, position,
+                        [&](int c) { return c < np ? plant_position[c] : np + position[c - np]; });
+    chunk.entries = static_cast<int>(inner_.size()) - chunk.first_entry;
+    widest = std::max(widest, chunk.rows);
+    chunks_.push_back(chunk);
   }
   stride_ = np + widest;
 }
@@ -382,12 +428,12 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
   // is as exact).
   const CascadeOperator& o = *op_;
   bool single = taylor_degree_from_roots(o.plant_roots_, h, 1) >= 0;
-  for (std::size_t k = 0; single && k < o.roots_.size(); ++k)
-    single = taylor_degree_from_roots(o.roots_[k], h, 1) >= 0;
+  for (std::size_t k = 0; single && k < o.blocks_.size(); ++k)
+    single = taylor_degree_from_roots(o.blocks_[k].roots, h, 1) >= 0;
   std::vector<int> candidates{1};
   if (!single) {
     candidates = {taylor_plan_from_roots(o.plant_roots_, h).steps};
-    for (const auto& b : o.roots_) candidates.push_back(taylor_plan_from_roots(b, h).steps);
+    for (const auto& b : o.blocks_) candidates.push_back(taylor_plan_from_roots(b.roots, h).steps);
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -396,15 +442,20 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
     check_plan({1, steps}, h);
     const int plant = taylor_degree_from_roots(o.plant_roots_, h, steps);
     if (plant < 0) continue;
-    std::vector<int> degrees;
+    std::vector<int> degrees;  // a chunk's: the largest of its blocks'
     double work = static_cast<double>(plant) * o.plant_value_.size();
     int top = plant;
-    for (std::size_t k = 0; k < o.roots_.size(); ++k) {
-      degrees.push_back(taylor_degree_from_roots(o.roots_[k], h, steps));
-      if (degrees.back() < 0) work = std::numeric_limits<double>::infinity();
-      top = std::max(top, degrees.back());
-      const auto& b = o.blocks_[k];
-      work += static_cast<double>(degrees.back()) * b.entries;
+    for (const auto& chunk : o.chunks_) {
+      int degree = 0;
+      for (int i = 0; i < chunk.members; ++i) {
+        const int d =
+            taylor_degree_from_roots(o.blocks_[o.members_[chunk.first_member + i]].roots, h, steps);
+        degree = (d < 0 || degree < 0) ? -1 : std::max(degree, d);
+      }
+      degrees.push_back(degree);
+      if (degree < 0) work = std::numeric_limits<double>::infinity();
+      top = std::max(top, degree);
+      work += static_cast<double>(degree) * chunk.entries;
     }
     work *= steps;
     if (work < best) {
@@ -418,131 +469,72 @@ CascadeTaylor::CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h
   if (!(best < std::numeric_limits<double>::infinity()))
     throw PropagationError("no Taylor plan for the step h = " + std::to_string(h) + " s");
   check_plan(plan_, h);
+  eta_ = std::exp(h_ * o.mu_ / plan_.steps);
 }
 
-namespace {
-
-// `count` stored rows of `length` entries: t = c (row . base), out[q] = t, sum[q] += t.
-// Summed in each row's own order from 0, as a row-by-row product sums them. `Length`
-// is an int, or a std::integral_constant for a loop of fixed length.
-template <class Length>
-inline void rows_of(Length length, int count, const int* in, const double* v, const double* base,
-                    double c, double* out, double* sum) {
-  for (int q = 0; q < count; ++q, in += length, v += length) {
-    double s = 0;
-    for (int e = 0; e < length; ++e) s += v[e] * base[in[e]];
-    const double t = c * s;
-    out[q] = t;
-    sum[q] += t;
-  }
-}
-
-// One run of rows, through a loop of fixed length where there is one.
-inline void run_of_rows(int length, int count, const int* in, const double* v, const double* base,
-                        double c, double* out, double* sum) {
-  switch (length) {
-#define RESCUE_ROWS_OF(L) \
-  case L:                 \
-    return rows_of(std::integral_constant<int, L>{}, count, in, v, base, c, out, sum);
-    RESCUE_ROWS_OF(1)
-    RESCUE_ROWS_OF(2)
-    RESCUE_ROWS_OF(3)
-    RESCUE_ROWS_OF(4)
-    RESCUE_ROWS_OF(5)
-    RESCUE_ROWS_OF(6)
-    RESCUE_ROWS_OF(7)
-    RESCUE_ROWS_OF(8)
-    RESCUE_ROWS_OF(9)
-    RESCUE_ROWS_OF(10)
-    RESCUE_ROWS_OF(11)
-    RESCUE_ROWS_OF(12)
-    RESCUE_ROWS_OF(13)
-    RESCUE_ROWS_OF(14)
-    RESCUE_ROWS_OF(15)
-    RESCUE_ROWS_OF(16)
-#undef RESCUE_ROWS_OF
-    default:
-      return rows_of(length, count, in, v, base, c, out, sum);
-  }
-}
-
-// Stored rows through one term: runs of fixed length, `out` and `sum` advancing by row.
-void multiply_runs(const RowRun* runs, int count, const int* in, const double* v,
-                   const double* base, double c, double* out, double* sum) {
-  for (int g = 0; g < count; ++g) {
-    const auto [length, rows] = runs[g];
-    run_of_rows(length, rows, in, v, base, c, out, sum);
-    in += length * rows;
-    v += length * rows;
-    out += rows;
-    sum += rows;
-  }
-}
-
-}  // namespace
-
-// One block's rows through every term of a substep: u_0 = f[rows], u_j = c_j ((M -
-// mu I) [plant term j-1; u_{j-1}])[rows], f[rows] += u_j, with the block's own degree.
-// `work` holds the plant's terms as columns of op.stride_ (see plant_terms_); u_j is
-// written below the plant's j-th term. The block's rows are in their stored order
-// inside, in the model's order in `from` and `to`.
-void CascadeTaylor::advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to,
+// One chunk's rows through every term of a substep: u_0 = f[rows], u_j = c_j ((M -
+// mu I) [plant term j-1; u_{j-1}])[rows], f[rows] += u_j, with the chunk's degree, then
+// e^{h mu / s} f[rows] into `to`. `work` holds the plant's terms as columns of
+// op.stride_ (see plant_terms_); u_j is written below the plant's j-th term. `from` may
+// be `to`: the chunk's rows are all read before any is written.
+void CascadeTaylor::advance_chunk(int c, const CascadeState& from, CascadeState& to,
                                   double* work) const {
   const CascadeOperator& op = *op_;
-  const CascadeOperator::Block& b = op.blocks_[k];
-  const int n = b.rows, np = op.plant_.rows, stride = op.stride_;
-  const int* order = op.order_.data() + b.first;
+  const CascadeOperator::Chunk& chunk = op.chunks_[c];
+  const int n = chunk.rows, np = op.plant_.rows, stride = op.stride_;
+  const int* order = op.order_.data() + chunk.first;
+  // The members' states one after another (read in order: each is contiguous), then
+  // in stored order.
+  double* staged = work + static_cast<std::size_t>(plan_.degree + 2) * stride + np;
   double* f = work + static_cast<std::size_t>(plan_.degree + 1) * stride + np;
-  for (int q = 0; q < n; ++q) f[q] = work[np + q] = from[order[q]];
-  const RowRun* groups = op.groups_.data() + b.first_group;
-  const int* in0 = op.inner_.data() + b.first_entry;
-  const double* v0 = op.value_.data() + b.first_entry;
-  for (int j = 1; j <= degrees_[k]; ++j) {
-    const double c = h_ / (plan_.steps * j);
+  const int* members = op.members_.data() + chunk.first_member;
+  for (int i = 0, at = 0; i < chunk.members; ++i) {
+    const auto& b = op.blocks_[members[i]];
+    std::copy_n(from.blocks[b.slot].data(), b.rows, staged + at);
+    at += b.rows;
+  }
+  for (int q = 0; q < n; ++q) f[q] = work[np + q] = staged[order[q]];
+  const RowRun* groups = op.groups_.data() + chunk.first_group;
+  const int* in0 = op.inner_.data() + chunk.first_entry;
+  const double* v0 = op.value_.data() + chunk.first_entry;
+  for (int j = 1; j <= degrees_[c]; ++j) {
+    const double cj = h_ / (plan_.steps * j);
     const double* base = work + static_cast<std::size_t>(j - 1) * stride;
     double* out = work + static_cast<std::size_t>(j) * stride + np;
-    multiply_runs(groups, b.groups, in0, v0, base, c, out, f);
+    multiply_runs(groups, chunk.groups, in0, v0, base, cj, out, f);
   }
-  to.resize(n);
-  for (int q = 0; q < n; ++q) to[order[q]] = f[q];
+  for (int q = 0; q < n; ++q) staged[order[q]] = eta_ != 1.0 ? f[q] * eta_ : f[q];
+  for (int i = 0, at = 0; i < chunk.members; ++i) {
+    const auto& b = op.blocks_[members[i]];
+    std::copy_n(staged + at, b.rows, to.blocks[b.slot].data());
+    at += b.rows;
+  }
 }
 
 void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   // f = z; s times: v = f, then m terms v <- (h / (s j)) (M - mu I) v added to f;
-  // f *= e^{h mu / s}. Every planned term is taken (see expmv). Blocks advance their
-  // own state in place of f: from `from` in the first substep, in `to` after. The
+  // f *= e^{h mu / s}. Every planned term is taken (see expmv). Chunks advance their
+  // blocks' state in place of f: from `from` in the first substep, in `to` after. The
   // plant's terms and sum are kept in its stored order (plant_order_).
   const CascadeOperator& op = *op_;
-  const int np = op.plant_.rows, blocks = static_cast<int>(op.blocks_.size());
+  const int np = op.plant_.rows, chunks = static_cast<int>(op.chunks_.size());
   const int workers = (g_threads > 1 && op.rows_ > g_parallel_rows) ? g_threads : 1;
-  const double eta = std::exp(h_ * op.mu_ / plan_.steps);
   to.blocks.resize(op.slots_);
-  plant_terms_.resize(op.stride_, plan_.degree + 2);
+  for (const auto& b : op.blocks_) to.blocks[b.slot].resize(b.rows);  // (a no-op if from is to)
+  plant_terms_.resize(op.stride_, plan_.degree + 3);
   plant_f_.resize(np);
   plant_spare_.resize(np);
   for (int q = 0; q < np; ++q) plant_f_[q] = from.plant[op.plant_order_[q]];
   for (int step = 0; step < plan_.steps; ++step) {
     plant_terms_.col(0).head(np) = plant_f_;
-    for (int j = 1; j <= plan_.degree; ++j)  // terms past the plant's degree feed blocks only
+    for (int j = 1; j <= plan_.degree; ++j)  // terms past the plant's degree feed chunks only
       multiply_runs(op.plant_groups_.data(), static_cast<int>(op.plant_groups_.size()),
                     op.plant_inner_.data(), op.plant_value_.data(), plant_terms_.col(j - 1).data(),
                     h_ / (plan_.steps * j), plant_terms_.col(j).data(),
                     (j <= plant_degree_ ? plant_f_ : plant_spare_).data());
-    // Blocks [first, last) in one workspace. A serial run skips OpenMP entirely: even a
-    // one-thread region costs a team set-up per step.
-    auto advance_blocks = [&](int first, int last, double* work) {
-      Eigen::VectorXd start;
-      for (int k = first; k < last; ++k) {
-        Eigen::VectorXd& out = to.blocks[op.blocks_[k].slot];
-        if (step == 0) {
-          advance_block(k, from.blocks[op.blocks_[k].slot], out, work);
-        } else {
-          start = out;
-          advance_block(k, start, out, work);
-        }
-        if (eta != 1.0) out *= eta;  // (1 without a shift)
-      }
-    };
+    const CascadeState& start = step == 0 ? from : to;
+    // A serial run skips OpenMP entirely: even a one-thread region costs a team set-up
+    // per step.
     if (workers > 1) {
 #pragma omp parallel num_threads(workers)
       {
@@ -550,17 +542,18 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
         Eigen::MatrixXd copy;
         double* work = plant_terms_.data();
         if (id > 0) {
-          copy.resize(op.stride_, plan_.degree + 2);
+          copy.resize(op.stride_, plan_.degree + 3);
           for (int j = 0; j <= plan_.degree; ++j)
             copy.col(j).head(np) = plant_terms_.col(j).head(np);
           work = copy.data();
         }
-        advance_blocks(blocks * id / team, blocks * (id + 1) / team, work);
+        for (int c = chunks * id / team; c < chunks * (id + 1) / team; ++c)
+          advance_chunk(c, start, to, work);
       }
     } else {
-      advance_blocks(0, blocks, plant_terms_.data());
+      for (int c = 0; c < chunks; ++c) advance_chunk(c, start, to, plant_terms_.data());
     }
-    if (eta != 1.0) plant_f_ *= eta;
+    if (eta_ != 1.0) plant_f_ *= eta_;
   }
   to.plant.resize(np);
   for (int q = 0; q < np; ++q) to.plant[op.plant_order_[q]] = plant_f_[q];

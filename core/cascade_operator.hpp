@@ -3,16 +3,19 @@
 // block: block k's rows are those of the closed subsystem M_k = [[P, 0], [G_k, F_k]]
 // (the plant and that block alone), so each block gets the degree its own M_k needs
 // (Al-Mohy & Higham 2011, Algorithm 3.2 applied to M_k) instead of the degree of the
-// whole cascade, whose 1-norm sums every observer a plant column feeds. The plant's
-// Taylor terms are computed once and shared; blocks are independent, so they are
-// spread over threads (OpenMP). Each row's dot product has a fixed order, so results
-// are bit-identical whatever the thread count.
+// whole cascade, whose 1-norm sums every observer a plant column feeds. Blocks of like
+// bounds are stepped together in chunks, at the largest of their degrees, so that the
+// sparse products run over long runs of rows (core/row_runs.hpp). The plant's Taylor
+// terms are computed once and shared; chunks are independent, so they are spread over
+// threads (OpenMP). Each row's dot product has a fixed order, so results are
+// bit-identical whatever the thread count.
 #include <array>
 #include <memory>
 #include <vector>
 
 #include "core/cascade.hpp"
 #include "core/expm.hpp"
+#include "core/row_runs.hpp"
 
 namespace rescue::core {
 
@@ -50,13 +53,8 @@ Csr assemble_csr(const CascadeModel& model);
 std::array<double, 10> block_power_bounds(const Csr& rows, int plant_dim, double mu,
                                           const std::array<double, 10>& plant_bounds);
 
-// `count` consecutive stored rows of `length` entries each.
-struct RowRun {
-  int length = 0, count = 0;
-};
-
-// One configuration's cascade laid out for Taylor steps (per-block rows, shift,
-// power bounds): built once, shared by every step length taken under it.
+// One configuration's cascade laid out for Taylor steps (chunks of blocks, shift, power
+// bounds): built once, shared by every step length taken under it.
 class CascadeOperator {
  public:
   explicit CascadeOperator(const CascadeModel& model);
@@ -65,11 +63,20 @@ class CascadeOperator {
  private:
   friend class CascadeTaylor;
   struct Block {
-    int slot = 0;                      // index in CascadeModel::blocks
-    int first = 0;                     // its first row in order_ (and in the rows' entry offsets)
-    int rows = 0;                      // its dimension
-    int groups = 0, first_group = 0;   // its runs of equal-length rows in groups_
-    int entries = 0, first_entry = 0;  // its nonzeros, from inner_[first_entry]
+    int slot = 0;  // index in CascadeModel::blocks
+    int rows = 0;  // its dimension
+    // power_roots of its block_power_bounds (capped by the whole cascade's, which bound
+    // every principal subsystem too), of the balanced D^-1 M D where balancing lowers
+    // the norm.
+    std::array<double, 10> roots{};
+  };
+  // Blocks stepped together: their rows stored by length as one set (long runs fill the
+  // vector lanes) and taken through the largest of their degrees.
+  struct Chunk {
+    int first = 0, rows = 0;            // its stored rows: order_[first, first + rows)
+    int first_member = 0, members = 0;  // its blocks: members_[first_member, ...)
+    int first_group = 0, groups = 0;    // its runs of equal-length rows in groups_
+    int first_entry = 0, entries = 0;   // its nonzeros, from inner_[first_entry]
   };
   Csr plant_;  // the plant's rows, unshifted
   // The plant's rows stored the same way (the shift term first, every column a stored
@@ -77,30 +84,31 @@ class CascadeOperator {
   std::vector<int> plant_order_, plant_inner_;
   std::vector<double> plant_value_;
   std::vector<RowRun> plant_groups_;
-  // Every block's rows, reordered by their number of entries so that a run of rows of
-  // one length goes through one fixed-length loop (no row-length branch to mispredict).
-  // order_[first + q] is the block-local row stored at position q. A row keeps its
-  // entries in the model's order (plant entries first), so each sum adds the same
+  // Every chunk's rows, stored by their number of entries (row_runs.hpp). A row keeps
+  // its entries in the model's order (plant entries first), so each sum adds the same
   // products in the same order as a row-by-row product would. Columns index a step's
-  // workspace column: plant columns as they are, own columns at plant_dim + position.
-  // The shift is folded into the diagonal.
-  std::vector<int> order_, inner_;
+  // workspace column: plant columns at their stored position, own columns at plant_dim
+  // + the chunk's stored position. The shift is folded into the diagonal. order_[first +
+  // q] is the chunk row (its members' rows one after another) stored at position q.
+  std::vector<int> order_;
+  std::vector<int> members_, inner_;
   std::vector<double> value_;
   std::vector<RowRun> groups_;
-  std::vector<Block> blocks_;
+  std::vector<Block> blocks_;  // present blocks, in slot order
+  std::vector<Chunk> chunks_;
   std::vector<int> absent_;  // slots without a block
-  int stride_ = 0;           // a workspace column: the plant, then the largest block
+  int stride_ = 0;           // a workspace column: the plant, then the largest chunk
   int rows_ = 0, slots_ = 0;
   double mu_ = 0;  // the shift: trace / rows where it lowers the 1-norm, else 0
-  // power_roots of || |P - mu I|^p ||_1 and of each block's block_power_bounds (capped
-  // by the whole cascade's, which bound every principal subsystem too), all of the
-  // balanced D^-1 M D where balancing lowers the norm.
-  std::array<double, 10> plant_roots_{};
-  std::vector<std::array<double, 10>> roots_;
+  std::array<double, 10> plant_roots_{};  // power_roots of || |P - mu I|^p ||_1, balanced
 };
 
+// Rows of blocks a chunk gathers (a block larger than this is a chunk of its own): a
+// chunk's Taylor terms, (degree + 2) columns of them, then stay within the L1 cache.
+inline constexpr int kChunkRows = 256;
+
 // exp(h M) for one configuration and step length: the plans (one number of substeps,
-// a degree per block and for the plant) computed once.
+// a degree per chunk and for the plant) computed once.
 class CascadeTaylor {
  public:
   CascadeTaylor(std::shared_ptr<const CascadeOperator> op, double h);
@@ -110,23 +118,24 @@ class CascadeTaylor {
   // The common number of substeps and the largest degree used by any block or the plant.
   const TaylorPlan& plan() const { return plan_; }
   int plant_degree() const { return plant_degree_; }
-  int block_degree(int k) const { return degrees_[k]; }  // k-th present block
-  // Multiply-adds of one advance (terms times nonzeros over the plant and every block).
+  // Multiply-adds of one advance (terms times nonzeros over the plant and every chunk).
   double products() const { return products_; }
 
  private:
-  void advance_block(int k, const Eigen::VectorXd& from, Eigen::VectorXd& to, double* work) const;
+  void advance_chunk(int c, const CascadeState& from, CascadeState& to, double* work) const;
   std::shared_ptr<const CascadeOperator> op_;
   double h_;
+  double eta_ = 1;  // e^{h mu / steps}: the shift's factor per substep
   int plant_degree_ = 0;
   double products_ = 0;
-  std::vector<int> degrees_;
+  std::vector<int> degrees_;  // per chunk
   TaylorPlan plan_;
   Eigen::VectorXd plant_f_;      // the plant's result being accumulated (stored order)
   Eigen::VectorXd plant_spare_;  // where terms past the plant's degree are summed
   // Column j <= degree: the plant's j-th term of the current substep (rows [0,
-  // plant_dim)), then the j-th term of the block being advanced; the last column holds
-  // the block's sum. The workspace of advance_block (other threads use copies).
+  // plant_dim)), then the j-th term of the chunk being advanced; then the chunk's sum,
+  // then its members' states as they are read and written. The workspace of advance_chunk (other
+  // threads use copies).
   Eigen::MatrixXd plant_terms_;
 };
 

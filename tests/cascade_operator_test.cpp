@@ -4,11 +4,13 @@
 // whose plant columns fan out to many blocks (the case the per-block degrees are for).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/cascade.hpp"
 #include "core/cascade_operator.hpp"
 #include "core/expm.hpp"
+#include "core/row_runs.hpp"
 
 using namespace rescue;
 
@@ -122,14 +124,30 @@ TEST(CascadeOperator, PerBlockStepsMatchTheDenseJointExponential) {
       EXPECT_LE((got - want).lpNorm<Eigen::Infinity>(), 1e-13 * want.lpNorm<Eigen::Infinity>())
           << "seed " << seed << " h " << h << " steps " << stepper.plan().steps;
       EXPECT_EQ(to.blocks[1].size(), 0);  // the unused slot stays empty
-      // Never more work than the whole cascade's one plan, and here (fan-out) less.
+      // Never more work than the whole cascade's one plan (the shift adds at most one
+      // entry to a row): each block's degree is at most the whole cascade's.
       const core::Csr all = core::assemble_csr(m);
       const core::TaylorPlan whole =
           core::taylor_plan(all.abs_power_norms(joint.trace() / joint.rows()), h);
-      EXPECT_LT(stepper.products(),
-                static_cast<double>(whole.degree) * whole.steps * all.value.size())
+      EXPECT_LE(stepper.products(),
+                static_cast<double>(whole.degree) * whole.steps * (all.value.size() + all.rows))
           << "h " << h;
     }
+  }
+}
+
+TEST(CascadeOperator, FanOutCascadesTakeLowerDegreesThanTheWholeCascade) {
+  // 400 blocks (several chunks of kChunkRows rows): the whole cascade's 1-norm sums
+  // every block a plant column feeds, each block's subsystem only its own. (Measured:
+  // 0.75 to 0.80 of the whole cascade's products.)
+  const auto m = random_cascade(20, 400, 6, 15, 30.0, 4);
+  const core::Csr all = core::assemble_csr(m);
+  const double mu = all.trace() / all.rows;
+  for (double h : {0.01, 0.1, 0.7}) {
+    core::CascadeTaylor stepper(m, h);
+    const core::TaylorPlan whole = core::taylor_plan(all.abs_power_norms(mu), h);
+    EXPECT_LT(stepper.products(), 0.9 * whole.degree * whole.steps * all.value.size())
+        << "h " << h << " whole " << whole.degree << " x " << whole.steps;
   }
 }
 
@@ -208,4 +226,73 @@ TEST(CascadeOperator, SecondOrderObserversMatchTheDenseJointExponential) {
               1e-13 * want.lpNorm<Eigen::Infinity>())
         << "h " << h << " steps " << stepper.plan().steps;
   }
+}
+
+TEST(CascadeOperator, ChunksOfManyBlocksMatchTheDenseJointExponentialAndMayStepInPlace) {
+  // Blocks of 100 states (two to a chunk of kChunkRows) and of 300 (a chunk alone),
+  // with the unused slot: every chunk boundary against the dense truth.
+  for (int d : {100, 300}) {
+    const auto m = random_cascade(20, 5, d, 40, 30.0, 7);
+    const auto from = random_state(m, 8);
+    const Eigen::MatrixXd joint(core::joint_matrix(m));
+    for (double h : {0.01, 0.7}) {
+      core::CascadeTaylor stepper(m, h);
+      core::CascadeState to, in_place = from;
+      stepper.advance(from, to);
+      const Eigen::VectorXd want = core::expm(joint, h) * core::pack(m, from);
+      EXPECT_LE((core::pack(m, to) - want).lpNorm<Eigen::Infinity>(),
+                1e-13 * want.lpNorm<Eigen::Infinity>())
+          << "d " << d << " h " << h << " steps " << stepper.plan().steps;
+      stepper.advance(in_place, in_place);
+      EXPECT_EQ(core::pack(m, in_place), core::pack(m, to)) << "d " << d << " h " << h;
+    }
+  }
+}
+
+TEST(RowRuns, VectorLanesAndPortableLoopsSumEachRowAsARowByRowProduct) {
+  // Runs of every length the fixed loops cover and past them, with counts that leave
+  // 0 to 3 rows outside the groups of kRowLanes; each row against its own plain sum.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int columns = 300;
+  std::uniform_int_distribution<int> col(0, columns - 1);
+  std::vector<core::RowRun> runs;
+  std::vector<int> row_major_in;
+  std::vector<double> row_major_v;
+  for (int length = 1; length <= 19; ++length)
+    for (int count : {1, 3, 4, 6, 13}) {
+      runs.push_back({length, count});
+      for (int e = 0; e < length * count; ++e) {
+        row_major_in.push_back(col(rng));
+        row_major_v.push_back(u(rng) * std::pow(10.0, col(rng) % 9 - 4));
+      }
+    }
+  std::vector<int> in = row_major_in;
+  std::vector<double> v = row_major_v;
+  for (std::size_t g = 0, at = 0; g < runs.size(); ++g) {
+    core::interleave_run(runs[g], in.data() + at, v.data() + at);
+    at += static_cast<std::size_t>(runs[g].length) * runs[g].count;
+  }
+  std::vector<double> base(columns);
+  for (double& x : base) x = u(rng);
+  const double c = 0.37;
+  std::vector<double> want_out, want_sum;
+  for (std::size_t g = 0, at = 0; g < runs.size(); ++g)
+    for (int q = 0; q < runs[g].count; ++q, at += runs[g].length) {
+      double s = 0;
+      for (int e = 0; e < runs[g].length; ++e)
+        s += row_major_v[at + e] * base[row_major_in[at + e]];
+      want_out.push_back(c * s);
+      want_sum.push_back(1.0 + c * s);
+    }
+  const bool vector = core::vector_rows();
+  for (bool on : {false, true}) {
+    core::set_vector_rows(on);
+    std::vector<double> out(want_out.size()), sum(want_out.size(), 1.0);
+    core::multiply_runs(runs.data(), static_cast<int>(runs.size()), in.data(), v.data(),
+                        base.data(), c, out.data(), sum.data());
+    EXPECT_EQ(out, want_out) << "vector " << core::vector_rows();
+    EXPECT_EQ(sum, want_sum) << "vector " << core::vector_rows();
+  }
+  core::set_vector_rows(vector);
 }
