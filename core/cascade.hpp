@@ -30,6 +30,12 @@ struct CascadeState {
   std::vector<Eigen::VectorXd> blocks;  // same slots as CascadeModel::blocks
 };
 
+// Gives `state` sizes.size() block slots, slot k of sizes[k] entries (contents
+// unspecified), reusing the buffers it holds: buffers of the wrong size move to slots
+// that need their size before any is reallocated, so a state recycled from an earlier
+// configuration costs an allocation only for the sizes it lacks.
+void fit_blocks(CascadeState& state, const std::vector<int>& sizes);
+
 // Which part of the system a joint view holds: every block, the plant alone, or
 // the plant and one block (a block index >= 0).
 inline constexpr int kAllBlocks = -1;

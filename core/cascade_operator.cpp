@@ -293,6 +293,7 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   const int np = model.plant_dim();
   rows_ = m.rows;
   slots_ = static_cast<int>(model.blocks.size());
+  slot_rows_.assign(slots_, 0);
   plant_ = plant_rows(m, np);
   // Degrees are chosen from the bounds of the balanced D^-1 M D (Al-Mohy & Higham 2011,
   // sec. 3: balancing may reduce the norms); D is a power of two per state, so the series
@@ -333,16 +334,14 @@ CascadeOperator::CascadeOperator(const CascadeModel& model) {
   std::vector<Rows> block_rows_of;
   Csr rows, scaled_rows;  // one block's rows, reused
   for (int slot = 0, at = np; slot < slots_; ++slot) {
-    if (!model.blocks[slot]) {
-      absent_.push_back(slot);
-      continue;
-    }
+    if (!model.blocks[slot]) continue;
     const int d = model.blocks[slot]->dim();
     block_rows(m, np, at, at + d, rows);
     block_rows(ms, np, at, at + d, scaled_rows);
     std::array<double, 10> bound = block_power_bounds(scaled_rows, np, mu_, plant_bounds);
     for (int p = 1; p <= 9; ++p) bound[p] = std::min(bound[p], whole[p]);
     blocks_.push_back({slot, d, power_roots(bound)});
+    slot_rows_[slot] = d;
     Rows& own = block_rows_of.emplace_back();
     for (int r = 0; r < d; ++r) {
       int k = rows.outer[r];
@@ -519,8 +518,7 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   const CascadeOperator& op = *op_;
   const int np = op.plant_.rows, chunks = static_cast<int>(op.chunks_.size());
   const int workers = (g_threads > 1 && op.rows_ > g_parallel_rows) ? g_threads : 1;
-  to.blocks.resize(op.slots_);
-  for (const auto& b : op.blocks_) to.blocks[b.slot].resize(b.rows);  // (a no-op if from is to)
+  if (&to != &from) fit_blocks(to, op.slot_rows_);
   plant_terms_.resize(op.stride_, plan_.degree + 3);
   plant_f_.resize(np);
   plant_spare_.resize(np);
@@ -557,7 +555,6 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   }
   to.plant.resize(np);
   for (int q = 0; q < np; ++q) to.plant[op.plant_order_[q]] = plant_f_[q];
-  for (int slot : op.absent_) to.blocks[slot].resize(0);
 }
 
 }  // namespace rescue::core

@@ -96,8 +96,8 @@ class CascadeOperator {
   std::vector<RowRun> groups_;
   std::vector<Block> blocks_;  // present blocks, in slot order
   std::vector<Chunk> chunks_;
-  std::vector<int> absent_;  // slots without a block
-  int stride_ = 0;           // a workspace column: the plant, then the largest chunk
+  std::vector<int> slot_rows_;  // every slot's dimension (0 without a block)
+  int stride_ = 0;              // a workspace column: the plant, then the largest chunk
   int rows_ = 0, slots_ = 0;
   double mu_ = 0;  // the shift: trace / rows where it lowers the 1-norm, else 0
   std::array<double, 10> plant_roots_{};  // power_roots of || |P - mu I|^p ||_1, balanced

@@ -296,3 +296,26 @@ TEST(RowRuns, VectorLanesAndPortableLoopsSumEachRowAsARowByRowProduct) {
   }
   core::set_vector_rows(vector);
 }
+
+TEST(CascadeState, FitBlocksGivesEverySlotItsSizeReusingTheBuffersItHolds) {
+  core::CascadeState s;
+  s.blocks = {Eigen::VectorXd(2), Eigen::VectorXd(44), Eigen::VectorXd(), Eigen::VectorXd(7)};
+  const double* two = s.blocks[0].data();
+  const double* forty_four = s.blocks[1].data();
+  // Two slots trade shapes, one appears, one slot goes: no buffer is reallocated.
+  core::fit_blocks(s, {44, 2, 7});
+  ASSERT_EQ(s.blocks.size(), 3u);
+  EXPECT_EQ(s.blocks[0].size(), 44);
+  EXPECT_EQ(s.blocks[1].size(), 2);
+  EXPECT_EQ(s.blocks[2].size(), 7);
+  EXPECT_EQ(s.blocks[0].data(), forty_four);
+  EXPECT_EQ(s.blocks[1].data(), two);
+  // A shape given up before is found again among the spares.
+  const double* seven = s.blocks[2].data();
+  core::fit_blocks(s, {44, 2, 0});
+  EXPECT_EQ(s.blocks[2].size(), 0);
+  core::fit_blocks(s, {7, 2, 44});
+  EXPECT_EQ(s.blocks[0].data(), seven);
+  EXPECT_EQ(s.blocks[2].data(), forty_four);
+  EXPECT_EQ(s.blocks[1].data(), two);  // a slot that fits keeps its buffer
+}
