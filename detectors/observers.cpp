@@ -36,6 +36,7 @@ ObserverDefence::ObserverDefence(const DetectorSpec& detector, const events::Sim
 
 void ObserverDefence::start(events::Context& c) {
   for (auto& o : observers_) o.block = c.add_block();
+  c.keep_segments_for(detector_.sample_period);  // crossing_time looks one period back
   c.schedule(0, events::Phase::sample, *this, kSample);
 }
 

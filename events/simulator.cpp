@@ -179,12 +179,16 @@ void Simulator::run() {
 void Simulator::advance_to(Time t) {
   Context& c = context_;
   const core::CascadeModel& model = c.model();
-  if (c.recent_.size() < Context::kRecentSegments) {
-    c.recent_.emplace_back();
-  } else {
-    c.recent_.push_back(std::move(c.recent_.front()));  // reuse the oldest slot's storage
+  // The newest segment no reader needs any more (or the oldest, when the ring is full)
+  // lends its buffers to the new one.
+  std::optional<Segment> spare;
+  while (!c.recent_.empty() &&
+         (c.recent_.size() >= Context::kRecentSegments ||
+          (c.lookback_ >= 0 && c.recent_.front().end <= c.now_ - c.lookback_))) {
+    spare = std::move(c.recent_.front());
     c.recent_.pop_front();
   }
+  c.recent_.push_back(spare ? std::move(*spare) : Segment{});
   // The segment keeps the start state by swapping buffers (no copy); the propagator
   // writes the end state into the recycled buffer.
   Segment& seg = c.recent_.back();

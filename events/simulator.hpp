@@ -5,6 +5,7 @@
 //   loop { next event time (or an earlier witness crossing); advance plant and
 //          driven blocks in closed form to it; apply that instant's events in
 //          phase order, committing network changes once per phase }
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <memory>
@@ -112,6 +113,11 @@ class Context {
   // The most recent propagated intervals, oldest first (at most kRecentSegments).
   static constexpr std::size_t kRecentSegments = 8;
   const std::deque<Segment>& recent_segments() const { return recent_; }
+  // A reader of recent_segments() says it only ever reads segments that end less than
+  // `span` before the present: older ones are then recycled first, so the buffers a
+  // step writes are ones it wrote a moment ago, still in cache (a 1,000-agent team's
+  // state is 0.3 MB; eight of them are not). Until a reader says so, all are kept.
+  void keep_segments_for(Time span) { lookback_ = std::max(lookback_, span); }
   const Segment& last_segment() const { return recent_.back(); }
 
   const std::map<std::string, std::int64_t>& event_counts() const { return counts_; }
@@ -137,6 +143,7 @@ class Context {
   bool plant_dirty_ = true, blocks_dirty_ = true;
   std::uint64_t revision_ = 0;
   std::deque<Segment> recent_;
+  Time lookback_ = -1;  // keep_segments_for's longest span (-1: none said, keep all)
   std::map<std::string, std::int64_t> counts_;
   std::int64_t total_events_ = 0;
   std::shared_ptr<void> digest_;  // OpenSSL EVP_MD_CTX

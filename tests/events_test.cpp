@@ -327,3 +327,50 @@ TEST(Loop, FingerprintIsReproducibleAndIndependentOfPropagation) {
   spec->seed = 9;
   EXPECT_NE(simulate(spec).fingerprint, a.fingerprint);
 }
+
+namespace {
+
+// Reads the recent segments at every one of its samples, `span` back (as the observers'
+// crossing_time does one sample period back).
+struct LookBack : events::Participant {
+  events::Time span = 0, period = 0;
+  int samples = 0, segments_seen = 0;
+  void start(events::Context& c) override {
+    c.keep_segments_for(span);
+    c.schedule(period, events::Phase::sample, *this);
+  }
+  void handle(const events::Event&, events::Context& c) override {
+    const auto& r = c.recent_segments();
+    ASSERT_FALSE(r.empty());
+    EXPECT_EQ(r.back().end, c.now());
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) EXPECT_EQ(r[i].end, r[i + 1].start);
+    // Everything it reads is there: the segments reach back past now - span...
+    EXPECT_TRUE(r.front().start <= c.now() - span || r.front().start == 0 ||
+                r.size() == events::Context::kRecentSegments)
+        << "t " << events::to_seconds(c.now());
+    // ...and none that ended before the last step began, span back, is kept.
+    EXPECT_GT(r.front().end, r.back().start - span) << "t " << events::to_seconds(c.now());
+    ++samples;
+    segments_seen += static_cast<int>(r.size());
+    c.schedule(c.now() + period, events::Phase::sample, *this);
+  }
+};
+
+}  // namespace
+
+TEST(Loop, SegmentsAReaderLooksBackToAreKeptAndOlderOnesRecycled) {
+  auto spec = spec_for(4, {{0, 1}, {1, 2}, {2, 3}}, 3.0);
+  spec->topology.modes.push_back({{0, 2}, {1, 3}});
+  spec->topology.dwell = {from_seconds(0.013), from_seconds(0.007)};  // switches between samples
+  events::Simulator sim(spec, core::make_propagator(core::PropagationMethod::sparse));
+  auto schedules = events::make_schedules(*spec);
+  for (auto& s : schedules) sim.add(*s);
+  LookBack reader;
+  reader.span = reader.period = from_seconds(0.05);
+  sim.add(reader);
+  sim.run();
+  EXPECT_EQ(reader.samples, 59);
+  // About 0.05 / 0.01 segments a sample period: more than one, fewer than the ring.
+  EXPECT_GT(reader.segments_seen, 3 * reader.samples);
+  EXPECT_LT(reader.segments_seen, 8 * reader.samples);
+}
