@@ -36,8 +36,10 @@ bool vector_rows() {
 
 void interleave_run(RowRun run, int* inner, double* value) {
   const int length = run.length, group = kRowLanes * length;
-  std::vector<int> in(group);
-  std::vector<double> v(group);
+  thread_local std::vector<int> in;    // one group, entry-major (reused: operators are
+  thread_local std::vector<double> v;  // built at every network change)
+  in.resize(group);
+  v.resize(group);
   for (int first = 0; first + kRowLanes <= run.count; first += kRowLanes) {
     for (int l = 0; l < kRowLanes; ++l)
       for (int e = 0; e < length; ++e) {
