@@ -16,19 +16,20 @@ option(RESCUE_WITH_MPI "Build MPI campaign support when MPI is found" ON)
 option(RESCUE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
-if(RESCUE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+# The sanitizer pass (preset asan: clang, -O1 -gline-tables-only) builds the tests and,
+# with RESCUE_FUZZ, the libFuzzer targets in one tree: everything is checked by
+# ASan/UBSan and instrumented for libFuzzer's coverage; only the fuzz/ executables link
+# libFuzzer's main (-fsanitize=fuzzer).
+if(RESCUE_SANITIZE OR RESCUE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(RESCUE_FUZZ)
-  # Everything is instrumented for libFuzzer's coverage and checked by ASan/UBSan;
-  # only the fuzz/ executables link libFuzzer's main (-fsanitize=fuzzer).
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "RESCUE_FUZZ needs clang and libFuzzer: cmake --preset fuzz")
+    message(FATAL_ERROR "RESCUE_FUZZ needs clang and libFuzzer: cmake --preset asan")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Link Boost.Graph (with the part of Boost.Regex it uses, and so no ICU), OpenSSL's
@@ -65,18 +66,6 @@ if(RESCUE_WITH_MPI)
     message(STATUS "MPI not found: campaigns run on threads only (RESCUE_WITH_MPI ignored)")
   endif()
 endif()
-
-# The version string and git commit go into every run's provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE RESCUE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT RESCUE_GIT_COMMIT)
-  set(RESCUE_GIT_COMMIT "unknown")
-endif()
-
-# Includes are spelled from the project root: #include "core/expm.hpp".
-include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(core)
 add_subdirectory(graph)

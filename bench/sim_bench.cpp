@@ -2,7 +2,7 @@
 // Compare with the Python reference on the same machine (README, "Performance").
 #include <benchmark/benchmark.h>
 
-#include "experiments/run.hpp"
+#include "experiments/run/run.hpp"
 
 namespace {
 

@@ -1,4 +1,5 @@
-# Writes OUT with the current git commit; touches it only when the commit changes.
+# Writes OUT with the project VERSION and the current git commit (the provenance of every
+# run); touches it only when one of them changes.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
                 OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SRC}
@@ -8,7 +9,7 @@ if(NOT commit)
 elseif(dirty)
   set(commit "${commit}-dirty")
 endif()
-set(text "namespace rescue::experiments { extern const char* const kGitCommit; const char* const kGitCommit = \"${commit}\"; }\n")
+set(text "namespace rescue::experiments {\nextern const char* const kVersion;\nextern const char* const kGitCommit;\nconst char* const kVersion = \"${VERSION}\";\nconst char* const kGitCommit = \"${commit}\";\n}\n")
 if(EXISTS ${OUT})
   file(READ ${OUT} old)
 endif()

@@ -16,6 +16,9 @@ add_library(rescue_core
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   set_source_files_properties(row_runs_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 endif()
+# Includes are spelled from the project root (#include "core/expm.hpp"); every library
+# and executable gets that path from here, through its link to rescue_core.
+target_include_directories(rescue_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(OpenMP REQUIRED)
 target_link_libraries(rescue_core PUBLIC Eigen3::Eigen Boost::headers OpenMP::OpenMP_CXX)
 # Eigen must not parallelise its own products: our block loops are the parallelism,

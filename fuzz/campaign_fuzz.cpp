@@ -1,8 +1,8 @@
 // The campaign loader: bytes -> load_campaign_text -> validation of the sweep points
 // (what `rescue campaign run` does before any run). The file is placed in
 // experiments/campaigns/, so the project's campaigns resolve their base scenarios.
-#include "experiments/campaign.hpp"
-#include "experiments/campaign_resolve.hpp"
+#include "experiments/campaign/campaign.hpp"
+#include "experiments/campaign/resolve.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

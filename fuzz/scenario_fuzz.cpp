@@ -1,7 +1,7 @@
 // The scenario loader: bytes -> parse_json_text -> parse_scenario. Relative graph
 // and sample files resolve against fuzz/data (seeds there: g4.*, attack.csv).
-#include "experiments/json_reader.hpp"
-#include "experiments/scenario.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

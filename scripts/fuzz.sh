@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift $(($# > 0 ? 1 : 0))
 RESCUE_WITH_FUZZ=1 bash scripts/install-deps.sh
-cmake --preset fuzz >/dev/null
+cmake --preset asan >/dev/null
 cmake --build --preset fuzz -j "${RESCUE_FUZZ_BUILD_JOBS:-$(nproc)}"
 
 targets=("$@")

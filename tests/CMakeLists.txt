@@ -16,10 +16,10 @@ rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)
 
 rescue_test(experiments_tests experiments_test.cpp)
-target_link_libraries(experiments_tests PRIVATE rescue_experiments)
+target_link_libraries(experiments_tests PRIVATE rescue_run)
 
 rescue_test(campaign_tests campaign_test.cpp)
-target_link_libraries(campaign_tests PRIVATE rescue_experiments)
+target_link_libraries(campaign_tests PRIVATE rescue_campaign)
 
 rescue_test(campaign_e2e_tests campaign_e2e_test.cpp)
 target_link_libraries(campaign_e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
@@ -39,7 +39,7 @@ target_link_libraries(bad_inputs_tests PRIVATE Eigen3::Eigen nlohmann_json::nloh
 add_dependencies(bad_inputs_tests rescue)
 
 rescue_test(determinism_tests determinism_test.cpp)
-target_link_libraries(determinism_tests PRIVATE rescue_experiments)
+target_link_libraries(determinism_tests PRIVATE rescue_run)
 add_dependencies(determinism_tests rescue)
 
 rescue_test(guards_tests guards_test.cpp)
@@ -50,20 +50,20 @@ rescue_test(detectors_tests detectors_test.cpp)
 target_link_libraries(detectors_tests PRIVATE rescue_detectors)
 
 rescue_test(paper_tests paper_test.cpp)
-target_link_libraries(paper_tests PRIVATE rescue_experiments)
+target_link_libraries(paper_tests PRIVATE rescue_run)
 
 rescue_test(scale_tests scale_test.cpp)
-target_link_libraries(scale_tests PRIVATE rescue_experiments)
+target_link_libraries(scale_tests PRIVATE rescue_run)
 
 rescue_test(zda_tests zda_test.cpp)
-target_link_libraries(zda_tests PRIVATE rescue_experiments)
+target_link_libraries(zda_tests PRIVATE rescue_checks)
 
 rescue_test(checks_tests checks_test.cpp)
-target_link_libraries(checks_tests PRIVATE rescue_experiments)
+target_link_libraries(checks_tests PRIVATE rescue_checks)
 add_dependencies(checks_tests rescue)
 
 rescue_test(campaign_checks_tests campaign_checks_test.cpp campaign_checks_e2e_test.cpp)
-target_link_libraries(campaign_checks_tests PRIVATE rescue_experiments)
+target_link_libraries(campaign_checks_tests PRIVATE rescue_campaign)
 add_dependencies(campaign_checks_tests rescue)
 if(RESCUE_HAVE_MPI AND RESCUE_MPIEXEC)
   target_compile_definitions(campaign_checks_tests PRIVATE RESCUE_MPIEXEC="${RESCUE_MPIEXEC}")

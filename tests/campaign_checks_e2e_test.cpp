@@ -10,8 +10,8 @@
 #include <set>
 
 #include "campaign_checks_support.hpp"
-#include "experiments/checks.hpp"
-#include "experiments/results_store.hpp"
+#include "experiments/campaign/results_store.hpp"
+#include "experiments/checks/checks.hpp"
 
 using namespace rescue;
 using namespace rescue::experiments;

@@ -6,11 +6,11 @@
 
 #include "campaign_checks_support.hpp"
 #include "core/input_error.hpp"
-#include "experiments/campaign.hpp"
-#include "experiments/campaign_checks.hpp"
-#include "experiments/campaign_report.hpp"
-#include "experiments/campaign_stats.hpp"
-#include "experiments/results_store.hpp"
+#include "experiments/campaign/campaign.hpp"
+#include "experiments/campaign/checks.hpp"
+#include "experiments/campaign/report.hpp"
+#include "experiments/campaign/results_store.hpp"
+#include "experiments/campaign/stats.hpp"
 
 using namespace rescue;
 using namespace rescue::experiments;

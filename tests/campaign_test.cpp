@@ -7,15 +7,15 @@
 #include <set>
 
 #include "core/input_error.hpp"
-#include "experiments/campaign.hpp"
-#include "experiments/campaign_record.hpp"
-#include "experiments/campaign_report.hpp"
-#include "experiments/campaign_resolve.hpp"
-#include "experiments/campaign_stats.hpp"
-#include "experiments/json_path.hpp"
-#include "experiments/placement.hpp"
-#include "experiments/results_store.hpp"
-#include "experiments/run_pool.hpp"
+#include "experiments/campaign/campaign.hpp"
+#include "experiments/campaign/placement.hpp"
+#include "experiments/campaign/record.hpp"
+#include "experiments/campaign/report.hpp"
+#include "experiments/campaign/resolve.hpp"
+#include "experiments/campaign/results_store.hpp"
+#include "experiments/campaign/run_pool.hpp"
+#include "experiments/campaign/stats.hpp"
+#include "experiments/scenario/json_path.hpp"
 #include "support.hpp"
 
 using namespace rescue;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "experiments/checks.hpp"
-#include "experiments/scenario.hpp"
+#include "experiments/checks/checks.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "graph/generators.hpp"
 #include "support.hpp"
 

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cascade_operator.hpp"
-#include "experiments/run.hpp"
+#include "experiments/run/run.hpp"
 #include "support.hpp"
 
 using namespace rescue;

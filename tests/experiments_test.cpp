@@ -9,10 +9,10 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/input_error.hpp"
-#include "experiments/json_reader.hpp"
-#include "experiments/run.hpp"
-#include "experiments/scenario.hpp"
-#include "experiments/switching.hpp"
+#include "experiments/run/run.hpp"
+#include "experiments/run/switching.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "support.hpp"
 
 using namespace rescue;

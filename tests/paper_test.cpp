@@ -5,7 +5,7 @@
 
 #include <set>
 
-#include "experiments/run.hpp"
+#include "experiments/run/run.hpp"
 #include "support.hpp"
 
 using namespace rescue;

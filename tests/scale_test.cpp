@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/cascade_operator.hpp"
-#include "experiments/run.hpp"
-#include "experiments/scale_scenario.hpp"
-#include "experiments/scenario.hpp"
+#include "experiments/run/run.hpp"
+#include "experiments/scenario/scale_scenario.hpp"
+#include "experiments/scenario/scenario.hpp"
 
 using namespace rescue;
 using nlohmann::json;

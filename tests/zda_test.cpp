@@ -1,13 +1,13 @@
-// Zero-dynamics attacks (experiments/zda.hpp) and the pencil machinery under them
+// Zero-dynamics attacks (experiments/scenario/zda.hpp) and the pencil machinery under them
 // (core/zero_dynamics.hpp), against independent truths: the Rosenbrock identity
 // P(lambda) [x0; u0] = 0 and the cooperative agents' trajectory of the attack-free run.
 #include <gtest/gtest.h>
 
 #include "core/zero_dynamics.hpp"
-#include "experiments/attacked_system.hpp"
-#include "experiments/checks.hpp"
-#include "experiments/run.hpp"
-#include "experiments/scenario.hpp"
+#include "experiments/checks/checks.hpp"
+#include "experiments/run/run.hpp"
+#include "experiments/scenario/attacked_system.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "support.hpp"
 
 using namespace rescue;

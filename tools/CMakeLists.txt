@@ -7,7 +7,6 @@ add_executable(rescue
   campaign_command.cpp
   check_command.cpp
 )
-target_compile_definitions(rescue PRIVATE RESCUE_VERSION="${PROJECT_VERSION}" RESCUE_GIT="${RESCUE_GIT_COMMIT}"
-                                          RESCUE_PYTHON="/usr/bin/python3"
+target_compile_definitions(rescue PRIVATE RESCUE_PYTHON="/usr/bin/python3"
                                           RESCUE_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot")
-target_link_libraries(rescue PRIVATE rescue_experiments CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(rescue PRIVATE rescue_campaign CLI11::CLI11 spdlog::spdlog)

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
-#include "experiments/campaign_runner.hpp"
-#include "experiments/results_store.hpp"
+#include "experiments/campaign/results_store.hpp"
+#include "experiments/campaign/runner.hpp"
 #include "tools/commands.hpp"
 
 extern char** environ;

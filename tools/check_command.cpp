@@ -1,10 +1,10 @@
 // `rescue check SCENARIO.json`: the paper's theorem checks on a scenario
-// (experiments/checks.hpp). Parse, call experiments, print. Exit 0 whatever the verdicts.
+// (experiments/checks/checks.hpp). Parse, call experiments, print. Exit 0 whatever the verdicts.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
-#include "experiments/checks.hpp"
+#include "experiments/checks/checks.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {

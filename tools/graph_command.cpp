@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
-#include "experiments/graph_json.hpp"
+#include "experiments/run/graph_json.hpp"
 #include "graph/generators.hpp"
 #include "graph/io.hpp"
 #include "graph/metrics.hpp"

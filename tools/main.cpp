@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/input_error.hpp"
+#include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
                  "Log verbosity on stderr: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
-  app.set_version_flag("--version", std::string("rescue-sim ") + RESCUE_VERSION);
+  app.set_version_flag("--version", std::string("rescue-sim ") + rescue::experiments::version());
   app.parse_complete_callback([&] {
     auto logger = spdlog::stderr_color_st("rescue");
     spdlog::set_default_logger(logger);

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "core/input_error.hpp"
-#include "experiments/graph_json.hpp"
-#include "experiments/switching.hpp"
+#include "experiments/run/graph_json.hpp"
+#include "experiments/run/switching.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {

@@ -8,8 +8,8 @@
 
 #include "core/cascade_operator.hpp"
 #include "core/input_error.hpp"
-#include "experiments/atomic_file.hpp"
-#include "experiments/run.hpp"
+#include "experiments/run/atomic_file.hpp"
+#include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
-#include "experiments/atomic_file.hpp"
-#include "experiments/scale_scenario.hpp"
+#include "experiments/run/atomic_file.hpp"
+#include "experiments/scenario/scale_scenario.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {

@@ -1,0 +1,264 @@
+#include "experiments/campaign/campaign.hpp"
+
+#include "core/input_error.hpp"
+#include "experiments/campaign/checks.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+std::string keyed(const char* section, const std::string& key) {
+  return std::string(section) + "[\"" + key + "\"]";
+}
+
+JsonPath read_path(const std::string& file, const char* section, const std::string& key) {
+  JsonPath path;
+  try {
+    path = JsonPath::parse(key);
+  } catch (const std::invalid_argument& e) {
+    throw core::InputError(file, keyed(section, key), e.what());
+  }
+  if (path.steps().size() == 1 && path.text() == "seed")
+    throw core::InputError(file, keyed(section, key),
+                           "the run's seed is derived from the campaign seed, point and "
+                           "repetition; it cannot be set, swept or randomized");
+  return path;
+}
+
+void require_path(const ordered_json& scenario, const JsonPath& path, const std::string& file,
+                  const char* section) {
+  try {
+    path.find(scenario);
+  } catch (const std::invalid_argument& e) {
+    const bool missing_key = std::string(e.what()).find("has no key") != std::string::npos;
+    throw core::InputError(
+        file, keyed(section, path.text()),
+        std::string("unknown path in the scenario: ") + e.what() +
+            (missing_key ? "; add it with \"set\" if the scenario lacks it" : ""));
+  }
+}
+
+// `r` reads the distribution strictly; `ordered` is the same value in the file's key order.
+Distribution read_distribution(const JsonReader& r, const ordered_json& ordered) {
+  r.expect_object();
+  if (r.json().size() != 1)
+    r.fail(
+        "expected exactly one of {\"uniform\": [a, b]}, {\"normal\": [mu, sigma]}, "
+        "{\"choice\": [v, ...]}");
+  r.allow_only({"uniform", "normal", "choice"});
+  Distribution d;
+  if (auto u = r.find("uniform")) {
+    u->size(2, 2);
+    d.a = (*u)[0].number(-kMaxMagnitude, kMaxMagnitude);
+    d.b = (*u)[1].number(-kMaxMagnitude, kMaxMagnitude);
+    if (d.a > d.b) u->fail("expected uniform [a, b] with a <= b");
+  } else if (auto n = r.find("normal")) {
+    d.kind = Distribution::Kind::normal;
+    n->size(2, 2);
+    d.a = (*n)[0].number(-kMaxMagnitude, kMaxMagnitude);
+    d.b = (*n)[1].number(-kMaxMagnitude, kMaxMagnitude);
+    if (d.b < 0) (*n)[1].fail("expected normal [mu, sigma] with sigma >= 0");
+  } else {
+    d.kind = Distribution::Kind::choice;
+    const JsonReader c = r.at("choice");
+    if (c.size() == 0) c.fail("expected a non-empty list of choices");
+    d.choices.assign(ordered["choice"].begin(), ordered["choice"].end());
+  }
+  return d;
+}
+
+Placement read_placement(const JsonReader& r) {
+  Placement p;
+  const std::string kind = r.at("kind").one_of({"random_f_total", "max_degree", "random_f_local"});
+  p.kind = kind == "max_degree"       ? Placement::Kind::max_degree
+           : kind == "random_f_local" ? Placement::Kind::random_f_local
+                                      : Placement::Kind::random_f_total;
+  if (p.kind == Placement::Kind::random_f_local) {
+    r.allow_only({"kind", "F", "count", "window", "delta"});
+    p.count = static_cast<int>(r.at("count").integer(0, kMaxAgents));
+    if (auto w = r.find("window")) p.window = w->positive(1e6);
+    if (auto d = r.find("delta")) p.delta = d->positive(1.0);
+  } else {
+    r.allow_only({"kind", "F"});
+  }
+  p.F = static_cast<int>(r.at("F").integer(0, kMaxAgents));
+  return p;
+}
+
+// The base scenario as an ordered object (key order kept for `campaign show`), with its
+// file's name and folder, and the text that enters the campaign's identity.
+struct BaseScenario {
+  ordered_json json;
+  std::string file, text;
+  std::filesystem::path dir;
+};
+
+BaseScenario read_base(const JsonReader& r, const ordered_json& ordered,
+                       const std::filesystem::path& campaign_dir) {
+  BaseScenario base;
+  if (r.json().is_object()) {
+    base.json = ordered;
+    base.file = r.file() + " (inline scenario)";
+    base.dir = campaign_dir;
+    return base;
+  }
+  const std::filesystem::path name = r.string();
+  const std::filesystem::path path = name.is_absolute() ? name : campaign_dir / name;
+  base.file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    r.fail("expected a readable scenario file, and " + base.file + " is not one");
+  read_json_file(base.file, &base.text);  // strict: duplicate keys, depth, size
+  base.json = ordered_json::parse(base.text);
+  if (!base.json.is_object()) r.fail("expected the scenario file to hold a JSON object");
+  base.dir = path.parent_path();
+  return base;
+}
+
+// "set": {path: value}, applied to the base scenario in the file's order.
+void apply_set(const json& j, const ordered_json& ordered, const std::string& file,
+               ordered_json& base) {
+  JsonReader(j.at("set"), file, "set").expect_object();
+  for (const auto& [key, value] : ordered["set"].items()) {
+    const JsonPath p = read_path(file, "set", key);
+    try {
+      p.set(base, value);
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError(file, keyed("set", key),
+                             std::string("unknown path in the scenario: ") + e.what());
+    }
+  }
+}
+
+std::vector<SweepAxis> read_sweep(const json& j, const ordered_json& ordered,
+                                  const std::string& file, const ordered_json& base) {
+  JsonReader(j.at("sweep"), file, "sweep").expect_object();
+  std::vector<SweepAxis> sweep;
+  for (const auto& [key, values] : ordered["sweep"].items()) {
+    const JsonReader list(j.at("sweep").at(key), file, keyed("sweep", key));
+    if (list.size() == 0) list.fail("expected a non-empty list of values");
+    SweepAxis axis{read_path(file, "sweep", key), {values.begin(), values.end()}};
+    require_path(base, axis.path, file, "sweep");
+    sweep.push_back(std::move(axis));
+  }
+  return sweep;
+}
+
+std::vector<Randomization> read_randomize(const json& j, const ordered_json& ordered,
+                                          const std::string& file, const ordered_json& base) {
+  JsonReader(j.at("randomize"), file, "randomize").expect_object();
+  std::vector<Randomization> randomize;
+  for (const auto& [key, spec] : ordered["randomize"].items()) {
+    const JsonReader r(j.at("randomize").at(key), file, keyed("randomize", key));
+    Randomization rnd{read_path(file, "randomize", key), read_distribution(r, spec)};
+    require_path(base, rnd.path, file, "randomize");
+    if (j.contains("sweep") && j.at("sweep").contains(key))
+      r.fail("this path is also swept; a value cannot be both");
+    randomize.push_back(std::move(rnd));
+  }
+  return randomize;
+}
+
+std::size_t count_points(const std::vector<SweepAxis>& sweep, const std::string& file,
+                         int repetitions) {
+  std::size_t points = 1;
+  for (const auto& axis : sweep) {
+    points *= axis.values.size();
+    if (points > kMaxPoints)
+      throw core::InputError(file, "sweep",
+                             "more than " + std::to_string(kMaxPoints) + " sweep points");
+  }
+  if (points * static_cast<std::size_t>(repetitions) > kMaxRuns)
+    throw core::InputError(file, "repetitions",
+                           "more than " + std::to_string(kMaxRuns) + " runs in all");
+  return points;
+}
+
+}  // namespace
+
+ordered_json Distribution::draw(core::RandomStream& random) const {
+  switch (kind) {
+    case Kind::uniform:
+      return a + (b - a) * random.uniform();
+    case Kind::normal:
+      return a + b * random.normal();
+    case Kind::choice:
+      break;
+  }
+  return choices[random.below(choices.size())];
+}
+
+std::size_t Campaign::points() const {
+  std::size_t n = 1;
+  for (const auto& axis : sweep) n *= axis.values.size();
+  return n;
+}
+
+std::vector<std::string> Campaign::sweep_paths() const {
+  std::vector<std::string> paths;
+  for (const auto& axis : sweep) paths.push_back(axis.path.text());
+  return paths;
+}
+
+ordered_json Campaign::point_values(std::size_t point) const {
+  ordered_json values = ordered_json::object();
+  std::vector<std::size_t> index(sweep.size());
+  for (std::size_t k = sweep.size(); k-- > 0;) {  // the last axis varies fastest
+    index[k] = point % sweep[k].values.size();
+    point /= sweep[k].values.size();
+  }
+  for (std::size_t k = 0; k < sweep.size(); ++k)
+    values[sweep[k].path.text()] = sweep[k].values[index[k]];
+  return values;
+}
+
+Campaign load_campaign(const std::string& path) {
+  std::string text;
+  read_json_file(path, &text);  // strict, with the size limit checked before reading
+  return load_campaign_text(text, path);
+}
+
+Campaign load_campaign_text(const std::string& text, const std::string& path) {
+  Campaign c;
+  c.file = path;
+  c.text = text;
+  const json j = parse_json_text(c.text, path);
+  const ordered_json ordered = ordered_json::parse(c.text);  // the file's key order
+  const JsonReader r(j, path);
+  r.allow_only({"name", "description", "scenario", "repetitions", "seed", "set", "sweep",
+                "randomize", "placement", "checks"});
+  c.name = r.at("name").string();
+  if (auto d = r.find("description")) d->string();
+  c.repetitions = static_cast<int>(r.at("repetitions").integer(1, kMaxRepetitions));
+  c.seed = r.at("seed").unsigned_integer();
+
+  const JsonReader scenario = r.at("scenario");
+  if (!scenario.json().is_object() && !scenario.json().is_string())
+    scenario.fail("expected a scenario file name or an inline scenario object");
+  BaseScenario base =
+      read_base(scenario, ordered["scenario"], std::filesystem::path(path).parent_path());
+  c.base = std::move(base.json);
+  c.scenario_file = base.file;
+  c.scenario_dir = base.dir;
+  c.sha256 = sha256_hex(c.text + "\n--scenario--\n" + base.text);
+
+  if (j.contains("set")) apply_set(j, ordered, path, c.base);
+  if (j.contains("sweep")) c.sweep = read_sweep(j, ordered, path, c.base);
+  if (j.contains("randomize")) c.randomize = read_randomize(j, ordered, path, c.base);
+  if (auto p = r.find("placement")) {
+    c.placement = read_placement(*p);
+    if (!c.base.contains("attacks") || !c.base["attacks"].is_array() || c.base["attacks"].empty())
+      p->fail(
+          "expected the scenario to hold attack templates in \"attacks\" (placement assigns "
+          "them to the chosen agents)");
+  }
+  if (auto k = r.find("checks")) c.checks = read_campaign_checks(*k);
+  count_points(c.sweep, path, c.repetitions);
+  return c;
+}
+
+}  // namespace rescue::experiments

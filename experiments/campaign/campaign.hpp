@@ -1,0 +1,86 @@
+#pragma once
+// A campaign file (DESIGN.md section 6, README "Campaigns") loaded into an immutable,
+// validated Campaign: a base scenario, sweep axes (cartesian product, first key slowest),
+// per-run random draws, an optional adversary placement and optional theorem checks.
+// Errors are core::InputError naming the campaign file, the key (e.g.
+// sweep["network.dos.bernoulli.p"]) and what was expected.
+//
+// "checks" (optional, default false): run experiments/checks/checks.hpp's run_checks on every
+// run's resolved scenario and record each check's status as a metric.
+//   true   the graph checks only (CheckOptions.dynamics = false: no second simulation):
+//          prop:graph_bounds, thm:robustness-to-disconection, lemma:net_level_obs,
+//          prop:observability_local;
+//   {"dynamics": bool, "window": s, "delta": d, "F": n, "time_limit": s}
+//          the same with CheckOptions set (dynamics, default false, adds
+//          prop:convergence_PE_like and thm:detectability_local, which simulate the run
+//          again attack-free; window <= every run's horizon, delta in (0, 1], F >= 0,
+//          time_limit > 0 s per exact r-robustness search, default 60).
+// results.csv then has a column check:LABEL per check (holds / violated /
+// not_applicable) and summary.json a holds rate per check (experiments/campaign/report.hpp).
+// A check that throws fails its run (a row with the error), never the campaign.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/random.hpp"
+#include "experiments/campaign/placement.hpp"
+#include "experiments/checks/checks.hpp"
+#include "experiments/scenario/json_path.hpp"
+
+namespace rescue::experiments {
+
+inline constexpr int kMaxRepetitions = 10'000'000;
+inline constexpr std::size_t kMaxPoints = 100'000;
+inline constexpr std::size_t kMaxRuns = 10'000'000;
+
+struct SweepAxis {
+  JsonPath path;
+  std::vector<nlohmann::ordered_json> values;
+};
+
+struct Distribution {
+  enum class Kind { uniform, normal, choice };
+  Kind kind = Kind::uniform;
+  double a = 0, b = 0;                          // uniform [a, b); normal mean a, deviation b
+  std::vector<nlohmann::ordered_json> choices;  // choice: equally likely
+
+  nlohmann::ordered_json draw(core::RandomStream& random) const;
+  bool numeric() const { return kind != Kind::choice; }
+};
+
+struct Randomization {
+  JsonPath path;
+  Distribution distribution;
+};
+
+struct Campaign {
+  std::string name;
+  std::string file;    // the campaign file, as given
+  std::string text;    // its bytes
+  std::string sha256;  // identity for --resume: of the campaign text and the base scenario's text
+  nlohmann::ordered_json base;         // the base scenario with "set" applied
+  std::string scenario_file;           // names the base scenario in errors
+  std::filesystem::path scenario_dir;  // relative paths inside the scenario resolve here
+  int repetitions = 1;
+  std::uint64_t seed = 0;
+  std::vector<SweepAxis> sweep;
+  std::vector<Randomization> randomize;
+  std::optional<Placement> placement;
+  std::optional<CheckOptions> checks;  // theorem checks on every run (absent: none)
+
+  std::size_t points() const;  // product of the sweep axes' sizes (1 without a sweep)
+  std::size_t runs() const { return points() * static_cast<std::size_t>(repetitions); }
+  std::vector<std::string> sweep_paths() const;
+  // {path: value} of sweep point `point`, in the file's key order.
+  nlohmann::ordered_json point_values(std::size_t point) const;
+};
+
+Campaign load_campaign(const std::string& path);
+// The same from the file's bytes (a relative base scenario resolves against path's folder).
+Campaign load_campaign_text(const std::string& text, const std::string& path);
+
+}  // namespace rescue::experiments

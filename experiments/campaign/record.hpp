@@ -1,0 +1,58 @@
+#pragma once
+// What one run of a campaign produced: its identity (run, point, repetition, seed), the
+// swept values, the metrics of results.csv, and the texts kept in the results store
+// (the resolved scenario, so `campaign show` can print it, and the run's summary).
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/campaign/checks.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace rescue::experiments {
+
+struct RunMetrics {
+  std::vector<int> adversaries;
+  int detected_pairs = 0;     // (cooperative detector, adversary) pairs detected
+  int true_pairs = 0;         // links between an adversary and a cooperative agent that existed
+  int false_alarms = 0;       // detections of a cooperative agent
+  int cooperative_links = 0;  // links between two cooperative agents that existed
+  int missed = 0;             // adversaries still linked to a cooperative agent at the horizon
+  bool isolated_all = false;  // no adversary missed
+  std::optional<double> first_detection_time;    // first detection of an adversary, s
+  std::optional<double> mean_time_to_detection;  // over detected pairs: time - attack start, s
+  double cooperative_consensus_error = 0;
+  std::string fingerprint;
+  // The theorem checks of the run's scenario, in report order, when the campaign asks for
+  // them ("checks"); absent otherwise (and in stores written before checks existed).
+  std::optional<std::vector<CheckOutcome>> checks;
+};
+
+// The metrics of a run from its summary (experiments/run/run.hpp) and its scenario (without
+// checks: the runner adds them).
+RunMetrics run_metrics(const nlohmann::ordered_json& summary, const Scenario& scenario);
+
+struct RunRecord {
+  std::size_t run = 0, point = 0;
+  int repetition = 0;
+  std::uint64_t seed = 0;
+  nlohmann::ordered_json values = nlohmann::ordered_json::object();  // {swept path: value}
+  std::optional<RunMetrics> metrics;                                 // absent when the run failed
+  std::string error;  // why it failed ("" if it did not)
+  double wall_time_s = 0;
+  std::string scenario;  // the resolved scenario, JSON text ("" if resolution failed)
+  std::string summary;   // the run's summary, JSON text ("" if it failed)
+  std::string trace;     // JSON Lines of the applied events, when traces were asked for
+};
+
+nlohmann::ordered_json metrics_to_json(const RunMetrics& metrics);
+RunMetrics metrics_from_json(const nlohmann::ordered_json& j);
+
+// One line of JSON, for sending a record between MPI ranks.
+std::string serialize(const RunRecord& record);
+RunRecord deserialize(const std::string& text);
+
+}  // namespace rescue::experiments

@@ -1,0 +1,252 @@
+#include "experiments/campaign/report.hpp"
+
+#include <charconv>
+#include <functional>
+#include <iterator>
+#include <optional>
+
+#include "experiments/campaign/checks.hpp"
+#include "experiments/campaign/stats.hpp"
+#include "experiments/run/atomic_file.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using nlohmann::ordered_json;
+
+constexpr const char* kMetricColumns[] = {"adversaries",
+                                          "detected_pairs",
+                                          "true_pairs",
+                                          "false_alarms",
+                                          "cooperative_links",
+                                          "missed",
+                                          "isolated_all",
+                                          "first_detection_time",
+                                          "mean_time_to_detection",
+                                          "cooperative_consensus_error",
+                                          "fingerprint",
+                                          "error",
+                                          "wall_time_s"};
+constexpr std::size_t kMetricFields = std::size(kMetricColumns) - 2;  // all but error, wall time
+
+// The shortest text that reads back as the same double.
+std::string number(double x) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, end);
+}
+
+std::string number(const std::optional<double>& x) {
+  return x ? number(*x) : std::string();
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (char c : s) {
+    if (c == '"') quoted += '"';
+    quoted += c == '\n' || c == '\r' ? ' ' : c;
+  }
+  return quoted + "\"";
+}
+
+void append_row(std::string& out, const std::vector<std::string>& fields) {
+  for (std::size_t k = 0; k < fields.size(); ++k)
+    out.append(k ? "," : "").append(csv_field(fields[k]));
+  out += '\n';
+}
+
+std::string join_ids(const std::vector<int>& ids) {
+  std::string s;
+  for (int i : ids) s.append(s.empty() ? "" : " ").append(std::to_string(i));
+  return s;
+}
+
+std::vector<std::string> metric_fields(const RunMetrics& m) {
+  return {join_ids(m.adversaries),
+          std::to_string(m.detected_pairs),
+          std::to_string(m.true_pairs),
+          std::to_string(m.false_alarms),
+          std::to_string(m.cooperative_links),
+          std::to_string(m.missed),
+          m.isolated_all ? "1" : "0",
+          number(m.first_detection_time),
+          number(m.mean_time_to_detection),
+          number(m.cooperative_consensus_error),
+          m.fingerprint};
+}
+
+ordered_json rate(double successes, double trials) {
+  ordered_json j = {{"interval", "wilson"}, {"successes", successes}, {"trials", trials}};
+  if (trials > 0) {
+    const Interval ci = wilson95(successes, trials);
+    j["mean"] = successes / trials;
+    j["ci95"] = {ci.lo, ci.hi};
+  } else {
+    j["mean"] = nullptr;
+    j["ci95"] = nullptr;
+  }
+  return j;
+}
+
+ordered_json mean(const std::vector<double>& samples) {
+  ordered_json j = {{"interval", "student_t"}, {"n", samples.size()}};
+  if (samples.empty()) {
+    j["mean"] = nullptr;
+    j["sd"] = nullptr;
+    j["ci95"] = nullptr;
+    return j;
+  }
+  const MeanEstimate e = student_t95(samples);
+  j["mean"] = e.mean;
+  j["sd"] = e.sd;
+  j["ci95"] = {e.ci95.lo, e.ci95.hi};
+  return j;
+}
+
+using Getter = std::function<std::optional<double>(const RunMetrics&)>;
+
+const std::vector<std::pair<const char*, Getter>>& mean_metrics() {
+  static const std::vector<std::pair<const char*, Getter>> metrics = {
+      {"detected_pairs", [](const RunMetrics& m) { return double(m.detected_pairs); }},
+      {"true_pairs", [](const RunMetrics& m) { return double(m.true_pairs); }},
+      {"false_alarms", [](const RunMetrics& m) { return double(m.false_alarms); }},
+      {"missed", [](const RunMetrics& m) { return double(m.missed); }},
+      {"first_detection_time", [](const RunMetrics& m) { return m.first_detection_time; }},
+      {"mean_time_to_detection", [](const RunMetrics& m) { return m.mean_time_to_detection; }},
+      {"cooperative_consensus_error",
+       [](const RunMetrics& m) { return m.cooperative_consensus_error; }},
+  };
+  return metrics;
+}
+
+// Per check: the runs where it holds, is violated, does not apply, and the holds rate over
+// the runs where it applies (Wilson).
+void add_check_rates(ordered_json& j, const std::vector<std::string>& labels,
+                     const std::vector<const RunMetrics*>& runs) {
+  for (const auto& label : labels) {
+    double holds = 0, violated = 0, not_applicable = 0;
+    for (const RunMetrics* m : runs) {
+      const std::string s = check_field(m->checks, label);
+      holds += s == "holds";
+      violated += s == "violated";
+      not_applicable += s == "not_applicable";
+    }
+    ordered_json r = rate(holds, holds + violated);
+    r["holds"] = holds;
+    r["violated"] = violated;
+    r["not_applicable"] = not_applicable;
+    j[check_column(label)] = std::move(r);
+  }
+}
+
+ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
+                           const std::vector<std::string>& checks) {
+  double detected = 0, exposed = 0, alarms = 0, alarm_chances = 0, alarmed_runs = 0, isolated = 0;
+  for (const RunMetrics* m : runs) {
+    detected += m->detected_pairs;
+    exposed += m->true_pairs;
+    alarms += m->false_alarms;
+    alarm_chances += 2.0 * m->cooperative_links;  // each cooperative link, both directions
+    alarmed_runs += m->false_alarms > 0;
+    isolated += m->isolated_all;
+  }
+  const double n = static_cast<double>(runs.size());
+  ordered_json j;
+  j["detection_rate"] = rate(detected, exposed);
+  j["false_alarm_rate"] = rate(alarms, alarm_chances);
+  j["false_alarm_run_rate"] = rate(alarmed_runs, n);
+  j["isolation_rate"] = rate(isolated, n);
+  for (const auto& [name, get] : mean_metrics()) {
+    std::vector<double> samples;
+    for (const RunMetrics* m : runs)
+      if (auto x = get(*m)) samples.push_back(*x);
+    j[name] = mean(samples);
+  }
+  add_check_rates(j, checks, runs);
+  return j;
+}
+
+}  // namespace
+
+std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& records) {
+  std::vector<std::string> row = {"run", "point", "repetition", "seed"};
+  row.insert(row.end(), info.sweep.begin(), info.sweep.end());
+  row.insert(row.end(), std::begin(kMetricColumns), std::begin(kMetricColumns) + kMetricFields);
+  for (const auto& label : info.checks) row.push_back(check_column(label));
+  row.insert(row.end(), std::begin(kMetricColumns) + kMetricFields, std::end(kMetricColumns));
+  std::string out;
+  append_row(out, row);
+  for (const auto& r : records) {
+    row = {std::to_string(r.run), std::to_string(r.point), std::to_string(r.repetition),
+           std::to_string(r.seed)};
+    for (const auto& path : info.sweep)
+      row.push_back(r.values.contains(path) ? r.values[path].dump() : "");
+    const auto fields = r.metrics ? metric_fields(*r.metrics)
+                                  : std::vector<std::string>(kMetricFields, std::string());
+    row.insert(row.end(), fields.begin(), fields.end());
+    for (const auto& label : info.checks)
+      row.push_back(r.metrics ? check_field(r.metrics->checks, label) : "");
+    row.push_back(r.error);
+    row.push_back(number(r.wall_time_s));
+    append_row(out, row);
+  }
+  return out;
+}
+
+ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRecord>& records) {
+  ordered_json j;
+  j["campaign"] = info.name;
+  j["file"] = info.file;
+  j["campaign_sha256"] = info.sha256;
+  j["runs"] = info.runs;
+  j["finished"] = records.size();
+  std::size_t failures = 0;
+  for (const auto& r : records) failures += !r.metrics;
+  j["failures"] = failures;
+  j["repetitions"] = info.repetitions;
+  j["sweep"] = info.sweep;
+  j["intervals"] = {
+      {"wilson",
+       std::string(
+           "95% Wilson score interval of a proportion: detection_rate = detected_pairs / "
+           "true_pairs and false_alarm_rate = false_alarms / (2 cooperative_links), pooled over "
+           "the point's runs; false_alarm_run_rate and isolation_rate per run") +
+           (info.checks.empty() ? ""
+                                : "; check:LABEL = runs where the theorem check holds / runs "
+                                  "where it applies (holds or violated)")},
+      {"student_t",
+       "95% Student t interval of a mean over the point's runs that have a value: mean +- "
+       "t(0.975, n-1) sd / sqrt(n)"}};
+  ordered_json points = ordered_json::array();
+  std::size_t k = 0;
+  for (std::size_t point = 0; point < info.points; ++point) {
+    std::vector<const RunMetrics*> ok;
+    ordered_json p = {{"point", point}, {"values", ordered_json::object()}};
+    std::size_t runs = 0, failed = 0;
+    for (; k < records.size() && records[k].point == point; ++k) {
+      p["values"] = records[k].values;
+      ++runs;
+      if (records[k].metrics)
+        ok.push_back(&*records[k].metrics);
+      else
+        ++failed;
+    }
+    if (runs == 0) continue;
+    p["runs"] = runs;
+    p["failures"] = failed;
+    p["metrics"] = point_metrics(ok, info.checks);
+    points.push_back(std::move(p));
+  }
+  j["points"] = std::move(points);
+  return j;
+}
+
+void write_campaign_outputs(const std::filesystem::path& dir, const ResultsStore& store) {
+  const auto records = store.records();
+  write_file_atomically((dir / "results.csv").string(), results_csv(store.info(), records));
+  write_file_atomically((dir / "summary.json").string(),
+                        campaign_summary(store.info(), records).dump(2) + "\n");
+}
+
+}  // namespace rescue::experiments

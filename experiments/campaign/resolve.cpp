@@ -1,0 +1,105 @@
+#include "experiments/campaign/resolve.hpp"
+
+#include <stdexcept>
+
+#include "core/input_error.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using nlohmann::ordered_json;
+
+enum CampaignStream : std::uint64_t { kRandomize = 1, kPlacement = 2 };
+
+std::string shortened(const ordered_json& v) {
+  std::string text = v.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
+std::string describe(const ResolvedRun& r) {
+  std::string values;
+  for (const auto& [path, v] : r.values.items())
+    values.append(values.empty() ? "" : ", ").append(path).append("=").append(shortened(v));
+  return "run " + std::to_string(r.run) + " (point " + std::to_string(r.point) +
+         (values.empty() ? std::string() : " {" + values + "}") + ", repetition " +
+         std::to_string(r.repetition) + ")";
+}
+
+void draw_into(ordered_json& target, const Randomization& rnd, core::RandomStream& random) {
+  const auto draw_one = [&](ordered_json& slot) {
+    if (rnd.distribution.numeric() && !slot.is_number())
+      throw std::invalid_argument("randomize[\"" + rnd.path.text() +
+                                  "\"]: expected numbers at this path, got " + shortened(slot));
+    slot = rnd.distribution.draw(random);
+  };
+  if (!target.is_array()) return draw_one(target);
+  for (auto& element : target) draw_one(element);
+}
+
+void place(const Campaign& c, ResolvedRun& r) {
+  ordered_json without_attacks = r.scenario;
+  without_attacks.erase("attacks");
+  const Scenario topology =
+      parse_scenario(nlohmann::json(without_attacks), c.scenario_file, c.scenario_dir);
+  core::RandomStream random(r.seed,
+                            {static_cast<std::uint64_t>(core::Stream::campaign), kPlacement});
+  const auto adversaries =
+      place_adversaries(*c.placement, topology.simulation->agents(),
+                        placement_reference_edges(topology, *c.placement), random);
+  r.scenario["attacks"] = assign_attacks(r.scenario.at("attacks"), adversaries);
+}
+
+}  // namespace
+
+std::uint64_t run_seed(const Campaign& c, std::size_t point, int repetition) {
+  return core::derive_seed(c.seed, {static_cast<std::uint64_t>(core::Stream::campaign), point,
+                                    static_cast<std::uint64_t>(repetition)});
+}
+
+ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
+  ResolvedRun r;
+  r.run = run;
+  r.point = run / static_cast<std::size_t>(c.repetitions);
+  r.repetition = static_cast<int>(run % static_cast<std::size_t>(c.repetitions));
+  r.seed = run_seed(c, r.point, r.repetition);
+  r.values = c.point_values(r.point);
+  r.scenario = c.base;
+  try {
+    for (const auto& axis : c.sweep) axis.path.find(r.scenario) = r.values[axis.path.text()];
+    r.scenario["seed"] = r.seed;
+    for (std::size_t k = 0; k < c.randomize.size(); ++k) {
+      core::RandomStream random(
+          r.seed, {static_cast<std::uint64_t>(core::Stream::campaign), kRandomize, k});
+      draw_into(c.randomize[k].path.find(r.scenario), c.randomize[k], random);
+    }
+    if (c.placement) place(c, r);
+  } catch (const std::invalid_argument& e) {
+    throw core::InputError(c.file, describe(r), e.what());
+  } catch (const core::InputError& e) {
+    throw core::InputError(c.file, describe(r), e.what());
+  }
+  return r;
+}
+
+Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
+  try {
+    return parse_scenario(nlohmann::json(r.scenario), c.scenario_file, c.scenario_dir);
+  } catch (const core::InputError& e) {
+    throw core::InputError(c.file, describe(r), e.what());
+  }
+}
+
+void validate_campaign(const Campaign& c) {
+  for (std::size_t point = 0; point < c.points(); ++point) {
+    const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
+    const Scenario scenario = parse_resolved(c, r);
+    const double horizon = events::to_seconds(scenario.simulation->horizon);
+    if (c.checks && c.checks->window && *c.checks->window > horizon)
+      throw core::InputError(c.file, "checks.window",
+                             "expected a window no longer than the horizon of every run; " +
+                                 describe(r) + " has horizon " + ordered_json(horizon).dump() +
+                                 " s");
+  }
+}
+
+}  // namespace rescue::experiments

@@ -1,0 +1,264 @@
+#include "experiments/campaign/results_store.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+
+#include "core/input_error.hpp"
+#include "experiments/campaign/sqlite_db.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using nlohmann::ordered_json;
+
+constexpr const char* kFormat = "rescue-campaign-results 1";
+
+constexpr const char* kSchema = R"(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE runs (
+  run INTEGER PRIMARY KEY, point INTEGER NOT NULL, repetition INTEGER NOT NULL,
+  seed TEXT NOT NULL, sweep_values TEXT NOT NULL, metrics TEXT, error TEXT NOT NULL,
+  wall_time_s REAL NOT NULL, scenario TEXT NOT NULL, summary TEXT NOT NULL);
+)";
+
+// An exclusive flock on DIR/results.lock, released when the process ends (even by kill -9).
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::filesystem::path& dir) {
+    const std::string path = (dir / "results.lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw core::InputError((dir / "results.sqlite").string(), "",
+                             "another `rescue campaign run` is writing this directory");
+    }
+  }
+  ~DirectoryLock() { ::close(fd_); }
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+void write_meta(sqlite::Database& db, const CampaignInfo& info) {
+  sqlite::Statement s(db, "INSERT INTO meta (key, value) VALUES (?, ?)");
+  const auto put = [&](const char* key, const std::string& value) {
+    s.bind(1, std::string(key)).bind(2, value);
+    s.step();
+    s.reset();
+  };
+  put("format", kFormat);
+  put("name", info.name);
+  put("file", info.file);
+  put("sha256", info.sha256);
+  put("text", info.text);
+  put("runs", std::to_string(info.runs));
+  put("points", std::to_string(info.points));
+  put("repetitions", std::to_string(info.repetitions));
+  put("sweep", ordered_json(info.sweep).dump());
+  if (!info.checks.empty()) put("checks", ordered_json(info.checks).dump());
+}
+
+CampaignInfo read_meta(sqlite::Database& db) {
+  if (!db.has_table("meta") || !db.has_table("runs"))
+    throw core::InputError(db.path(), "", "not a campaign results database (no meta/runs tables)");
+  sqlite::Statement s(db, "SELECT key, value FROM meta");
+  std::map<std::string, std::string> meta;
+  while (s.step()) meta[s.text(0)] = s.text(1);
+  if (meta["format"] != kFormat)
+    throw core::InputError(
+        db.path(), "meta.format",
+        "expected \"" + std::string(kFormat) + "\", got \"" + meta["format"] + "\"");
+  CampaignInfo info;
+  try {
+    info.name = meta.at("name");
+    info.file = meta.at("file");
+    info.sha256 = meta.at("sha256");
+    info.text = meta.at("text");
+    info.runs = std::stoull(meta.at("runs"));
+    info.points = std::stoull(meta.at("points"));
+    info.repetitions = std::stoi(meta.at("repetitions"));
+    info.sweep = ordered_json::parse(meta.at("sweep")).get<std::vector<std::string>>();
+    if (meta.count("checks"))
+      info.checks = ordered_json::parse(meta.at("checks")).get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    throw core::InputError(db.path(), "meta",
+                           std::string("damaged campaign metadata: ") + e.what());
+  }
+  return info;
+}
+
+RunRecord read_record(const sqlite::Statement& s) {
+  RunRecord r;
+  r.run = static_cast<std::size_t>(s.integer(0));
+  r.point = static_cast<std::size_t>(s.integer(1));
+  r.repetition = static_cast<int>(s.integer(2));
+  r.seed = std::stoull(s.text(3));
+  r.values = ordered_json::parse(s.text(4));
+  if (!s.is_null(5)) r.metrics = metrics_from_json(ordered_json::parse(s.text(5)));
+  r.error = s.text(6);
+  r.wall_time_s = s.real(7);
+  return r;
+}
+
+}  // namespace
+
+struct ResultsStore::Impl {
+  std::unique_ptr<DirectoryLock> lock;  // writers only; taken before the database is opened
+  std::unique_ptr<sqlite::Database> db;
+  CampaignInfo info;
+};
+
+CampaignInfo describe_campaign(const Campaign& c) {
+  return {c.name,
+          c.file,
+          c.sha256,
+          c.text,
+          c.runs(),
+          c.points(),
+          c.repetitions,
+          c.sweep_paths(),
+          c.checks ? check_labels(c.checks->dynamics) : std::vector<std::string>{}};
+}
+
+ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ResultsStore::ResultsStore(ResultsStore&&) noexcept = default;
+ResultsStore& ResultsStore::operator=(ResultsStore&&) noexcept = default;
+ResultsStore::~ResultsStore() = default;
+
+ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
+                                            const CampaignInfo& info, bool resume) {
+  auto impl = std::make_unique<Impl>();
+  impl->lock = std::make_unique<DirectoryLock>(dir);
+  const std::string path = (dir / "results.sqlite").string();
+  const bool existed = std::filesystem::exists(path);
+  if (existed && !resume)
+    throw core::InputError(path, "",
+                           "holds the results of an earlier campaign run; pass --resume to "
+                           "continue it, or choose another --out directory");
+  impl->db = std::make_unique<sqlite::Database>(path, false);
+  auto& db = *impl->db;
+  db.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  if (existed && db.has_table("meta")) {
+    impl->info = read_meta(db);
+    if (impl->info.sha256 != info.sha256)
+      throw core::InputError(path, "",
+                             "holds a different campaign (\"" + impl->info.name + "\" from " +
+                                 impl->info.file +
+                                 "; the campaign or its scenario changed); --resume continues "
+                                 "only the same campaign: choose another --out directory");
+    return ResultsStore(std::move(impl));
+  }
+  db.exec("BEGIN IMMEDIATE");
+  db.exec(kSchema);
+  write_meta(db, info);
+  db.exec("COMMIT");
+  impl->info = info;
+  return ResultsStore(std::move(impl));
+}
+
+ResultsStore ResultsStore::open_for_reading(const std::filesystem::path& dir) {
+  const std::string path = (dir / "results.sqlite").string();
+  if (!std::filesystem::is_regular_file(path))
+    throw core::InputError(path, "", "no campaign results here (run `rescue campaign run` first)");
+  auto impl = std::make_unique<Impl>();
+  impl->db = std::make_unique<sqlite::Database>(path, true);
+  impl->info = read_meta(*impl->db);
+  return ResultsStore(std::move(impl));
+}
+
+const CampaignInfo& ResultsStore::info() const {
+  return impl_->info;
+}
+
+const std::string& ResultsStore::path() const {
+  return impl_->db->path();
+}
+
+void ResultsStore::insert(const std::vector<RunRecord>& records) {
+  auto& db = *impl_->db;
+  db.exec("BEGIN IMMEDIATE");
+  try {
+    sqlite::Statement s(db,
+                        "INSERT INTO runs (run, point, repetition, seed, sweep_values, metrics, "
+                        "error, wall_time_s, scenario, summary) VALUES (?,?,?,?,?,?,?,?,?,?)");
+    for (const auto& r : records) {
+      s.bind(1, static_cast<std::int64_t>(r.run))
+          .bind(2, static_cast<std::int64_t>(r.point))
+          .bind(3, static_cast<std::int64_t>(r.repetition))
+          .bind(4, std::to_string(r.seed))
+          .bind(5, r.values.dump());
+      if (r.metrics)
+        s.bind(6, metrics_to_json(*r.metrics).dump());
+      else
+        s.bind_null(6);
+      s.bind(7, r.error).bind(8, r.wall_time_s).bind(9, r.scenario).bind(10, r.summary);
+      s.step();
+      s.reset();
+    }
+  } catch (...) {
+    sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  db.exec("COMMIT");
+}
+
+std::vector<std::size_t> ResultsStore::missing_runs() const {
+  std::vector<char> done(impl_->info.runs, 0);
+  sqlite::Statement s(*impl_->db, "SELECT run FROM runs");
+  while (s.step()) {
+    const auto run = static_cast<std::size_t>(s.integer(0));
+    if (run < done.size()) done[run] = 1;
+  }
+  std::vector<std::size_t> missing;
+  for (std::size_t k = 0; k < done.size(); ++k)
+    if (!done[k]) missing.push_back(k);
+  return missing;
+}
+
+std::size_t ResultsStore::stored_runs() const {
+  sqlite::Statement s(*impl_->db, "SELECT COUNT(*) FROM runs");
+  s.step();
+  return static_cast<std::size_t>(s.integer(0));
+}
+
+std::size_t ResultsStore::failed_runs() const {
+  sqlite::Statement s(*impl_->db, "SELECT COUNT(*) FROM runs WHERE metrics IS NULL");
+  s.step();
+  return static_cast<std::size_t>(s.integer(0));
+}
+
+std::vector<RunRecord> ResultsStore::records() const {
+  sqlite::Statement s(*impl_->db,
+                      "SELECT run, point, repetition, seed, sweep_values, metrics, error, "
+                      "wall_time_s FROM runs ORDER BY run");
+  std::vector<RunRecord> out;
+  while (s.step()) out.push_back(read_record(s));
+  return out;
+}
+
+namespace {
+std::optional<std::string> column_of_run(sqlite::Database& db, const char* sql, std::size_t run) {
+  sqlite::Statement s(db, sql);
+  s.bind(1, static_cast<std::int64_t>(run));
+  if (!s.step()) return std::nullopt;
+  return s.text(0);
+}
+}  // namespace
+
+std::optional<std::string> ResultsStore::scenario(std::size_t run) const {
+  return column_of_run(*impl_->db, "SELECT scenario FROM runs WHERE run = ?", run);
+}
+
+std::optional<std::string> ResultsStore::summary(std::size_t run) const {
+  return column_of_run(*impl_->db, "SELECT summary FROM runs WHERE run = ?", run);
+}
+
+}  // namespace rescue::experiments

@@ -1,0 +1,243 @@
+#include "experiments/campaign/runner.hpp"
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "experiments/campaign/checks.hpp"
+#include "experiments/campaign/cluster.hpp"
+#include "experiments/campaign/progress.hpp"
+#include "experiments/campaign/report.hpp"
+#include "experiments/campaign/resolve.hpp"
+#include "experiments/campaign/results_store.hpp"
+#include "experiments/campaign/run_pool.hpp"
+#include "experiments/run/atomic_file.hpp"
+#include "experiments/run/run.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kCollectWait = std::chrono::milliseconds(5);
+constexpr auto kForwardInterval = std::chrono::milliseconds(250);
+constexpr auto kIdle = std::chrono::milliseconds(2);
+
+// A campaign allocates and frees the same megabytes run after run. By default glibc hands
+// the top of the heap back to the kernel after each run and large blocks are mmap'ed
+// afresh, so every run page-faults its memory in again: a third of Example 1's campaign
+// time went to those faults. Keep freed memory for the next run instead.
+void keep_freed_memory() {
+#ifdef __GLIBC__
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+#endif
+}
+
+// After a collective check: the lowest failing rank rethrows its error, the others
+// throw PeerFailure, so exactly one line is printed.
+void agree(Cluster& cluster, const std::exception_ptr& error) {
+  const int first = cluster.first_failure(error != nullptr);
+  if (first == cluster.size()) return;
+  if (first == cluster.rank()) std::rethrow_exception(error);
+  throw PeerFailure(2);
+}
+
+std::string encode(const std::vector<std::size_t>& runs) {
+  std::string bytes(runs.size() * sizeof(std::size_t), '\0');
+  std::copy_n(reinterpret_cast<const char*>(runs.data()), bytes.size(), bytes.data());
+  return bytes;
+}
+
+std::vector<std::size_t> decode(const std::string& bytes) {
+  std::vector<std::size_t> runs(bytes.size() / sizeof(std::size_t));
+  std::copy_n(bytes.data(), bytes.size(), reinterpret_cast<char*>(runs.data()));
+  return runs;
+}
+
+// Static interleaving of the missing runs over the ranks.
+std::vector<std::size_t> share_of(const std::vector<std::size_t>& runs, const Cluster& cluster) {
+  std::vector<std::size_t> mine;
+  for (std::size_t k = cluster.rank(); k < runs.size(); k += cluster.size())
+    mine.push_back(runs[k]);
+  return mine;
+}
+
+int default_jobs(const Cluster& cluster) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / cluster.ranks_on_this_node());
+}
+
+// Rank 0: stores every record (its own and the other ranks') as it arrives.
+class Collector {
+ public:
+  Collector(ResultsStore& store, const std::filesystem::path& out, Progress& progress,
+            CampaignRunReport& report)
+      : store_(store), out_(out), progress_(progress), report_(report) {}
+
+  void store(std::vector<RunRecord>& batch) {
+    if (batch.empty()) return;
+    std::size_t failed = 0;
+    for (const auto& r : batch) {
+      if (!r.trace.empty())
+        write_file_atomically(
+            (out_ / "traces" / ("run-" + std::to_string(r.run) + ".jsonl")).string(), r.trace);
+      failed += !r.metrics;
+    }
+    store_.insert(batch);
+    report_.ran += batch.size();
+    report_.failed += failed;
+    progress_.advance(batch.size(), failed);
+    batch.clear();
+  }
+
+ private:
+  ResultsStore& store_;
+  const std::filesystem::path& out_;
+  Progress& progress_;
+  CampaignRunReport& report_;
+};
+
+void collect_at_root(RunPool& pool, Cluster& cluster, Collector& collector) {
+  int peers_running = cluster.size() - 1;
+  bool local_running = true;
+  std::vector<RunRecord> batch;
+  std::string lines;
+  while (local_running || peers_running > 0) {
+    if (local_running) local_running = pool.collect(batch, kCollectWait);
+    bool heard = false;
+    for (Cluster::Message m;
+         peers_running > 0 && (m = cluster.poll(lines)) != Cluster::Message::none;) {
+      heard = true;
+      if (m == Cluster::Message::done) --peers_running;
+      std::istringstream in(lines);
+      for (std::string line; std::getline(in, line);) batch.push_back(deserialize(line));
+    }
+    if (!local_running && !heard && batch.empty()) std::this_thread::sleep_for(kIdle);
+    collector.store(batch);
+  }
+}
+
+// Ranks > 0 send their records in batches (one per kForwardInterval), so that few
+// messages cross the network whatever the run time.
+void forward_to_root(RunPool& pool, Cluster& cluster) {
+  std::vector<RunRecord> batch;
+  std::string lines;
+  auto last_send = Clock::now();
+  for (bool running = true; running;) {
+    running = pool.collect(batch, kCollectWait);
+    for (const auto& r : batch) lines += serialize(r) + '\n';
+    batch.clear();
+    if (!lines.empty() && (!running || Clock::now() - last_send >= kForwardInterval)) {
+      cluster.send_records(std::move(lines));
+      lines.clear();
+      last_send = Clock::now();
+    }
+    cluster.progress();
+  }
+  cluster.send_done();
+}
+
+}  // namespace
+
+RunRecord execute_run(const Campaign& c, std::size_t run, bool trace) {
+  const auto start = Clock::now();
+  RunRecord record;
+  record.run = run;
+  record.point = run / static_cast<std::size_t>(c.repetitions);
+  record.repetition = static_cast<int>(run % static_cast<std::size_t>(c.repetitions));
+  record.seed = run_seed(c, record.point, record.repetition);
+  try {
+    record.values = c.point_values(record.point);
+    const ResolvedRun resolved = resolve_run(c, run);
+    record.scenario = resolved.scenario.dump();
+    const Scenario scenario = parse_resolved(c, resolved);
+    std::ostringstream trace_text;
+    RunOptions options;
+    if (trace) options.trace = &trace_text;
+    const auto summary = run_scenario(scenario, options);
+    RunMetrics metrics = run_metrics(summary, scenario);
+    if (c.checks) metrics.checks = campaign_checks(scenario, *c.checks);
+    record.metrics = std::move(metrics);
+    record.summary = summary.dump();
+    record.trace = trace_text.str();
+  } catch (const std::exception& e) {
+    record.metrics.reset();
+    record.error = e.what();
+  } catch (...) {
+    record.metrics.reset();
+    record.error = "unknown error";
+  }
+  record.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return record;
+}
+
+CampaignRunReport run_campaign(const CampaignRunOptions& options) {
+  const auto start = Clock::now();
+  keep_freed_memory();
+  const auto cluster = Cluster::join();
+  const bool root = cluster->rank() == 0;
+
+  std::optional<Campaign> campaign;
+  std::exception_ptr error;
+  try {
+    campaign.emplace(load_campaign(options.campaign_file));
+    validate_campaign(*campaign);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  agree(*cluster, error);
+
+  std::optional<ResultsStore> store;
+  std::string missing_bytes;
+  if (root) {
+    try {
+      std::filesystem::create_directories(options.out_dir);
+      if (options.traces) std::filesystem::create_directories(options.out_dir / "traces");
+      store.emplace(ResultsStore::open_for_writing(options.out_dir, describe_campaign(*campaign),
+                                                   options.resume));
+      missing_bytes = encode(store->missing_runs());
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  agree(*cluster, error);
+  cluster->broadcast(missing_bytes);
+  const std::vector<std::size_t> missing = decode(missing_bytes);
+
+  CampaignRunReport report;
+  report.wrote_outputs = root;
+  report.runs = campaign->runs();
+  report.skipped = report.runs - missing.size();
+  report.ranks = cluster->size();
+  report.jobs = options.jobs > 0 ? options.jobs : default_jobs(*cluster);
+  try {
+    RunPool pool(share_of(missing, *cluster), report.jobs,
+                 [&](std::size_t run) { return execute_run(*campaign, run, options.traces); });
+    if (root) {
+      Progress progress(report.runs, report.skipped, stderr, options.progress);
+      Collector collector(*store, options.out_dir, progress, report);
+      collect_at_root(pool, *cluster, collector);
+      write_campaign_outputs(options.out_dir, *store);
+      progress.finish();
+      cluster->release();
+    } else {
+      forward_to_root(pool, *cluster);
+      cluster->wait_for_release();
+    }
+  } catch (const std::exception& e) {
+    if (cluster->size() == 1) throw;
+    std::fprintf(stderr, "rescue: error on rank %d: %s\n", cluster->rank(), e.what());
+    cluster->abort(1);
+  }
+  report.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace rescue::experiments

@@ -1,0 +1,49 @@
+#pragma once
+// `rescue campaign run`: every run of a campaign on a thread pool, on one process or
+// across MPI ranks, each finished run committed to DIR/results.sqlite as it finishes,
+// then DIR/results.csv and DIR/summary.json. Killed and rerun with resume, it runs only
+// the missing runs.
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "experiments/campaign/campaign.hpp"
+#include "experiments/campaign/record.hpp"
+
+namespace rescue::experiments {
+
+struct CampaignRunOptions {
+  std::string campaign_file;
+  std::filesystem::path out_dir;
+  int jobs = 0;          // threads per process; 0: this node's cores shared among its ranks
+  bool resume = false;   // continue the campaign stored in out_dir
+  bool traces = false;   // write out_dir/traces/run-K.jsonl
+  bool progress = true;  // on stderr, from rank 0
+};
+
+struct CampaignRunReport {
+  bool wrote_outputs = false;  // this process is rank 0, which alone writes out_dir
+  std::size_t runs = 0;        // in the campaign
+  std::size_t skipped = 0;     // already stored (--resume)
+  std::size_t ran = 0, failed = 0;
+  int ranks = 1, jobs = 1;
+  double wall_time_s = 0;
+};
+
+// A failure that another rank reports; this rank exits with `status`, silently.
+class PeerFailure : public std::runtime_error {
+ public:
+  explicit PeerFailure(int status) : std::runtime_error("failed on another rank"), status(status) {}
+  int status;
+};
+
+// Throws core::InputError for a bad campaign or output directory before any run (on the
+// lowest rank that found it; the others throw PeerFailure).
+CampaignRunReport run_campaign(const CampaignRunOptions& options);
+
+// One run, end to end: resolve, validate, simulate, measure (and the theorem checks when
+// the campaign asks for them). Never throws: a failure becomes the record's error.
+RunRecord execute_run(const Campaign& campaign, std::size_t run, bool trace);
+
+}  // namespace rescue::experiments

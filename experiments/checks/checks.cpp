@@ -1,0 +1,111 @@
+// run_checks: resolve the options, compute what the checks share, run the list.
+#include "experiments/checks/checks.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/input_error.hpp"
+#include "experiments/checks/parts.hpp"
+#include "experiments/run/switching.hpp"
+
+namespace rescue::experiments {
+
+const char* status_name(CheckStatus s) {
+  switch (s) {
+    case CheckStatus::holds:
+      return "holds";
+    case CheckStatus::violated:
+      return "violated";
+    case CheckStatus::not_applicable:
+      break;
+  }
+  return "not_applicable";
+}
+
+int CheckReport::violations() const {
+  return static_cast<int>(std::count_if(checks.begin(), checks.end(), [](const CheckResult& c) {
+    return c.status == CheckStatus::violated;
+  }));
+}
+
+std::vector<std::string> check_labels(bool dynamics) {
+  std::vector<std::string> labels = {"prop:graph_bounds", "thm:robustness-to-disconection",
+                                     "lemma:net_level_obs", "prop:observability_local"};
+  if (dynamics)
+    labels.insert(labels.end(), {"prop:convergence_PE_like", "thm:detectability_local"});
+  return labels;
+}
+
+double default_window(const Scenario& sc) {
+  const auto& spec = *sc.simulation;
+  const double horizon = events::to_seconds(spec.horizon);
+  double w = horizon / 10;
+  if (spec.topology.kind == events::TopologySpec::Kind::periodic && !spec.topology.dwell.empty())
+    w = events::to_seconds(
+        std::accumulate(spec.topology.dwell.begin(), spec.topology.dwell.end(), events::Time{0}));
+  return std::min(w, horizon);
+}
+
+CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
+  const auto& spec = *sc.simulation;
+  const double horizon = events::to_seconds(spec.horizon);
+  const double window = opt.window.value_or(default_window(sc));
+  if (!(window > 0) || window > horizon)
+    throw core::InputError("", "--window",
+                           "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
+  if (!(opt.delta > 0) || opt.delta > 1)
+    throw core::InputError("", "--delta", "expected a weight in (0, 1]");
+  if (opt.F && *opt.F < 0) throw core::InputError("", "--F", "expected F >= 0");
+  if (opt.beta && !(*opt.beta >= 1)) throw core::InputError("", "--beta", "expected beta >= 1");
+  if (opt.lambda_x && !(*opt.lambda_x >= 0))
+    throw core::InputError("", "--lambda-x", "expected lambda_x >= 0");
+
+  checks::Input in(sc);
+  in.window = window, in.delta = opt.delta, in.horizon = horizon, in.time_limit = opt.time_limit;
+  in.adversaries = sc.adversaries();
+  in.F = opt.F.value_or(static_cast<int>(in.adversaries.size()));
+  in.pieces = switching_signal(sc, /*with_defence=*/false);
+  graph::MetricsOptions metrics;
+  metrics.time_limit = opt.time_limit;
+  in.pe = graph::pe_analysis(spec.agents(), in.pieces, horizon, window, opt.delta, in.adversaries,
+                             {}, metrics);
+
+  CheckReport report;
+  report.scenario = sc.name;
+  report.window = window;
+  report.delta = opt.delta;
+  // The list of checks, in report order.
+  report.checks.push_back(checks::graph_bounds(in));
+  report.checks.push_back(checks::robustness_to_disconnection(in));
+  report.checks.push_back(checks::net_level_obs(in));
+  report.checks.push_back(checks::observability_local(in));
+  if (opt.dynamics) {
+    const auto run = checks::attack_free_run(sc, window);
+    double lambda_chi = 0;
+    report.checks.push_back(checks::convergence_pe_like(in, run, lambda_chi));
+    report.checks.push_back(checks::detectability_local(
+        in, run, opt.beta, opt.lambda_x.value_or(lambda_chi), opt.tight_reset));
+  }
+  return report;
+}
+
+nlohmann::ordered_json checks_to_json(const CheckReport& report) {
+  nlohmann::ordered_json j;
+  j["scenario"] = report.scenario;
+  j["window"] = report.window;
+  j["delta"] = report.delta;
+  auto list = nlohmann::ordered_json::array();
+  for (const auto& c : report.checks) {
+    nlohmann::ordered_json o;
+    o["label"] = c.label;
+    o["status"] = status_name(c.status);
+    if (!c.reason.empty()) o["reason"] = c.reason;
+    for (const auto& [k, v] : c.numbers.items()) o[k] = v;
+    list.push_back(o);
+  }
+  j["checks"] = list;
+  j["violations"] = report.violations();
+  return j;
+}
+
+}  // namespace rescue::experiments

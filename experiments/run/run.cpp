@@ -1,0 +1,154 @@
+#include "experiments/run/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "events/schedules.hpp"
+#include "experiments/run/assembly.hpp"
+#include "experiments/run/trace.hpp"
+
+namespace rescue::experiments {
+
+// Generated at build time (cmake/git_version.cmake).
+extern const char* const kVersion;
+extern const char* const kGitCommit;
+
+const char* version() {
+  return kVersion;
+}
+const char* git_commit() {
+  return kGitCommit;
+}
+
+namespace {
+
+using nlohmann::ordered_json;
+
+const char* detector_name(detectors::DetectorSpec::Kind k) {
+  switch (k) {
+    case detectors::DetectorSpec::Kind::two_hop:
+      return "two_hop";
+    case detectors::DetectorSpec::Kind::one_hop:
+      return "one_hop";
+    case detectors::DetectorSpec::Kind::dp_msr:
+      return "dp_msr";
+    case detectors::DetectorSpec::Kind::none:
+      break;
+  }
+  return "none";
+}
+
+ordered_json outcome(const Scenario& sc, const events::Context& c,
+                     const detectors::Defence* defence) {
+  const auto& spec = *sc.simulation;
+  const int n = spec.agents();
+  ordered_json j;
+  ordered_json detections = ordered_json::array(), isolated = ordered_json::array();
+  int false_alarms = 0;
+  if (defence) {
+    for (const auto& d : defence->detections()) {
+      detections.push_back({{"time", events::to_seconds(d.time)},
+                            {"crossing_time", d.crossing_time},
+                            {"detector", d.detector},
+                            {"suspect", d.suspect}});
+      if (!spec.malicious(d.suspect)) ++false_alarms;
+    }
+    for (const auto& iso : defence->isolations())
+      isolated.push_back(
+          {{"time", events::to_seconds(iso.time)}, {"link", {iso.link.i, iso.link.j}}});
+  }
+  ordered_json missed = ordered_json::array();
+  const auto& cut = c.network().isolated();
+  int adversary_links = 0, cooperative_links = 0;
+  for (const auto& e : c.network().ever_base()) {
+    const int bad = spec.malicious(e.i) + spec.malicious(e.j);
+    adversary_links += bad == 1;
+    cooperative_links += bad == 0;
+  }
+  for (int a : sc.adversaries()) {
+    bool exposed = false;
+    for (const auto& e : c.network().ever_base()) {
+      if (e.i != a && e.j != a) continue;
+      const int other = e.i == a ? e.j : e.i;
+      if (!spec.malicious(other) && !std::binary_search(cut.begin(), cut.end(), e)) exposed = true;
+    }
+    if (exposed) missed.push_back(a);
+  }
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < n; ++i)
+    if (!spec.malicious(i)) {
+      lo = std::min(lo, c.position(i));
+      hi = std::max(hi, c.position(i));
+    }
+  j["detections"] = detections;
+  j["isolated_links"] = isolated;
+  j["false_alarms"] = false_alarms;
+  j["missed"] = missed;
+  j["adversary_links"] = adversary_links;
+  j["cooperative_links"] = cooperative_links;
+  j["cooperative_consensus_error"] = hi >= lo ? hi - lo : 0.0;
+  return j;
+}
+
+detectors::ResidualSink residual_writer(std::ostream& out, std::vector<int> agents) {
+  std::sort(agents.begin(), agents.end());
+  return [&out, agents](events::Time t, int i, int j, double r, double eps) {
+    if (!agents.empty() && !std::binary_search(agents.begin(), agents.end(), i)) return;
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j, r,
+                  eps);
+    out << line;
+  };
+}
+
+}  // namespace
+
+nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto& spec = *sc.simulation;
+  AssemblyOptions assembly;
+  assembly.propagation = options.propagation;
+  Assembly a = assemble(sc, assembly);
+  TraceWriter writer(options.trace, options.samples);
+  std::unique_ptr<events::StateSampler> sampler;
+  if (options.samples && options.sample_dt > 0) {
+    sampler = std::make_unique<events::StateSampler>(options.sample_dt);
+    a.add(*sampler);
+  }
+  if (options.trace || options.samples) a.simulator().set_trace(&writer);
+  if (auto* observers = a.observers(); observers && options.residuals) {
+    *options.residuals << "t,detector,neighbour,residual,threshold\n";
+    observers->set_residual_sink(residual_writer(*options.residuals, options.residual_agents));
+  }
+  a.run();
+
+  const events::Context& c = a.context();
+  const int n = spec.agents();
+  ordered_json j;
+  j["scenario"] = sc.name;
+  j["horizon"] = events::to_seconds(spec.horizon);
+  j["agents"] = n;
+  j["detector"] = detector_name(sc.detector.kind);
+  j["adversaries"] = sc.adversaries();
+  std::vector<double> p(n), v(n);
+  for (int i = 0; i < n; ++i) {
+    p[i] = c.position(i) + spec.formation[i];
+    v[i] = c.velocity(i);
+  }
+  j["final_state"] = {{"position", p}, {"velocity", v}};
+  const ordered_json result = outcome(sc, c, a.defence());
+  for (const auto& [k, val] : result.items()) j[k] = val;
+  ordered_json counts;
+  counts["total"] = c.total_events();
+  for (const auto& [type, count] : c.event_counts()) counts[type] = count;
+  j["events"] = counts;
+  j["fingerprint"] = c.fingerprint();
+  j["propagation"] = std::string(a.simulator().propagator().name());
+  j["provenance"] = {{"version", version()}, {"git", git_commit()}, {"scenario_sha256", sc.sha256}};
+  j["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return j;
+}
+
+}  // namespace rescue::experiments

@@ -1,0 +1,19 @@
+# rescue_scenario: a scenario file -> an immutable, validated experiments::Scenario.
+# Strict JSON reading that names file and path in every error (json_reader), dotted
+# paths into scenario JSON (json_path), the loader (scenario, network, attacks), the
+# zero-dynamics attack built at load time (zda, attacked_system), and generated scale
+# scenarios. May use: core, events (specs), detectors (specs, local models), graph (file
+# readers, generators). Nothing here runs a simulation.
+add_library(rescue_scenario
+  json_reader.cpp
+  json_path.cpp
+  scenario.cpp
+  network.cpp
+  attacks.cpp
+  attacked_system.cpp
+  zda.cpp
+  scale_scenario.cpp
+)
+target_link_libraries(rescue_scenario
+  PUBLIC rescue_events rescue_detectors rescue_graph nlohmann_json::nlohmann_json
+  PRIVATE OpenSSL::Crypto)

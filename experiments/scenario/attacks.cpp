@@ -1,0 +1,158 @@
+// The "attacks" part of a scenario: who attacks, how, and with which signal.
+#include <cmath>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "experiments/scenario/parts.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "experiments/scenario/zda.hpp"
+
+namespace rescue::experiments::detail {
+namespace {
+
+constexpr std::size_t kMaxSignalTerms = 64;
+constexpr int kMaxExoDim = 256;
+constexpr std::uintmax_t kMaxSampleFileBytes = 64u << 20;
+
+double param(const JsonReader& r, const char* key, double fallback = NAN) {
+  if (!std::isnan(fallback) && !r.has(key)) return fallback;
+  return r.at(key).number(-kMaxMagnitude, kMaxMagnitude);
+}
+
+// CSV "time,value" (a header line is allowed); times strictly increasing.
+core::Samples read_samples_file(const std::string& name, const std::filesystem::path& base_dir) {
+  const std::filesystem::path path =
+      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  std::istringstream in(read_text_file(path.string(), kMaxSampleFileBytes));
+  core::Samples s;
+  std::string line;
+  int row = 0;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    double t, v;
+    char comma;
+    std::istringstream ls(line);
+    if (!(ls >> t >> comma >> v) || comma != ',') {
+      if (row == 1) continue;  // header
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected \"time,value\", got \"" + line + "\"");
+    }
+    if (!std::isfinite(t) || !std::isfinite(v) || t < 0)
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected a finite time >= 0 and a finite value");
+    if (!s.times.empty() && t <= s.times.back())
+      throw core::InputError(path.string(), "line " + std::to_string(row),
+                             "expected strictly increasing times");
+    s.times.push_back(t);
+    s.values.push_back(v);
+  }
+  if (s.times.empty())
+    throw core::InputError(path.string(), "", "expected at least one \"time,value\" row");
+  return s;
+}
+
+}  // namespace
+
+core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir,
+                         double horizon) {
+  const std::string kind =
+      r.at("kind").one_of({"constant", "ramp", "polynomial", "sinusoid", "exponential", "sum",
+                           "product", "samples", "zda", "feedback"});
+  core::Signal s;
+  if (kind == "constant") {
+    r.allow_only({"kind", "value"});
+    s.kind = core::Polynomial{{param(r, "value")}};
+  } else if (kind == "ramp") {
+    r.allow_only({"kind", "slope", "offset"});
+    s.kind = core::Polynomial{{param(r, "offset", 0.0), param(r, "slope")}};
+  } else if (kind == "polynomial") {
+    r.allow_only({"kind", "coefficients"});
+    const JsonReader c = r.at("coefficients");
+    core::Polynomial p;
+    for (std::size_t k = 0, n = c.size(1, 16); k < n; ++k)
+      p.coefficients.push_back(c[k].number(-kMaxMagnitude, kMaxMagnitude));
+    s.kind = p;
+  } else if (kind == "sinusoid") {
+    r.allow_only({"kind", "amplitude", "frequency", "phase"});
+    s.kind = core::Sinusoid{param(r, "amplitude"), r.at("frequency").number(0, 1e6),
+                            param(r, "phase", 0.0)};
+  } else if (kind == "exponential") {
+    r.allow_only({"kind", "amplitude", "rate"});
+    s.kind = core::Exponential{param(r, "amplitude"), r.at("rate").number(-1e3, 1e3)};
+  } else if (kind == "sum" || kind == "product") {
+    const char* key = kind == "sum" ? "terms" : "factors";
+    r.allow_only({"kind", key});
+    const JsonReader list = r.at(key);
+    std::vector<core::Signal> parts;
+    for (std::size_t k = 0, n = list.size(1, kMaxSignalTerms); k < n; ++k)
+      parts.push_back(read_signal(list[k], base_dir, horizon));
+    if (kind == "sum")
+      s.kind = core::Sum{std::move(parts)};
+    else
+      s.kind = core::Product{std::move(parts)};
+  } else if (kind == "samples") {
+    r.allow_only({"kind", "file"});
+    const std::string name = r.at("file").string();
+    try {
+      s.kind = read_samples_file(name, base_dir);
+    } catch (const core::InputError& e) {  // name the scenario's JSON path too
+      r.at("file").fail(e.what());
+    }
+  } else if (kind == "feedback") {
+    r.fail("a \"feedback\" attack must be the attack's whole signal, not part of another signal");
+  } else {
+    r.fail("a \"zda\" attack must be the attack's whole signal, not part of another signal");
+  }
+  if (core::exosystem_dim(s, kMaxExoDim) > kMaxExoDim)
+    r.fail("signal needs more than " + std::to_string(kMaxExoDim) + " exosystem states");
+  return s;
+}
+
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
+                                             const std::filesystem::path& base_dir,
+                                             const events::SimulationSpec& spec,
+                                             std::vector<ZdaUse>* zda) {
+  const double horizon = events::to_seconds(spec.horizon);
+  const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
+  std::vector<events::AttackSpec> out;
+  std::vector<int> owner(spec.agents(), -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const JsonReader a = r[k];
+    a.allow_only({"agent", "mode", "start", "signal"});
+    events::AttackSpec at;
+    at.agent = static_cast<int>(a.at("agent").integer(0, spec.agents() - 1));
+    if (owner[at.agent] >= 0)
+      a.at("agent").fail("agent " + std::to_string(at.agent) + " already attacks in " + r.path() +
+                         "[" + std::to_string(owner[at.agent]) +
+                         "]; combine its signals with a \"sum\"");
+    owner[at.agent] = static_cast<int>(k);
+    at.mode = a.at("mode").one_of({"additive", "replace"}) == "additive"
+                  ? core::AttackMode::additive
+                  : core::AttackMode::replace;
+    at.start = read_time(a.at("start"), horizon);
+    const JsonReader sig = a.at("signal");
+    if (sig.has("kind") && sig.at("kind").json() == "feedback") {
+      sig.allow_only({"kind", "kp", "kv", "position", "velocity", "feedforward"});
+      events::Feedback f;
+      f.kp = param(sig, "kp");
+      f.kv = param(sig, "kv");
+      const core::Signal zero{core::Polynomial{{0.0}}};
+      f.position = sig.has("position") ? read_signal(sig.at("position"), base_dir, horizon) : zero;
+      f.velocity = sig.has("velocity") ? read_signal(sig.at("velocity"), base_dir, horizon) : zero;
+      f.feedforward =
+          sig.has("feedforward") ? read_signal(sig.at("feedforward"), base_dir, horizon) : zero;
+      at.law = std::move(f);
+    } else if (sig.has("kind") && sig.at("kind").json() == "zda") {
+      zda->push_back({k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig});
+      at.law = core::Signal{core::Polynomial{{0.0}}};  // built once the detector is known
+    } else {
+      at.law = read_signal(sig, base_dir, horizon);
+    }
+    out.push_back(std::move(at));
+  }
+  return out;
+}
+
+}  // namespace rescue::experiments::detail

@@ -1,0 +1,278 @@
+#include "experiments/scenario/json_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "core/input_error.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using nlohmann::json;
+
+// Tracks the JSON path while the parser runs, to name duplicate keys and over-deep values.
+class PathTracker {
+ public:
+  explicit PathTracker(std::string file) : file_(std::move(file)) {}
+
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (depth > kMaxJsonDepth)
+          throw core::InputError(
+              file_, path(), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        frames_.push_back({event == json::parse_event_t::array_start, 0, "", {}});
+        break;
+      case json::parse_event_t::key: {
+        auto& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          throw core::InputError(file_, path(), "duplicate key \"" + f.key + "\"");
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        completed();
+        break;
+      case json::parse_event_t::value:
+        completed();
+        break;
+    }
+    return true;
+  }
+
+  // The JSON path of the value being parsed (where a syntax error or overflow is).
+  std::string path() const {
+    std::string p;
+    for (const auto& f : frames_) {
+      if (f.array) {
+        p += "[" + std::to_string(f.index) + "]";
+      } else if (!f.key.empty()) {
+        p += (p.empty() ? "" : ".") + f.key;
+      }
+    }
+    return p;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void completed() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::string file_;
+  std::vector<Frame> frames_;
+};
+
+std::string line_column(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t k = 0; k < byte && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+std::string short_dump(const json& v) {
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw core::InputError(path, "", "cannot read: not a readable regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw core::InputError(path, "", "cannot read: " + ec.message());
+  if (size > max_bytes)
+    throw core::InputError(path, "",
+                           "file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                               std::to_string(max_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path, "", "cannot open for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json parse_json_text(const std::string& text, const std::string& file) {
+  PathTracker tracker(file);
+  auto near = [&] {
+    const std::string p = tracker.path();
+    return p.empty() ? std::string() : " (near " + p + ")";
+  };
+  try {
+    return json::parse(text, std::ref(tracker), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    auto colon = what.find("syntax error");
+    throw core::InputError(
+        file, line_column(text, e.byte > 0 ? e.byte - 1 : 0) + near(),
+        "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const json::out_of_range& e) {  // e.g. 1e400: a number no double can hold
+    std::string what = e.what();
+    auto msg = what.find(']');
+    throw core::InputError(
+        file, tracker.path(),
+        "invalid JSON: " + (msg == std::string::npos ? what : what.substr(msg + 2)) +
+            " (numbers must be finite doubles)");
+  } catch (const json::exception& e) {
+    throw core::InputError(file, tracker.path(), std::string("invalid JSON: ") + e.what());
+  }
+}
+
+json read_json_file(const std::string& path, std::string* raw_text) {
+  std::string text = read_text_file(path);
+  json j = parse_json_text(text, path);
+  if (raw_text) *raw_text = std::move(text);
+  return j;
+}
+
+// ---- JsonReader ---------------------------------------------------------------
+
+void JsonReader::fail(const std::string& expected) const {
+  throw core::InputError(file_, path_.empty() ? "(top level)" : path_, expected);
+}
+
+std::string JsonReader::child(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+std::string JsonReader::got() const {
+  return ", got " + short_dump(*v_);
+}
+
+void JsonReader::expect_object() const {
+  if (!v_->is_object()) fail("expected an object" + got());
+}
+
+void JsonReader::allow_only(std::initializer_list<const char*> keys) const {
+  expect_object();
+  for (const auto& [k, v] : v_->items()) {
+    bool ok = false;
+    for (const char* a : keys) ok = ok || k == a;
+    if (ok) continue;
+    std::string list;
+    for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
+    JsonReader(v, file_, child(k)).fail("unknown key \"" + k + "\" (allowed here: " + list + ")");
+  }
+}
+
+bool JsonReader::has(const char* key) const {
+  return v_->is_object() && v_->contains(key);
+}
+
+JsonReader JsonReader::at(const char* key) const {
+  expect_object();
+  auto it = v_->find(key);
+  if (it == v_->end()) fail(std::string("missing required key \"") + key + "\"");
+  return JsonReader(*it, file_, child(key));
+}
+
+std::optional<JsonReader> JsonReader::find(const char* key) const {
+  expect_object();
+  auto it = v_->find(key);
+  if (it == v_->end()) return std::nullopt;
+  return JsonReader(*it, file_, child(key));
+}
+
+std::size_t JsonReader::size() const {
+  if (!v_->is_array()) fail("expected an array" + got());
+  return v_->size();
+}
+
+std::size_t JsonReader::size(std::size_t min, std::size_t max) const {
+  const std::size_t n = size();
+  if (n < min || n > max) {
+    if (min == max)
+      fail("expected an array of " + std::to_string(min) + " elements, got " + std::to_string(n));
+    fail("expected an array of " + std::to_string(min) + " to " + std::to_string(max) +
+         " elements, got " + std::to_string(n));
+  }
+  return n;
+}
+
+JsonReader JsonReader::operator[](std::size_t k) const {
+  return JsonReader((*v_)[k], file_, path_ + "[" + std::to_string(k) + "]");
+}
+
+double JsonReader::number() const {
+  if (!v_->is_number()) fail("expected a number" + got());
+  const double x = v_->get<double>();
+  if (!std::isfinite(x)) fail("expected a finite number" + got());
+  return x;
+}
+
+double JsonReader::number(double lo, double hi) const {
+  const double x = number();
+  if (x < lo || x > hi) {
+    std::ostringstream s;
+    s << "expected a number in [" << lo << ", " << hi << "]" << got();
+    fail(s.str());
+  }
+  return x;
+}
+
+double JsonReader::positive(double hi) const {
+  const double x = number();
+  if (!(x > 0) || x > hi) {
+    std::ostringstream s;
+    s << "expected a number > 0 and <= " << hi << got();
+    fail(s.str());
+  }
+  return x;
+}
+
+std::int64_t JsonReader::integer(std::int64_t lo, std::int64_t hi) const {
+  if (!v_->is_number_integer()) fail("expected an integer" + got());
+  if (v_->is_number_unsigned() && v_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + got());
+  const std::int64_t x = v_->get<std::int64_t>();
+  if (x < lo || x > hi)
+    fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + got());
+  return x;
+}
+
+std::uint64_t JsonReader::unsigned_integer() const {
+  if (!v_->is_number_integer() || (!v_->is_number_unsigned() && v_->get<std::int64_t>() < 0))
+    fail("expected a non-negative integer" + got());
+  return v_->get<std::uint64_t>();
+}
+
+std::string JsonReader::string() const {
+  if (!v_->is_string()) fail("expected a string" + got());
+  return v_->get<std::string>();
+}
+
+std::string JsonReader::one_of(std::initializer_list<const char*> choices) const {
+  std::string list;
+  for (const char* c : choices) list += std::string(list.empty() ? "" : ", ") + "\"" + c + "\"";
+  if (!v_->is_string()) fail("expected one of " + list + got());
+  const std::string s = v_->get<std::string>();
+  for (const char* c : choices)
+    if (s == c) return s;
+  fail("expected one of " + list + got());
+}
+
+bool JsonReader::boolean() const {
+  if (!v_->is_boolean()) fail("expected true or false" + got());
+  return v_->get<bool>();
+}
+
+}  // namespace rescue::experiments

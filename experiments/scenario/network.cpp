@@ -1,0 +1,270 @@
+// The "network" part of a scenario: modes, schedule, DoS, packet loss.
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "core/input_error.hpp"
+#include "core/random.hpp"
+#include "experiments/scenario/parts.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "graph/generators.hpp"
+#include "graph/io.hpp"
+
+namespace rescue::experiments::detail {
+
+using events::Time;
+
+Time read_time(const JsonReader& r, double horizon, bool allow_horizon) {
+  const double s = r.number(0, horizon);
+  if (!allow_horizon && s >= horizon)
+    r.fail("expected a time before the horizon (" + std::to_string(horizon) + " s)");
+  return events::from_seconds(s);
+}
+
+core::Edge read_edge(const JsonReader& r, int agents) {
+  r.size(2, 2);
+  const int i = static_cast<int>(r[0].integer(0, agents - 1));
+  const int j = static_cast<int>(r[1].integer(0, agents - 1));
+  if (i == j)
+    r.fail("expected a link between two different agents, got a self-loop on " + std::to_string(i));
+  return core::Edge(i, j);
+}
+
+core::EdgeList read_edge_list(const JsonReader& r, int agents) {
+  const std::size_t m = r.size(0, kMaxEdges);
+  core::EdgeList edges;
+  std::map<core::Edge, std::size_t> seen;
+  for (std::size_t k = 0; k < m; ++k) {
+    const core::Edge e = read_edge(r[k], agents);
+    auto [it, fresh] = seen.emplace(e, k);
+    if (!fresh)
+      r[k].fail("duplicate link [" + std::to_string(e.i) + ", " + std::to_string(e.j) +
+                "] (also at " + r.path() + "[" + std::to_string(it->second) + "])");
+    edges.push_back(e);
+  }
+  core::normalize(edges);
+  return edges;
+}
+
+namespace {
+
+// A mode generated from a seeded graph generator on the scenario's agents. The
+// expected number of links is checked against kMaxEdges before generating.
+core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed) {
+  const std::string kind = g.at("kind").one_of({"erdos_renyi", "random_geometric", "random_regular",
+                                                "preferential_attachment", "circulant", "complete",
+                                                "complete_bipartite", "path", "cycle", "star"});
+  auto only = [&](std::initializer_list<const char*> keys) { g.allow_only(keys); };
+  auto count = [&](const char* key, int lo, int hi) {
+    return static_cast<int>(g.at(key).integer(lo, hi));
+  };
+  const double pairs = 0.5 * n * (n - 1.0);
+  auto within = [&](double links) {
+    if (links > static_cast<double>(kMaxEdges))
+      g.fail("would generate about " + std::to_string(static_cast<long long>(links)) +
+             " links for " + std::to_string(n) + " agents, more than the limit of " +
+             std::to_string(kMaxEdges) + " per mode");
+  };
+  if (g.has("seed")) seed = g.at("seed").unsigned_integer();
+  try {
+    if (kind == "erdos_renyi") {
+      only({"kind", "p", "seed"});
+      const double p = g.at("p").number(0, 1);
+      within(p * pairs);
+      return graph::erdos_renyi(n, p, seed).edges;
+    }
+    if (kind == "random_geometric") {
+      only({"kind", "radius", "seed"});
+      const double radius = g.at("radius").number(0, 2);
+      within(std::min(1.0, 3.14159265358979 * radius * radius) * pairs);
+      return graph::random_geometric(n, radius, seed).edges;
+    }
+    if (kind == "random_regular") {
+      only({"kind", "k", "seed"});
+      const int k = count("k", 0, n - 1);
+      within(0.5 * n * k);
+      return graph::random_regular(n, k, seed).edges;
+    }
+    if (kind == "preferential_attachment") {
+      only({"kind", "r", "seed"});
+      const int r = count("r", 1, n);
+      within(std::min(pairs, (2.0 * r - 1) * (r - 1) + static_cast<double>(n) * r));
+      return graph::preferential_attachment_robust(n, r, seed).edges;
+    }
+    if (kind == "circulant") {
+      only({"kind", "k"});
+      const int k = count("k", 1, n);
+      within(static_cast<double>(n) * k);
+      return graph::circulant(n, k).edges;
+    }
+    if (kind == "complete_bipartite") {
+      only({"kind", "a"});
+      const int a = count("a", 0, n);
+      within(static_cast<double>(a) * (n - a));
+      return graph::complete_bipartite(a, n - a).edges;
+    }
+    only({"kind"});
+    if (kind == "complete") {
+      within(pairs);
+      return graph::complete(n).edges;
+    }
+    if (kind == "path") return graph::path(n).edges;
+    if (kind == "cycle") return graph::cycle(n).edges;
+    return graph::star(n).edges;
+  } catch (const std::invalid_argument& e) {
+    g.fail("cannot generate this graph for " + std::to_string(n) + " agents: " + e.what());
+  }
+}
+
+// One mode: {"edges": [...]}, {"file": graph file} or {"generate": {...}}. A generated
+// mode without its own seed draws from (scenario seed, mode index).
+core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem::path& base_dir,
+                         std::uint64_t seed, std::size_t index) {
+  r.expect_object();
+  if (r.has("edges") + r.has("file") + r.has("generate") != 1)
+    r.fail("expected exactly one of \"edges\", \"file\" or \"generate\"");
+  r.allow_only({"edges", "file", "generate"});
+  if (r.has("edges")) return read_edge_list(r.at("edges"), agents);
+  if (r.has("generate"))
+    return generate_mode(
+        r.at("generate"), agents,
+        core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}));
+  const std::string name = r.at("file").string();
+  const auto path =
+      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  graph::Graph g;
+  try {
+    g = graph::read_graph_file(path.string());
+  } catch (const core::InputError& e) {  // name the scenario's JSON path too
+    r.at("file").fail(e.what());
+  }
+  if (g.nodes != agents)
+    r.at("file").fail(path.string() + " has " + std::to_string(g.nodes) + " nodes, the scenario " +
+                      std::to_string(agents) + " agents");
+  return g.edges;
+}
+
+void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t) {
+  const std::string kind = r.at("kind").one_of({"periodic", "explicit", "proximity"});
+  const std::size_t modes = t.modes.size();
+  if (kind == "periodic") {
+    r.allow_only({"kind", "dwell"});
+    t.kind = events::TopologySpec::Kind::periodic;
+    const JsonReader dwell = r.at("dwell");
+    dwell.size(modes, modes);
+    for (std::size_t m = 0; m < modes; ++m) {
+      const double d = dwell[m].positive(kMaxHorizon);
+      if (events::from_seconds(d) <= 0) dwell[m].fail("expected a dwell time of at least 1 ns");
+      t.dwell.push_back(events::from_seconds(d));
+    }
+  } else if (kind == "explicit") {
+    r.allow_only({"kind", "switches"});
+    t.kind = events::TopologySpec::Kind::switches;
+    const JsonReader sw = r.at("switches");
+    const std::size_t n = sw.size(1, kMaxEdges);
+    for (std::size_t k = 0; k < n; ++k) {
+      sw[k].allow_only({"time", "mode"});
+      const Time at = read_time(sw[k].at("time"), horizon, false);
+      const int mode =
+          static_cast<int>(sw[k].at("mode").integer(0, static_cast<std::int64_t>(modes) - 1));
+      if (!t.switches.empty() && at <= t.switches.back().first)
+        sw[k].at("time").fail("expected switch times in strictly increasing order");
+      t.switches.emplace_back(at, mode);
+    }
+  } else {
+    r.allow_only({"kind", "radius"});
+    t.kind = events::TopologySpec::Kind::proximity;
+    t.radius = r.at("radius").positive(kMaxMagnitude);
+  }
+}
+
+void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::DosSpec& dos) {
+  r.allow_only({"windows", "bernoulli", "links"});
+  const double horizon = events::to_seconds(spec.horizon);
+  core::EdgeList links;
+  if (auto l = r.find("links")) {
+    links = read_edge_list(*l, spec.agents());
+    if (links.empty()) l->fail("expected at least one link (omit \"links\" for every link)");
+  }
+  if (r.has("windows") == r.has("bernoulli"))
+    r.fail("expected exactly one of \"windows\" or \"bernoulli\"");
+  if (auto b = r.find("bernoulli")) {
+    b->allow_only({"trials", "p"});
+    dos.bernoulli = events::DosSpec::Bernoulli{
+        static_cast<int>(b->at("trials").integer(1, 10'000'000)), b->at("p").number(0, 1), links};
+    return;
+  }
+  const JsonReader w = r.at("windows");
+  const std::size_t n = w.size(0, kMaxEdges);
+  std::vector<std::pair<events::DosWindow, std::size_t>> windows;
+  for (std::size_t k = 0; k < n; ++k) {
+    events::DosWindow win;
+    win.links = links;
+    if (w[k].json().is_object()) {
+      w[k].allow_only({"start", "end", "links"});
+      win.start = read_time(w[k].at("start"), horizon);
+      win.end = read_time(w[k].at("end"), horizon);
+      if (auto l = w[k].find("links")) win.links = read_edge_list(*l, spec.agents());
+    } else {
+      w[k].size(2, 2);
+      win.start = read_time(w[k][0], horizon);
+      win.end = read_time(w[k][1], horizon);
+    }
+    if (win.end <= win.start) w[k].fail("expected a window [start, end) with start < end");
+    windows.emplace_back(std::move(win), k);
+  }
+  std::stable_sort(windows.begin(), windows.end(),
+                   [](const auto& a, const auto& b) { return a.first.start < b.first.start; });
+  for (std::size_t k = 1; k < windows.size(); ++k)
+    if (windows[k].first.start < windows[k - 1].first.end)
+      w[windows[k].second].fail("window overlaps " + w.path() + "[" +
+                                std::to_string(windows[k - 1].second) +
+                                "] (windows may touch but not overlap)");
+  for (auto& [win, k] : windows) dos.windows.push_back(std::move(win));
+}
+
+void read_packet_loss(const JsonReader& r, double horizon, events::PacketLossSpec& p) {
+  const std::string kind = r.at("kind").one_of({"none", "bernoulli", "gilbert_elliott"});
+  if (kind == "none") {
+    r.allow_only({"kind"});
+    return;
+  }
+  if (kind == "bernoulli") {
+    r.allow_only({"kind", "p", "slot"});
+    p.kind = events::PacketLossSpec::Kind::bernoulli;
+    p.p = r.at("p").number(0, 1);
+  } else {
+    r.allow_only({"kind", "p_good_bad", "p_bad_good", "loss_bad", "loss_good", "slot"});
+    p.kind = events::PacketLossSpec::Kind::gilbert_elliott;
+    p.p_good_bad = r.at("p_good_bad").number(0, 1);
+    p.p_bad_good = r.at("p_bad_good").number(0, 1);
+    p.loss_bad = r.at("loss_bad").number(0, 1);
+    if (auto g = r.find("loss_good")) p.loss_good = g->number(0, 1);
+  }
+  p.slot = read_time(r.at("slot"), horizon);
+  if (p.slot <= 0) r.at("slot").fail("expected a slot of at least 1 ns");
+}
+
+}  // namespace
+
+void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
+                  events::SimulationSpec& spec) {
+  r.allow_only({"modes", "schedule", "dos", "packet_loss"});
+  const double horizon = events::to_seconds(spec.horizon);
+  const JsonReader schedule = r.at("schedule");
+  const bool proximity = schedule.has("kind") && schedule.at("kind").json() == "proximity";
+  if (proximity) {
+    if (r.has("modes"))
+      r.at("modes").fail("not allowed with a proximity schedule (links come from the radius)");
+  } else {
+    const JsonReader modes = r.at("modes");
+    const std::size_t m = modes.size(1, 100'000);
+    for (std::size_t k = 0; k < m; ++k)
+      spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir, spec.seed, k));
+  }
+  read_schedule(schedule, horizon, spec.topology);
+  if (auto d = r.find("dos")) read_dos(*d, spec, spec.dos);
+  if (auto p = r.find("packet_loss")) read_packet_loss(*p, horizon, spec.packet_loss);
+}
+
+}  // namespace rescue::experiments::detail

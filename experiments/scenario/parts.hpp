@@ -1,0 +1,24 @@
+#pragma once
+// Internal pieces of the scenario loader (one per part of the file).
+#include <filesystem>
+
+#include "events/spec.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/zda.hpp"
+
+namespace rescue::experiments::detail {
+
+events::Time read_time(const JsonReader& r, double horizon, bool allow_horizon = true);
+core::Edge read_edge(const JsonReader& r, int agents);
+core::EdgeList read_edge_list(const JsonReader& r, int agents);
+
+void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
+                  events::SimulationSpec& spec);
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
+                                             const std::filesystem::path& base_dir,
+                                             const events::SimulationSpec& spec,
+                                             std::vector<ZdaUse>* zda);
+core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir,
+                         double horizon);
+
+}  // namespace rescue::experiments::detail

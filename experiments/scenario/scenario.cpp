@@ -1,0 +1,170 @@
+#include "experiments/scenario/scenario.hpp"
+
+#include <openssl/evp.h>
+
+#include <cstdio>
+
+#include "core/input_error.hpp"
+#include "experiments/scenario/parts.hpp"
+
+namespace rescue::experiments {
+namespace {
+
+using detectors::DetectorSpec;
+using detectors::Threshold;
+
+std::vector<double> read_vector(const JsonReader& r, int n) {
+  r.size(n, n);
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i) v[i] = r[i].number(-kMaxMagnitude, kMaxMagnitude);
+  return v;
+}
+
+Threshold read_threshold(const JsonReader& r) {
+  Threshold t;
+  const std::string kind = r.at("kind").one_of({"constant", "exponential"});
+  if (kind == "constant") {
+    r.allow_only({"kind", "value"});
+    t.kind = Threshold::Kind::constant;
+    t.value = r.at("value").positive(kMaxMagnitude);
+    return t;
+  }
+  r.allow_only({"kind", "k", "rate", "floor", "since"});
+  t.kind = Threshold::Kind::exponential;
+  t.k = r.at("k").number(0, kMaxMagnitude);
+  t.rate = r.at("rate").number(0, kMaxMagnitude);
+  t.floor = r.at("floor").positive(kMaxMagnitude);
+  if (auto s = r.find("since"))
+    t.since = s->one_of({"start", "reset"}) == "start" ? Threshold::Since::start
+                                                       : Threshold::Since::reset;
+  return t;
+}
+
+DetectorSpec read_detector(const JsonReader& r, double horizon, int agents) {
+  DetectorSpec d;
+  const std::string kind = r.at("kind").one_of({"none", "two_hop", "one_hop", "dp_msr"});
+  if (kind == "none") {
+    r.allow_only({"kind"});
+    return d;
+  }
+  if (kind == "dp_msr") {
+    r.allow_only({"kind", "F", "period"});
+    d.kind = DetectorSpec::Kind::dp_msr;
+    d.F = static_cast<int>(r.at("F").integer(0, agents));
+    d.period = detail::read_time(r.at("period"), horizon);
+    if (d.period <= 0) r.at("period").fail("expected a period of at least 1 ns");
+    return d;
+  }
+  r.allow_only({"kind", "hv", "sample_period", "threshold", "isolate", "noise"});
+  d.kind = kind == "two_hop" ? DetectorSpec::Kind::two_hop : DetectorSpec::Kind::one_hop;
+  if (auto hv = r.find("hv")) d.hv = hv->number(-kMaxMagnitude, kMaxMagnitude);
+  if (auto sp = r.find("sample_period")) {
+    d.sample_period = detail::read_time(*sp, horizon);
+    if (d.sample_period <= 0) sp->fail("expected a sample period of at least 1 ns");
+  }
+  d.threshold = read_threshold(r.at("threshold"));
+  if (auto iso = r.find("isolate")) d.isolate = iso->boolean();
+  if (auto noise = r.find("noise")) {
+    noise->allow_only({"kind", "std"});
+    const std::string nk =
+        noise->has("kind") ? noise->at("kind").one_of({"none", "gaussian"}) : "gaussian";
+    if (nk == "none") {
+      noise->allow_only({"kind"});
+    } else {
+      d.noise_std = noise->at("std").number(0, kMaxMagnitude);
+    }
+  }
+  return d;
+}
+
+double estimated_events(const events::SimulationSpec& s, const DetectorSpec& d) {
+  const double h = static_cast<double>(s.horizon);
+  double n = 0;
+  if (d.observers()) n += h / static_cast<double>(d.sample_period);
+  if (d.kind == DetectorSpec::Kind::dp_msr) n += h / static_cast<double>(d.period);
+  if (s.packet_loss.kind != events::PacketLossSpec::Kind::none)
+    n += h / static_cast<double>(s.packet_loss.slot);
+  if (s.topology.kind == events::TopologySpec::Kind::periodic && s.topology.modes.size() > 1) {
+    events::Time cycle = 0;
+    for (auto dw : s.topology.dwell) cycle += dw;
+    n += h / static_cast<double>(cycle) * static_cast<double>(s.topology.modes.size());
+  }
+  return n;
+}
+
+}  // namespace
+
+std::vector<int> Scenario::adversaries() const {
+  std::vector<int> out;
+  for (int i = 0; i < simulation->agents(); ++i)
+    if (simulation->malicious(i)) out.push_back(i);
+  return out;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char out[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(bytes.data(), bytes.size(), out, &len, EVP_sha256(), nullptr);
+  std::string hex;
+  char buf[3];
+  for (unsigned k = 0; k < len; ++k) {
+    std::snprintf(buf, sizeof buf, "%02x", out[k]);
+    hex += buf;
+  }
+  return hex;
+}
+
+Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
+                        const std::filesystem::path& base_dir) {
+  const JsonReader r(j, file);
+  r.allow_only({"name", "description", "horizon", "seed", "agents", "control", "network", "attacks",
+                "detector"});
+  Scenario sc;
+  sc.file = file;
+  sc.source = j;
+  sc.name = r.at("name").string();
+  if (auto d = r.find("description")) d->string();
+  auto spec = std::make_shared<events::SimulationSpec>();
+  const double horizon = r.at("horizon").positive(kMaxHorizon);
+  spec->horizon = events::from_seconds(horizon);
+  if (auto s = r.find("seed")) spec->seed = s->unsigned_integer();
+
+  const JsonReader agents = r.at("agents");
+  agents.allow_only({"count", "position", "velocity", "formation"});
+  const int n = static_cast<int>(agents.at("count").integer(1, kMaxAgents));
+  spec->protocol.agents = n;
+  spec->position = read_vector(agents.at("position"), n);
+  spec->velocity = read_vector(agents.at("velocity"), n);
+  spec->formation = agents.has("formation") ? read_vector(agents.at("formation"), n)
+                                            : std::vector<double>(n, 0.0);
+
+  const JsonReader control = r.at("control");
+  control.allow_only({"alpha", "gamma"});
+  spec->protocol.alpha = control.at("alpha").positive(kMaxMagnitude);
+  spec->protocol.gamma = control.at("gamma").positive(kMaxMagnitude);
+
+  detail::read_network(r.at("network"), base_dir, *spec);
+  std::vector<ZdaUse> zda;
+  if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda);
+  if (auto d = r.find("detector")) sc.detector = read_detector(*d, horizon, n);
+  build_zda(zda, sc.detector.kind, *spec);
+  spec->protocol.sampled = sc.detector.kind == DetectorSpec::Kind::dp_msr;
+
+  if (estimated_events(*spec, sc.detector) > kMaxScheduledEvents)
+    r.fail(
+        "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
+        "dwell times too small for the horizon); raise them or shorten the horizon");
+  sc.simulation = std::move(spec);
+  sc.sha256 = sha256_hex(j.dump());
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::string raw;
+  const nlohmann::json j = read_json_file(path, &raw);
+  Scenario sc = parse_scenario(j, path, std::filesystem::path(path).parent_path());
+  sc.sha256 = sha256_hex(raw);
+  return sc;
+}
+
+}  // namespace rescue::experiments
