@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift $(($# > 0 ? 1 : 0))
-RESCUE_WITH_FUZZ=1 bash scripts/install-deps.sh
+RESCUE_WITH_TESTS=1 bash scripts/install-deps.sh
 cmake --preset asan >/dev/null
 cmake --build --preset fuzz -j "${RESCUE_FUZZ_BUILD_JOBS:-$(nproc)}"
 

@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Installs, from Debian 12's packages, whatever the build, tests and plots need
-# and is not already installed. Safe to run again: it does nothing when all is there.
+# Installs, from Debian 12's packages, whatever is needed and not already installed.
+# Safe to run again: it does nothing when all is there.
+#
+#   bash scripts/install-deps.sh           build `rescue`, run it, plot (scripts/example1.sh)
+#   RESCUE_WITH_TESTS=1 bash scripts/...    also the test suite's needs: clang with its
+#                                           sanitizer and libFuzzer runtime and OpenMP for the
+#                                           sanitizer pass, CBC and networkx (independent
+#                                           references of some tests), jsonschema (schema test)
 set -euo pipefail
 packages=(
   build-essential cmake git pkg-config
@@ -8,8 +14,9 @@ packages=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libsqlite3-dev
   libopenmpi-dev openmpi-bin python3 python3-matplotlib python3-numpy
 )
-if [ "${RESCUE_WITH_ANCHORS:-0}" = 1 ]; then packages+=(coinor-cbc python3-networkx); fi
-if [ "${RESCUE_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev libomp-dev); fi
+if [ "${RESCUE_WITH_TESTS:-0}" = 1 ]; then
+  packages+=(clang libclang-rt-14-dev libomp-dev coinor-cbc python3-networkx python3-jsonschema)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

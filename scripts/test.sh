@@ -4,7 +4,7 @@
 # under AddressSanitizer + UndefinedBehaviorSanitizer (skip with RESCUE_SKIP_ASAN=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RESCUE_WITH_ANCHORS=${RESCUE_WITH_ANCHORS:-1} bash scripts/install-deps.sh
+RESCUE_WITH_TESTS=1 bash scripts/install-deps.sh
 jobs=$(nproc)
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
