@@ -7,6 +7,7 @@ add_library(rescue_core
   propagator.cpp
   cascade_propagator.cpp
   cascade_operator.cpp
+  parallel.cpp
   row_runs.cpp
   row_runs_avx2.cpp
   roots.cpp

@@ -5,28 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/parallel.hpp"
 #include "core/propagator.hpp"
 
 namespace rescue::core {
-namespace {
-
-int g_threads = 1;
-int g_parallel_rows = 16384;  // below this a step is not worth splitting
-
-}  // namespace
-
-void set_block_threads(int threads) {
-  g_threads = std::max(1, threads);
-}
-int block_threads() {
-  return g_threads;
-}
-void set_parallel_rows(int rows) {
-  g_parallel_rows = std::max(0, rows);
-}
-int parallel_rows() {
-  return g_parallel_rows;
-}
 
 Csr assemble_csr(const CascadeModel& model) {
   Csr a;
@@ -517,7 +499,7 @@ void CascadeTaylor::advance(const CascadeState& from, CascadeState& to) {
   // plant's terms and sum are kept in its stored order (plant_order_).
   const CascadeOperator& op = *op_;
   const int np = op.plant_.rows, chunks = static_cast<int>(op.chunks_.size());
-  const int workers = (g_threads > 1 && op.rows_ > g_parallel_rows) ? g_threads : 1;
+  const int workers = op.rows_ > parallel_rows() ? worker_threads() : 1;
   if (&to != &from) fit_blocks(to, op.slot_rows_);
   plant_terms_.resize(op.stride_, plan_.degree + 3);
   plant_f_.resize(np);

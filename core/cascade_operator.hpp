@@ -7,7 +7,7 @@
 // bounds are stepped together in chunks, at the largest of their degrees, so that the
 // sparse products run over long runs of rows (core/row_runs.hpp). The plant's Taylor
 // terms are computed once and shared; chunks are independent, so they are spread over
-// threads (OpenMP). Each row's dot product has a fixed order, so results are
+// threads (core/parallel.hpp). Each row's dot product has a fixed order, so results are
 // bit-identical whatever the thread count.
 #include <array>
 #include <memory>
@@ -104,8 +104,8 @@ class CascadeOperator {
 };
 
 // Rows of blocks a chunk gathers (a block larger than this is a chunk of its own): a
-// chunk's workspace, (degree + 3) columns of them, then stays within the L1 cache (128
-// rows ran Example 2 in 0.515 s, 256 in 0.451 s, 512 as 256).
+// chunk's workspace, (degree + 3) columns of them, then stays within the L1 cache
+// (bench/scale/README.md has the sizes tried).
 inline constexpr int kChunkRows = 256;
 
 // exp(h M) for one configuration and step length: the plans (one number of substeps,
@@ -139,17 +139,5 @@ class CascadeTaylor {
   // advance_chunk (other threads use copies).
   Eigen::MatrixXd plant_terms_;
 };
-
-// The number of threads products are spread over (default 1; the command line sets it).
-void set_block_threads(int threads);
-int block_threads();
-// Systems with at most this many rows run on one thread (default 16384: on this 2-core
-// VM a parallel region per step costs ~50 us of thread wake-up, which the 5,000-row
-// N = 125 scale scenario loses (1.97 s on one thread, 2.49 s on two) and the 21,000-row
-// N = 500 one wins (11.0 s, 9.7 s)). Tests lower it to exercise the parallel blocks on
-// small systems (0: every parallel loop of the run, the detectors' too); results are
-// bit-identical either way.
-void set_parallel_rows(int rows);
-int parallel_rows();
 
 }  // namespace rescue::core

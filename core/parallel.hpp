@@ -1,11 +1,40 @@
 #pragma once
+// How a run spreads its per-step work over threads. One program-wide setting (the
+// command line's --threads) and two sizes below which work stays on one thread, because
+// waking a thread team for every step costs more than small work saves (the sizes were
+// chosen by bench/scale; its README has the measurements).
+//
+// Results never depend on these settings: every parallel loop writes only its own
+// iteration's results, and every sum keeps its order, so the bits are the same on one
+// thread or many.
+namespace rescue::core {
+
+/// @name Settings: set once before a run (the command line); tests change them
+//@{
+void set_worker_threads(int threads);  // default 1; values below 1 mean 1
+int worker_threads();
+
+// Steps of systems with at most this many rows run on one thread.
+inline constexpr int kDefaultParallelRows = 16384;
+// 0 splits every parallel loop of the run, however small (tests exercise the parallel
+// paths on small systems this way).
+void set_parallel_rows(int rows);
+int parallel_rows();
+//@}
+
+// Per-agent work (an agent's observer model, a batch of residual tests) goes parallel
+// from this many independent items.
+inline constexpr int kParallelItems = 512;
+
+// The threads a loop over `items` independent per-agent items should use: worker_threads()
+// from kParallelItems items (or from any number when parallel_rows() is 0), else 1.
+int workers_for_items(int items);
+
 // body(i) for every i in [0, n): spread over `workers` threads (OpenMP, dynamic chunks
 // of `chunk`) when workers > 1, else a plain loop -- an OpenMP region costs a team set-up
 // per call even when it runs on one thread, which a per-sample loop cannot afford.
 // Each iteration must write only its own results, so the outcome does not depend on
 // the schedule.
-namespace rescue::core {
-
 template <class Body>
 void parallel_for(int n, int workers, int chunk, Body&& body) {
   if (workers <= 1 || n <= 1) {

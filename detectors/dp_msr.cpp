@@ -28,10 +28,10 @@ std::vector<int> msr_kept(double own, const std::vector<int>& neighbours,
 }
 
 void DpMsrDefence::start(events::Context& c) {
-  c.schedule(0, events::Phase::sample, *this);
+  c.schedule(0, events::Phase::sample, &DpMsrDefence::control_sample, this);
 }
 
-void DpMsrDefence::handle(const events::Event& e, events::Context& c) {
+void DpMsrDefence::control_sample(events::Context& c) {
   const auto& spec = c.spec();
   const int n = spec.agents();
   std::vector<double> p(n);
@@ -42,8 +42,9 @@ void DpMsrDefence::handle(const events::Event& e, events::Context& c) {
       u -= spec.protocol.alpha * (p[i] - p[j]);
     c.set_held(i, u);  // replace-mode attackers ignore it: their row has no held input
   }
-  c.record({e.time, "control_sample", {}, {}, {}, {}});
-  c.schedule(e.time + detector_.period, events::Phase::sample, *this);
+  c.record({.time = c.now(), .type = "control_sample"});
+  c.schedule(c.now() + detector_.period, events::Phase::sample, &DpMsrDefence::control_sample,
+             this);
 }
 
 }  // namespace rescue::detectors

@@ -11,11 +11,11 @@ class DpMsrDefence final : public Defence {
  public:
   explicit DpMsrDefence(const DetectorSpec& detector) : detector_(detector) {}
   void start(events::Context&) override;
-  void handle(const events::Event&, events::Context&) override;
   const std::vector<Detection>& detections() const override { return none_; }
   const std::vector<Isolation>& isolations() const override { return no_cuts_; }
 
  private:
+  void control_sample(events::Context&);  // event: every agent's held input from trimmed neighbours
   DetectorSpec detector_;
   std::vector<Detection> none_;
   std::vector<Isolation> no_cuts_;

@@ -1,15 +1,21 @@
 #pragma once
-// One event queue with a documented order of same-time events (DESIGN.md section 2):
-// by time, then by phase, then by insertion sequence.
+// One event queue with a documented order of same-time events (docs/model.md, "Events
+// at one instant"): by time, then by phase, then by insertion sequence.
+//
+// An event is what a participant asked to happen: one of its member functions, called
+// with the arguments it scheduled (ns-3's Simulator::Schedule(time, &C::Method, obj,
+// args)), so its payload has the types and names the participant gave it.
 #include <cstdint>
+#include <functional>
 #include <queue>
+#include <utility>
 #include <vector>
 
 #include "events/time.hpp"
 
 namespace rescue::events {
 
-class Participant;
+class Context;
 
 // Same-instant classes, applied in this order.
 enum class Phase : std::uint8_t {
@@ -20,25 +26,34 @@ enum class Phase : std::uint8_t {
   record = 4,     // trace samples: observe only
 };
 
+// What an event does when it is due (Context::now() is its time).
+using EventAction = std::function<void(Context&)>;
+
+// (owner->*method)(context, args...): a member function and its arguments as an event.
+template <class C, class... Params, class... Args>
+EventAction make_action(void (C::*method)(Context&, Params...), C* owner, Args&&... args) {
+  return [owner, method, ... bound = std::forward<Args>(args)](Context& c) {
+    (owner->*method)(c, bound...);
+  };
+}
+
 struct Event {
   Time time = 0;
   Phase phase = Phase::network;
-  std::uint64_t seq = 0;
-  Participant* owner = nullptr;
-  std::int64_t tag = 0;  // owner-defined
-  int a = -1, b = -1;    // owner-defined (agents, link ends)
+  std::uint64_t seq = 0;  // insertion order, set by the queue
+  EventAction action;
 };
 
 class EventQueue {
  public:
   void push(Event e) {
     e.seq = next_seq_++;
-    heap_.push(e);
+    heap_.push(std::move(e));
   }
   bool empty() const { return heap_.empty(); }
   const Event& top() const { return heap_.top(); }
   Event pop() {
-    Event e = heap_.top();
+    Event e = std::move(const_cast<Event&>(heap_.top()));  // popped next: moving out is safe
     heap_.pop();
     return e;
   }

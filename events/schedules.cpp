@@ -8,8 +8,6 @@
 namespace rescue::events {
 namespace {
 
-enum Tag : std::int64_t { kStart = 0, kEnd = 1, kSwitch = 2, kCrossing = 3, kSegment = 4 };
-
 double physical_position(const Context& c, const Eigen::VectorXd& plant, int i) {
   return plant[c.layout().position(i)] + c.spec().formation[i];
 }
@@ -29,7 +27,7 @@ void TopologySchedule::start(Context& c) {
                      physical_position(c, c.state().plant, j)) < t.radius)
           edges.emplace_back(i, j);
     c.network().set_base(edges);
-    c.record({0, "topology", {}, edges, {}, {{"radius", t.radius}}});
+    c.record({.time = 0, .type = "topology", .links = edges, .values = {{"radius", t.radius}}});
     return;
   }
   mode_index_ = 0;
@@ -37,10 +35,10 @@ void TopologySchedule::start(Context& c) {
     while (mode_index_ < t.switches.size() && t.switches[mode_index_].first == 0) ++mode_index_;
     const int first = mode_index_ > 0 ? t.switches[mode_index_ - 1].second : 0;
     c.network().set_base(t.modes[first]);
-    c.record({0, "mode_switch", {}, {}, {{"mode", first}}, {}});
+    c.record({.time = 0, .type = "mode_switch", .ids = {{"mode", first}}});
   } else {
     c.network().set_base(t.modes[0]);
-    c.record({0, "mode_switch", {}, {}, {{"mode", 0}}, {}});
+    c.record({.time = 0, .type = "mode_switch", .ids = {{"mode", 0}}});
   }
   schedule_next(c, 0, mode_index_);
 }
@@ -49,21 +47,21 @@ void TopologySchedule::schedule_next(Context& c, Time now, std::size_t index) {
   const auto& t = c.spec().topology;
   if (t.kind == TopologySpec::Kind::periodic) {
     if (t.modes.size() > 1)
-      c.schedule(now + t.dwell[index % t.modes.size()], Phase::network, *this, kSwitch);
+      c.schedule(now + t.dwell[index % t.modes.size()], Phase::network,
+                 &TopologySchedule::switch_mode, this);
   } else if (index < t.switches.size()) {
-    c.schedule(t.switches[index].first, Phase::network, *this, kSwitch);
+    c.schedule(t.switches[index].first, Phase::network, &TopologySchedule::switch_mode, this);
   }
 }
 
-void TopologySchedule::handle(const Event& e, Context& c) {
+void TopologySchedule::toggle_link(Context& c, core::Edge link) {
+  const bool on = !std::binary_search(c.network().base().begin(), c.network().base().end(), link);
+  c.network().set_link(link, on);
+  c.record({.time = c.now(), .type = on ? "link_up" : "link_down", .links = {link}});
+}
+
+void TopologySchedule::switch_mode(Context& c) {
   const auto& t = c.spec().topology;
-  if (e.tag == kCrossing) {
-    const core::Edge link(e.a, e.b);
-    const bool on = !std::binary_search(c.network().base().begin(), c.network().base().end(), link);
-    c.network().set_link(link, on);
-    c.record({e.time, on ? "link_up" : "link_down", {}, {link}, {}, {}});
-    return;
-  }
   int mode;
   if (t.kind == TopologySpec::Kind::periodic) {
     mode_index_ = (mode_index_ + 1) % t.modes.size();
@@ -73,8 +71,8 @@ void TopologySchedule::handle(const Event& e, Context& c) {
     ++mode_index_;
   }
   c.network().set_base(t.modes[mode]);
-  c.record({e.time, "mode_switch", {}, {}, {{"mode", mode}}, {}});
-  schedule_next(c, e.time, mode_index_);
+  c.record({.time = c.now(), .type = "mode_switch", .ids = {{"mode", mode}}});
+  schedule_next(c, c.now(), mode_index_);
 }
 
 // Proximity: scan (t0, t1) in steps of at most crossing_step for a pair whose
@@ -99,7 +97,7 @@ std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t
   while (prev < t1) {
     const Time next = std::min(t1, prev + step);
     Eigen::VectorXd z_next = plant_at(to_seconds(next - t0));
-    std::optional<Witness> best;
+    std::optional<std::pair<Time, core::Edge>> best;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         const bool on = std::binary_search(base.begin(), base.end(), core::Edge(i, j));
@@ -110,9 +108,10 @@ std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t
             core::bracketed_root(g, to_seconds(prev - t0), to_seconds(next - t0), g0, g1, 1e-10);
         Time at = std::max(prev + 1, t0 + from_seconds(root));
         if (at >= t1) continue;
-        if (!best || at < best->time) best = Witness{at, kCrossing, i, j};
+        if (!best || at < best->first) best.emplace(at, core::Edge(i, j));
       }
-    if (best) return best;
+    if (best)
+      return Witness{best->first, make_action(&TopologySchedule::toggle_link, this, best->second)};
     z_prev = std::move(z_next);
     prev = next;
   }
@@ -124,26 +123,29 @@ std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t
 void DosSchedule::start(Context& c) {
   windows_ = dos_windows(c.spec());
   for (std::size_t k = 0; k < windows_.size(); ++k) {
-    c.schedule(windows_[k].start, Phase::network, *this, kStart, static_cast<int>(k));
-    c.schedule(windows_[k].end, Phase::network, *this, kEnd, static_cast<int>(k));
+    const int window = static_cast<int>(k);
+    c.schedule(windows_[k].start, Phase::network, &DosSchedule::window_start, this, window);
+    c.schedule(windows_[k].end, Phase::network, &DosSchedule::window_end, this, window);
   }
 }
 
-void DosSchedule::handle(const Event& e, Context& c) {
-  const DosWindow& w = windows_[e.a];
-  if (e.tag == kStart) {
-    c.network().dos_begin(w.links);
-    c.record({e.time, "dos_start", {}, w.links, {{"window", e.a}}, {}});
-  } else {
-    c.network().dos_end(w.links);
-    c.record({e.time, "dos_end", {}, w.links, {{"window", e.a}}, {}});
-  }
+void DosSchedule::window_start(Context& c, int window) {
+  const DosWindow& w = windows_[window];
+  c.network().dos_begin(w.links);
+  c.record({.time = c.now(), .type = "dos_start", .links = w.links, .ids = {{"window", window}}});
+}
+
+void DosSchedule::window_end(Context& c, int window) {
+  const DosWindow& w = windows_[window];
+  c.network().dos_end(w.links);
+  c.record({.time = c.now(), .type = "dos_end", .links = w.links, .ids = {{"window", window}}});
 }
 
 // ---- packet loss ------------------------------------------------------------
 
 void PacketLossSchedule::start(Context& c) {
-  if (c.spec().packet_loss.kind != PacketLossSpec::Kind::none) c.schedule(0, Phase::network, *this);
+  if (c.spec().packet_loss.kind != PacketLossSpec::Kind::none)
+    c.schedule(0, Phase::network, &PacketLossSchedule::slot_begins, this);
 }
 
 bool PacketLossSchedule::lost_in_slot(const Context& c, core::Edge e, std::int64_t slot) {
@@ -164,9 +166,9 @@ bool PacketLossSchedule::lost_in_slot(const Context& c, core::Edge e, std::int64
   return draw(slot, 2) < (ch.bad ? spec.loss_bad : spec.loss_good);
 }
 
-void PacketLossSchedule::handle(const Event& e, Context& c) {
+void PacketLossSchedule::slot_begins(Context& c) {
   const auto& spec = c.spec().packet_loss;
-  const std::int64_t slot = e.time / spec.slot;
+  const std::int64_t slot = c.now() / spec.slot;
   const core::EdgeList candidates = c.spec().topology.kind == TopologySpec::Kind::proximity
                                         ? c.network().base()
                                         : union_of_modes(c.spec().topology);
@@ -176,9 +178,9 @@ void PacketLossSchedule::handle(const Event& e, Context& c) {
   if (lost != lost_) {
     lost_ = lost;
     c.network().set_lost(lost);
-    c.record({e.time, "packet_loss", {}, lost, {{"slot", slot}}, {}});
+    c.record({.time = c.now(), .type = "packet_loss", .links = lost, .ids = {{"slot", slot}}});
   }
-  c.schedule((slot + 1) * spec.slot, Phase::network, *this);
+  c.schedule((slot + 1) * spec.slot, Phase::network, &PacketLossSchedule::slot_begins, this);
 }
 
 // ---- attacks ----------------------------------------------------------------
@@ -188,7 +190,8 @@ void AttackSchedule::start(Context& c) {
   captured_position_.assign(attacks.size(), 0.0);
   for (std::size_t k = 0; k < attacks.size(); ++k) {
     const AttackSpec& a = attacks[k];
-    c.schedule(a.start, Phase::attack, *this, kStart, static_cast<int>(k));
+    const int attack = static_cast<int>(k);
+    c.schedule(a.start, Phase::attack, &AttackSchedule::activate, this, attack);
     std::vector<double> bps;
     if (const auto* s = std::get_if<core::Signal>(&a.law)) {
       bps = core::breakpoints(*s);
@@ -202,7 +205,8 @@ void AttackSchedule::start(Context& c) {
       bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
     }
     for (double s : bps)
-      c.schedule(a.start + from_seconds(s), Phase::attack, *this, kSegment, static_cast<int>(k));
+      c.schedule(a.start + from_seconds(s), Phase::attack, &AttackSchedule::next_segment, this,
+                 attack);
   }
 }
 
@@ -224,27 +228,32 @@ core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) co
   return in;
 }
 
-void AttackSchedule::handle(const Event& e, Context& c) {
-  const AttackSpec& a = c.spec().attacks[e.a];
-  if (e.tag == kStart) captured_position_[e.a] = c.position(a.agent);
-  c.set_attack(e.a, input_at(c, e.a, to_seconds(e.time - a.start)));
-  c.record({e.time,
-            e.tag == kStart ? "attack_start" : "attack_segment",
-            {a.agent},
-            {},
-            {{"attack", e.a}},
-            {}});
+void AttackSchedule::activate(Context& c, int attack) {
+  const AttackSpec& a = c.spec().attacks[attack];
+  captured_position_[attack] = c.position(a.agent);
+  c.set_attack(attack, input_at(c, attack, to_seconds(c.now() - a.start)));
+  c.record(
+      {.time = c.now(), .type = "attack_start", .agents = {a.agent}, .ids = {{"attack", attack}}});
+}
+
+void AttackSchedule::next_segment(Context& c, int attack) {
+  const AttackSpec& a = c.spec().attacks[attack];
+  c.set_attack(attack, input_at(c, attack, to_seconds(c.now() - a.start)));
+  c.record({.time = c.now(),
+            .type = "attack_segment",
+            .agents = {a.agent},
+            .ids = {{"attack", attack}}});
 }
 
 // ---- state sampling -----------------------------------------------------------
 
 void StateSampler::start(Context& c) {
-  c.schedule(0, Phase::record, *this);
+  c.schedule(0, Phase::record, &StateSampler::sample, this);
 }
 
-void StateSampler::handle(const Event& e, Context& c) {
+void StateSampler::sample(Context& c) {
   if (c.trace()) c.trace()->sample(c);
-  c.schedule(e.time + dt_, Phase::record, *this);
+  c.schedule(c.now() + dt_, Phase::record, &StateSampler::sample, this);
 }
 
 void StateSampler::finish(Context& c) {

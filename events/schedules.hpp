@@ -13,10 +13,14 @@ namespace rescue::events {
 class TopologySchedule final : public Participant {
  public:
   void start(Context&) override;
-  void handle(const Event&, Context&) override;
   std::optional<Witness> witness(Context&, Time t0, Time t1) override;
 
  private:
+  /// @name Events
+  //@{
+  void switch_mode(Context&);                   // the next mode of the schedule
+  void toggle_link(Context&, core::Edge link);  // a proximity crossing
+  //@}
   void schedule_next(Context&, Time now, std::size_t index);
   std::size_t mode_index_ = 0;  // periodic: position in the cycle; switches: next switch
 };
@@ -24,19 +28,23 @@ class TopologySchedule final : public Participant {
 class DosSchedule final : public Participant {
  public:
   void start(Context&) override;
-  void handle(const Event&, Context&) override;
 
  private:
+  /// @name Events
+  //@{
+  void window_start(Context&, int window);
+  void window_end(Context&, int window);
+  //@}
   std::vector<DosWindow> windows_;
 };
 
 class PacketLossSchedule final : public Participant {
  public:
   void start(Context&) override;
-  void handle(const Event&, Context&) override;
 
  private:
-  struct Chain {  // Gilbert-Elliott state of one link
+  void slot_begins(Context&);  // event: draws every link's loss for the slot that begins
+  struct Chain {               // Gilbert-Elliott state of one link
     bool bad = false;
     std::int64_t slot = -1;  // last slot drawn
   };
@@ -48,9 +56,13 @@ class PacketLossSchedule final : public Participant {
 class AttackSchedule final : public Participant {
  public:
   void start(Context&) override;
-  void handle(const Event&, Context&) override;
 
  private:
+  /// @name Events
+  //@{
+  void activate(Context&, int attack);      // at the attack's start
+  void next_segment(Context&, int attack);  // at a breakpoint of its signal
+  //@}
   core::AttackInput input_at(const Context&, int k, double s) const;
   std::vector<double> captured_position_;  // p~_i(start) of feedback attacks
 };
@@ -60,10 +72,10 @@ class StateSampler final : public Participant {
  public:
   explicit StateSampler(Time dt) : dt_(dt) {}
   void start(Context&) override;
-  void handle(const Event&, Context&) override;
   void finish(Context&) override;
 
  private:
+  void sample(Context&);  // event
   Time dt_;
 };
 

@@ -47,8 +47,8 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec)
   EVP_DigestInit_ex(md(digest_), EVP_sha256(), nullptr);
 }
 
-void Context::schedule(Time time, Phase phase, Participant& owner, std::int64_t tag, int a, int b) {
-  queue_.push(Event{time, phase, 0, &owner, tag, a, b});
+void Context::schedule(Time time, Phase phase, EventAction action) {
+  queue_.push(Event{time, phase, 0, std::move(action)});
 }
 
 void Context::record(AppliedEvent event) {
@@ -150,24 +150,21 @@ Simulator::Simulator(std::shared_ptr<const SimulationSpec> spec,
 void Simulator::run() {
   Context& c = context_;
   for (Participant* p : participants_) p->start(c);
-  c.schedule(0, Phase::network, bootstrap_);
+  c.schedule(0, Phase::network, [](Context&) {});  // the t = 0 commit sets up the network
   const Time horizon = c.spec().horizon;
   for (;;) {
     Time next = c.queue_.empty() ? horizon : std::min(c.queue_.top().time, horizon);
     std::optional<Participant::Witness> first;
-    Participant* owner = nullptr;
     if (next > c.now_) {
       for (Participant* p : participants_) {
         auto w = p->witness(c, c.now_, next);
-        if (w && w->time > c.now_ && w->time < next && (!first || w->time < first->time)) {
-          first = w;
-          owner = p;
-        }
+        if (w && w->time > c.now_ && w->time < next && (!first || w->time < first->time))
+          first = std::move(w);
       }
     }
     if (first) {
-      c.schedule(first->time, Phase::network, *owner, first->tag, first->a, first->b);
       next = first->time;
+      c.schedule(next, Phase::network, std::move(first->action));
     }
     if (next > c.now_) advance_to(next);
     if (next >= horizon) break;
@@ -228,7 +225,7 @@ void Simulator::apply_instant(Time t) {
     if (any && e.phase != phase) end_phase(phase);
     any = true;
     phase = e.phase;
-    e.owner->handle(e, c);
+    e.action(c);
   }
   if (any) end_phase(phase);
 }

@@ -26,32 +26,35 @@ namespace rescue::events {
 
 class Context;
 
-// What an applied event changed. `agents`, `links` and `ids` enter the run's
-// fingerprint; `values` (floating point) only the trace.
+// What an applied event changed, for the trace and the fingerprint. Built with named
+// fields: c.record({.time = t, .type = "isolation", .agents = {i, j}, .links = {link}}).
+// `agents`, `links` and `ids` enter the run's fingerprint; `values` (floating point)
+// only the trace.
 struct AppliedEvent {
   Time time = 0;
-  std::string type;
-  std::vector<int> agents;
-  core::EdgeList links;
-  std::vector<std::pair<std::string, std::int64_t>> ids;
-  std::vector<std::pair<std::string, double>> values;
+  std::string type{};
+  std::vector<int> agents{};
+  core::EdgeList links{};
+  std::vector<std::pair<std::string, std::int64_t>> ids{};
+  std::vector<std::pair<std::string, double>> values{};
 };
 
-// Something that schedules events and handles them (a schedule, a detector...).
+// Something that takes part in a run: a schedule, a detector, a recorder. It schedules
+// its own events (Context::schedule, with the member function each calls) and is told
+// of the run's milestones.
 class Participant {
  public:
   virtual ~Participant() = default;
-  virtual void start(Context&) {}                 // t = 0, before any event
-  virtual void handle(const Event&, Context&) {}  // one of its events is due
-  virtual void network_changed(Context&) {}       // after each committed change
-  virtual void finish(Context&) {}                // at the horizon
+  virtual void start(Context&) {}            // t = 0, before any event
+  virtual void network_changed(Context&) {}  // after each committed change
+  virtual void finish(Context&) {}           // at the horizon
 
   // A crossing that must become an event: the first instant in (t0, t1) where one
-  // of its witness functions changes sign on the closed-form trajectory.
+  // of its witness functions changes sign on the closed-form trajectory, and what to
+  // do then (applied in the network phase).
   struct Witness {
     Time time;
-    std::int64_t tag;
-    int a, b;
+    EventAction action;
   };
   virtual std::optional<Witness> witness(Context&, Time /*t0*/, Time /*t1*/) { return {}; }
 };
@@ -83,8 +86,14 @@ class Context {
   Time now() const { return now_; }
   const SimulationSpec& spec() const { return *spec_; }
 
-  void schedule(Time time, Phase phase, Participant& owner, std::int64_t tag = 0, int a = -1,
-                int b = -1);
+  // Calls (owner->*method)(*this, args...) at `time`, in `phase` (ns-3's
+  // Simulator::Schedule): the event's payload is the method's own typed arguments.
+  template <class C, class... Params, class... Args>
+  void schedule(Time time, Phase phase, void (C::*method)(Context&, Params...), C* owner,
+                Args&&... args) {
+    schedule(time, phase, make_action(method, owner, std::forward<Args>(args)...));
+  }
+  void schedule(Time time, Phase phase, EventAction action);
   void record(AppliedEvent event);
 
   NetworkState& network() { return network_; }
@@ -172,7 +181,6 @@ class Simulator {
   Context context_;
   std::unique_ptr<core::Propagator> propagator_;
   std::vector<Participant*> participants_;
-  Participant bootstrap_;  // owns the t = 0 commit that initialises the network
 };
 
 }  // namespace rescue::events

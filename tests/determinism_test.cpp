@@ -12,7 +12,7 @@
 // A pin that changes without such a change is a determinism bug: find it.
 #include <gtest/gtest.h>
 
-#include "core/cascade_operator.hpp"
+#include "core/parallel.hpp"
 #include "experiments/run/run.hpp"
 #include "support.hpp"
 
@@ -37,11 +37,11 @@ void expect_same_state(const json& a, const json& b) {
 // Restores the process-wide thread settings whatever the test does.
 struct Threads {
   Threads(int threads, int rows) {
-    core::set_block_threads(threads);
+    core::set_worker_threads(threads);
     core::set_parallel_rows(rows);
   }
   ~Threads() {
-    core::set_block_threads(1);
+    core::set_worker_threads(1);
     core::set_parallel_rows(kDefaultRows);
   }
   static inline const int kDefaultRows = core::parallel_rows();

@@ -337,9 +337,9 @@ struct LookBack : events::Participant {
   int samples = 0, segments_seen = 0;
   void start(events::Context& c) override {
     c.keep_segments_for(span);
-    c.schedule(period, events::Phase::sample, *this);
+    c.schedule(period, events::Phase::sample, &LookBack::read, this);
   }
-  void handle(const events::Event&, events::Context& c) override {
+  void read(events::Context& c) {
     const auto& r = c.recent_segments();
     ASSERT_FALSE(r.empty());
     EXPECT_EQ(r.back().end, c.now());
@@ -352,7 +352,7 @@ struct LookBack : events::Participant {
     EXPECT_GT(r.front().end, r.back().start - span) << "t " << events::to_seconds(c.now());
     ++samples;
     segments_seen += static_cast<int>(r.size());
-    c.schedule(c.now() + period, events::Phase::sample, *this);
+    c.schedule(c.now() + period, events::Phase::sample, &LookBack::read, this);
   }
 };
 

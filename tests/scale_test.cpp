@@ -5,7 +5,7 @@
 // same event sequence; and the same bits with the products split over two threads.
 #include <gtest/gtest.h>
 
-#include "core/cascade_operator.hpp"
+#include "core/parallel.hpp"
 #include "experiments/run/run.hpp"
 #include "experiments/scenario/scale_scenario.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -70,10 +70,10 @@ TEST(Team50, TwoThreadsGiveTheSameBits) {
   const auto s = team("two_hop", 2.0);
   const json one = run(s, core::PropagationMethod::sparse);
   const int rows = core::parallel_rows();
-  core::set_block_threads(2);
+  core::set_worker_threads(2);
   core::set_parallel_rows(0);  // split every product, however small
   const json two = run(s, core::PropagationMethod::sparse);
-  core::set_block_threads(1);
+  core::set_worker_threads(1);
   core::set_parallel_rows(rows);
   EXPECT_EQ(one["fingerprint"], two["fingerprint"]);
   EXPECT_EQ(one["final_state"].dump(), two["final_state"].dump());

@@ -6,7 +6,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/cascade_operator.hpp"
+#include "core/parallel.hpp"
 #include "core/input_error.hpp"
 #include "experiments/run/atomic_file.hpp"
 #include "experiments/run/run.hpp"
@@ -24,7 +24,7 @@ struct RunArgs {
 
 void run(const RunArgs& a) {
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
-  core::set_block_threads(a.threads);
+  core::set_worker_threads(a.threads);
   if (!a.samples.empty() && !(a.sample_dt > 0))
     throw core::InputError("", "--sample-dt",
                            "expected a positive sampling interval in seconds with --samples");

@@ -32,10 +32,8 @@ class Recorder final : public events::Participant {
 
   std::vector<graph::Piece> pieces;
 
-  void start(events::Context& c) override { c.schedule(0, events::Phase::record, *this); }
-  void handle(const events::Event& e, events::Context& c) override {
-    sample_chi(c);
-    if (e.time + dt_ < c.spec().horizon) c.schedule(e.time + dt_, events::Phase::record, *this);
+  void start(events::Context& c) override {
+    c.schedule(0, events::Phase::record, &Recorder::sample, this);
   }
   void finish(events::Context& c) override {
     sample_chi(c);
@@ -49,6 +47,11 @@ class Recorder final : public events::Participant {
   }
 
  private:
+  void sample(events::Context& c) {
+    sample_chi(c);
+    if (c.now() + dt_ < c.spec().horizon)
+      c.schedule(c.now() + dt_, events::Phase::record, &Recorder::sample, this);
+  }
   void sample_chi(const events::Context& c) {
     const int n = c.spec().agents();
     Eigen::VectorXd p(n), v(n);
