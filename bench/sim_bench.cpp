@@ -1,5 +1,5 @@
 // End-to-end simulation benchmarks (load the scenario file, run, summarise).
-// Compare with the Python reference on the same machine (README, "Performance").
+// Compare with the Python reference on the same machine: bench/paper/README.md.
 #include <benchmark/benchmark.h>
 
 #include "experiments/run/run.hpp"

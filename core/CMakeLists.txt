@@ -12,7 +12,13 @@ add_library(rescue_core
   row_runs_avx2.cpp
   roots.cpp
   zero_dynamics.cpp
+  linalg.cpp
+  linalg_svd.cpp
 )
+# The zero-dynamics pencil (ZDA construction at load, the stealth check) is cold code
+# made of Eigen's SVDs and QZ: -O1 compiles it in a fraction of the time of -O3, with the
+# same results (no fast-math, no FMA contraction).
+set_source_files_properties(zero_dynamics.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # The row kernel's AVX2 build (chosen at run time, where the CPU has AVX2).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   set_source_files_properties(row_runs_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)

@@ -1,6 +1,6 @@
 #pragma once
 // Network-level dynamics of double-integrator agents under the consensus /
-// formation protocol (DESIGN.md section 1), with attack inputs:
+// formation protocol (docs/model.md), with attack inputs:
 //
 //   p~_i' = v_i,
 //   v_i'  = -alpha sum_j a_ij (p~_i - p~_j) - gamma v_i + u^a_i   (additive),

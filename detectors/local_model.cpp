@@ -1,8 +1,9 @@
 #include "detectors/local_model.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <unordered_map>
+
+#include "core/linalg.hpp"
 
 namespace rescue::detectors {
 namespace {
@@ -84,8 +85,7 @@ std::shared_ptr<core::DrivenBlock> observer_block(const LocalModel& model,
 
 double spectral_abscissa(const Eigen::MatrixXd& m) {
   if (m.rows() == 0) return -INFINITY;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(m, /*computeEigenvectors=*/false);
-  return es.eigenvalues().real().maxCoeff();
+  return core::eigenvalues(m).real().maxCoeff();
 }
 
 }  // namespace rescue::detectors

@@ -1,5 +1,5 @@
 #pragma once
-// Agent i's local view for its observer (DESIGN.md section 1, "Local detector"):
+// Agent i's local view for its observer (docs/model.md, "Local observers"):
 // the node set I_i, the proximity Laplacian of its local graph, and the observer
 // x^' = (A^I - H C) x^ + H y driven by y = [p~_j, j in I_i; v_i].
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-// What the cooperative agents run to defend themselves (DESIGN.md section 1,
+// What the cooperative agents run to defend themselves (docs/model.md,
 // "Local detector" and "Baselines").
 #include "events/time.hpp"
 

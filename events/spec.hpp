@@ -1,5 +1,5 @@
 #pragma once
-// What one run simulates: the validated, immutable model (DESIGN.md sections 1 and 5)
+// What one run simulates: the validated, immutable model (docs/model.md, docs/scenario.md)
 // minus the detector, which lives in detectors/. Times are integer nanoseconds.
 #include <cstdint>
 #include <optional>

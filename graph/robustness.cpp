@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/linalg.hpp"
 #include "graph/connectivity.hpp"
 #include "graph/robustness_search.hpp"
 #include "graph/spectral.hpp"
@@ -45,9 +46,9 @@ WitnessPair best_heuristic_pair(const Graph& g, int* value) {
     if (u != v) best.S2.push_back(u);
   *value = pair_value(g, best);
   if (g.nodes > kMaxSweepNodes) return best;  // dense eigenvectors: O(N^3)
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(laplacian(g));
-  if (es.info() != Eigen::Success) return best;
-  const Eigen::VectorXd f = es.eigenvectors().col(1);
+  const core::SymmetricEigen es = core::symmetric_eigen(laplacian(g), /*vectors=*/true);
+  if (!es.ok) return best;
+  const Eigen::VectorXd f = es.vectors.col(1);
   std::vector<int> order(g.nodes);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return f(a) < f(b); });

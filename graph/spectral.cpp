@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/linalg.hpp"
+
 namespace rescue::graph {
 
 Eigen::MatrixXd laplacian(const Graph& g) {
@@ -25,10 +27,9 @@ Eigen::MatrixXd laplacian(const Graph& g, const std::vector<double>& weights) {
 double algebraic_connectivity(const Eigen::MatrixXd& L) {
   if (L.rows() != L.cols()) throw std::invalid_argument("algebraic_connectivity: not square");
   if (L.rows() < 2) return 0.0;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(L, Eigen::EigenvaluesOnly);
-  if (es.info() != Eigen::Success)
-    throw std::runtime_error("algebraic_connectivity: eigensolver failed");
-  return es.eigenvalues()(1);  // ascending order
+  const core::SymmetricEigen es = core::symmetric_eigen(L, /*vectors=*/false);
+  if (!es.ok) throw std::runtime_error("algebraic_connectivity: eigensolver failed");
+  return es.values(1);  // ascending order
 }
 
 double algebraic_connectivity(const Graph& g) {

@@ -1,9 +1,12 @@
 # One GoogleTest executable per library; each folder registers its own.
 function(rescue_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main rescue_core)  # support.hpp uses core
   target_compile_definitions(${name} PRIVATE RESCUE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              RESCUE_BINARY="$<TARGET_FILE:rescue>")
+  # The tests' own code is compiled -O1 (half the time of -O3); the libraries they test
+  # keep the build type's flags, so the Release pass tests the -O3 code users run.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -11,6 +14,8 @@ rescue_test(core_tests core_test.cpp cascade_operator_test.cpp)
 target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)
+add_subdirectory(layout)
+add_subdirectory(schema)
 
 rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)

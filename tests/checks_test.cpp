@@ -127,7 +127,7 @@ TEST(Checks, Example1AllChecksHold) {
   EXPECT_EQ(obs.numbers["pairs"].get<int>(), 12);
   EXPECT_EQ(obs.numbers["observable"].get<int>(), 12);
   const auto& rd = find(report, "thm:robustness-to-disconection");
-  EXPECT_EQ(rd.numbers["adversaries"], json::array({4, 5}));
+  EXPECT_EQ(rd.numbers["adversaries"], nlohmann::ordered_json::array({4, 5}));
   EXPECT_FALSE(rd.numbers["F_total"].is_null());
 }
 

@@ -88,7 +88,7 @@ TEST(Example1, TwoHopIsolatesBothAdversariesLikeTheReference) {
 
 TEST(Example1, SameInstantDetectionsBothCountBeforeTheirIsolations) {
   // Agents 6 and 7 flag 5 at the same sample: the first cut must not reset 7's
-  // observer before its own test (DESIGN.md: all samples, then all isolations).
+  // observer before its own test (docs/model.md: all samples, then all isolations).
   const json s = run("example1.json");
   double t6 = -1, t7 = -2;
   for (const auto& d : s["detections"]) {

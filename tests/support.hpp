@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/linalg.hpp"
+
 namespace rescue::test_support {
 
 inline std::string source_dir() {
@@ -39,11 +41,11 @@ inline std::pair<double, double> damped_mode(double a, double gamma, double x0, 
 // (an independent truth: no matrix exponential involved).
 inline void modal_step(const Eigen::MatrixXd& laplacian, double alpha, double gamma, double t,
                        Eigen::VectorXd& p, Eigen::VectorXd& v) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(laplacian);
-  const Eigen::MatrixXd& u = es.eigenvectors();
+  const rescue::core::SymmetricEigen es = rescue::core::symmetric_eigen(laplacian, true);
+  const Eigen::MatrixXd& u = es.vectors;
   Eigen::VectorXd q = u.transpose() * p, w = u.transpose() * v;
   for (int k = 0; k < q.size(); ++k) {
-    auto [x, xv] = damped_mode(alpha * std::max(0.0, es.eigenvalues()[k]), gamma, q[k], w[k], t);
+    auto [x, xv] = damped_mode(alpha * std::max(0.0, es.values[k]), gamma, q[k], w[k], t);
     q[k] = x;
     w[k] = xv;
   }

@@ -162,7 +162,8 @@ TEST(Zda, NetLevelObservabilityVerdictAgreesWithTheRuns) {
   const auto hidden = verdict("hidden.json");
   EXPECT_EQ(hidden.status, experiments::CheckStatus::violated);
   EXPECT_EQ(hidden.numbers["stealthy_attack_exists"], true);
-  EXPECT_EQ(hidden.numbers["modes"][0]["unmeasured_adversaries"], json::array({7}));
+  EXPECT_EQ(hidden.numbers["modes"][0]["unmeasured_adversaries"],
+            nlohmann::ordered_json::array({7}));
   const auto switching = verdict("switching.json");
   EXPECT_EQ(switching.status, experiments::CheckStatus::holds);
   EXPECT_EQ(switching.numbers["common_weakly_unobservable_dim"], 0);

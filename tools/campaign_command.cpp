@@ -19,13 +19,13 @@ namespace {
 
 using nlohmann::ordered_json;
 
-struct RunArgs {
+struct CampaignRunArgs {
   experiments::CampaignRunOptions options;
   std::string out;
   bool quiet = false;
 };
 
-void run(RunArgs& a) {
+void run_campaign_file(CampaignRunArgs& a) {
   a.options.out_dir = a.out;
   a.options.progress = !a.quiet;
   experiments::CampaignRunReport report;
@@ -106,7 +106,7 @@ void add_campaign_commands(CLI::App& app) {
       "campaign", "Monte-Carlo campaigns: sweeps and random draws over a scenario (README)");
   campaign->require_subcommand(1);
 
-  auto run_args = std::make_shared<RunArgs>();
+  auto run_args = std::make_shared<CampaignRunArgs>();
   auto* r = campaign->add_subcommand(
       "run",
       "Run every run of a campaign on threads (and MPI ranks under mpirun/srun); each finished "
@@ -122,7 +122,7 @@ void add_campaign_commands(CLI::App& app) {
               "Continue the campaign stored in DIR: run only the runs it lacks");
   r->add_flag("--traces", run_args->options.traces, "Write DIR/traces/run-K.jsonl for every run");
   r->add_flag("--quiet", run_args->quiet, "No progress on stderr");
-  r->callback([run_args] { run(*run_args); });
+  r->callback([run_args] { run_campaign_file(*run_args); });
 
   auto show_dir = std::make_shared<std::string>();
   auto show_run = std::make_shared<std::size_t>(0);

@@ -38,7 +38,7 @@ const char* kHelp =
     "  prop:convergence_PE_like  (sanity) runs the scenario attack-free (attacks removed;\n"
     "      switching, DoS, packet loss, detector kept); measured rate = -(least-squares slope\n"
     "      of ln ||chi(t)||), chi = disagreement [p~ - mean; v - mean]; holds iff measured >=\n"
-    "      lambda_chi = eta exp(-2 eta T). eta is OUR choice (DESIGN.md does not give it):\n"
+    "      lambda_chi = eta exp(-2 eta T). eta is OUR choice, not the paper's:\n"
     "      eta = (gamma - Re sqrt(gamma^2 - 4 alpha mu)) / 2, the slowest decay rate of\n"
     "      p'' + gamma p' + alpha mu p = 0, with mu of the attack-free signal.\n"
     "  thm:detectability_local  ORACLE check on the same attack-free run: every tested\n"

@@ -106,7 +106,7 @@ void add_pe_command(CLI::App& graph) {
                   "Adversary set A (default: the scenario's attackers)")
       ->delimiter(',')
       ->each([args](const std::string&) { args->adversaries_given = true; });
-  cmd->add_flag("--json", args->json, "Print JSON (DESIGN.md section 3)");
+  cmd->add_flag("--json", args->json, "Print JSON (keys: docs/graphs.md)");
   cmd->callback([args] { run_pe(*args); });
 }
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/parallel.hpp"
 #include "core/input_error.hpp"
+#include "core/parallel.hpp"
 #include "experiments/run/atomic_file.hpp"
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
@@ -22,7 +22,7 @@ struct RunArgs {
   std::vector<int> residual_agents;
 };
 
-void run(const RunArgs& a) {
+void run_scenario_file(const RunArgs& a) {
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   core::set_worker_threads(a.threads);
   if (!a.samples.empty() && !(a.sample_dt > 0))
@@ -80,8 +80,7 @@ void add_run_command(CLI::App& app) {
       "Run one scenario exactly (closed-form between events) and print its summary JSON on "
       "stdout.\n"
       "Exit status: 0 done, 1 the run failed numerically, 2 bad input (one line on stderr).");
-  cmd->add_option("scenario", args->scenario,
-                  "Scenario JSON file (see DESIGN.md section 5 / README)")
+  cmd->add_option("scenario", args->scenario, "Scenario JSON file (format: docs/scenario.md)")
       ->required();
   cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)");
   cmd->add_option("--trace", args->trace,
@@ -106,7 +105,7 @@ void add_run_command(CLI::App& app) {
                   "to 400 states)")
       ->check(CLI::IsMember({"auto", "dense", "cascade", "sparse"}))
       ->capture_default_str();
-  cmd->callback([args] { run(*args); });
+  cmd->callback([args] { run_scenario_file(*args); });
 }
 
 }  // namespace rescue::tools

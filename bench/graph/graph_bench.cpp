@@ -1,5 +1,5 @@
-// Speed of the graph library, side by side with the Python anchors
-// (/work/shared/anchors): bench/graph/graphs.sh writes these very graphs with
+// Speed of the graph library, side by side with the Python anchors (bench/graph/README.md
+// says where they come from): bench/graph/graphs.sh writes these very graphs with
 // `rescue graph generate` so the anchors run on the same files.
 #include <benchmark/benchmark.h>
 

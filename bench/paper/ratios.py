@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Whole-process timings of `rescue run` on the paper examples beside the Python
-reference's (../shared/reference/reference_results.json, same 2-core machine).
+reference's (tests/data/reference/reference_results.json: exported from the public Python
+implementation, timed on a 2-core machine like ours).
 
     python3 bench/paper/ratios.py [--rescue build/tools/rescue] [--repeat 3] [--reference FILE]
 
@@ -48,7 +49,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rescue", default=os.path.join(root, "build/tools/rescue"))
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--reference", default=os.path.join(root, "../shared/reference/reference_results.json"))
+    ap.add_argument("--reference", default=os.path.join(root, "tests/data/reference/reference_results.json"))
     a = ap.parse_args()
     ref = json.load(open(a.reference))["runs"]
     print(f"{'scenario':38} {'wall s':>8} {'cpu s':>8} {'peak MiB':>9} {'ref wall s':>10} {'ref MiB':>8} {'speed-up':>9}")

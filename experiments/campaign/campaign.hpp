@@ -1,5 +1,5 @@
 #pragma once
-// A campaign file (DESIGN.md section 6, README "Campaigns") loaded into an immutable,
+// A campaign file (docs/campaign.md) loaded into an immutable,
 // validated Campaign: a base scenario, sweep axes (cartesian product, first key slowest),
 // per-run random draws, an optional adversary placement and optional theorem checks.
 // Errors are core::InputError naming the campaign file, the key (e.g.

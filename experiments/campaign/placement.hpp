@@ -1,5 +1,5 @@
 #pragma once
-// Placement of adversaries for a campaign run (DESIGN.md section 6, "placement"):
+// Placement of adversaries for a campaign run (docs/campaign.md, "placement"):
 // which agents attack, and which of the base scenario's attack templates each runs.
 #include <nlohmann/json.hpp>
 

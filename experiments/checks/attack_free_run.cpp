@@ -9,6 +9,8 @@
 #include <set>
 #include <tuple>
 
+#include "core/linalg.hpp"
+
 #include "experiments/checks/parts.hpp"
 #include "experiments/run/assembly.hpp"
 
@@ -17,12 +19,11 @@ namespace {
 
 // cond(V) of F = V D V^-1 and -spectral abscissa of F.
 std::pair<double, double> modal_constants(const Eigen::MatrixXd& f) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(f);
-  if (es.info() != Eigen::Success) return {INFINITY, -INFINITY};
-  Eigen::JacobiSVD<Eigen::MatrixXcd> svd(es.eigenvectors());
-  const auto& s = svd.singularValues();
+  const core::EigenDecomposition es = core::eigen_decomposition(f);
+  if (!es.ok) return {INFINITY, -INFINITY};
+  const Eigen::VectorXd s = core::jacobi_singular_values(es.vectors);
   const double cond = s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1] : INFINITY;
-  return {cond, -es.eigenvalues().real().maxCoeff()};
+  return {cond, -es.values.real().maxCoeff()};
 }
 
 class Recorder final : public events::Participant {
@@ -93,8 +94,8 @@ class Recorder final : public events::Participant {
         for (const auto& [col, val] : rows[k])
           if (auto f = rows[l].find(col); f != rows[l].end()) g(k, l) += val * f->second;
     if (!any) return 0;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(g, Eigen::EigenvaluesOnly);
-    return c.spec().protocol.alpha * std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
+    const core::SymmetricEigen es = core::symmetric_eigen(g, /*vectors=*/false);
+    return c.spec().protocol.alpha * std::sqrt(std::max(0.0, es.values.maxCoeff()));
   }
   void track_observers(const events::Context& c) {
     const auto adj = core::adjacency(c.spec().agents(), c.network().edges());

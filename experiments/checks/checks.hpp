@@ -1,5 +1,5 @@
 #pragma once
-// Theorem checks of `rescue check SCENARIO.json` (DESIGN.md section 1, "Graph side";
+// Theorem checks of `rescue check SCENARIO.json` (docs/checks.md;
 // the paper's results are named by their LaTeX labels). A report is a list of check
 // results, one per label, in a fixed order; each says holds / violated /
 // not_applicable (with the reason) and carries its numbers as JSON.
@@ -39,7 +39,7 @@
 //    least-squares slope of ln ||chi(t)|| over the run, chi = [P p~; P v] with
 //    P = I - 11'/N (the disagreement of all agents: with the attacks removed every
 //    agent cooperates). Also reported: the rate between t = 0 and the horizon.
-//    Bound lambda_chi = eta exp(-2 eta T). DESIGN.md does not give eta; we take
+//    Bound lambda_chi = eta exp(-2 eta T), with this project's eta (not the paper's):
 //        eta = (gamma - Re sqrt(gamma^2 - 4 alpha mu)) / 2,
 //    the decay rate of the slowest non-consensus mode of the window-averaged system
 //    p'' + gamma p' + alpha mu p = 0 (mu of the attack-free signal, --window T). This is

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <complex>
 
+#include "core/linalg.hpp"
+
 #include "detectors/local_model.hpp"
 #include "experiments/checks/parts.hpp"
 
@@ -83,16 +85,15 @@ bool pbh_observable(const detectors::LocalModel& model, const core::Protocol& p,
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n + 1, 2 * n);
   c.topLeftCorner(n, n).setIdentity();
   c(n, n) = 1;  // own velocity
-  Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
+  const Eigen::VectorXcd eigenvalues = core::eigenvalues(a);
   bool ok = true;
   for (int k = 0; k < 2 * n; ++k) {
-    const std::complex<double> lambda = es.eigenvalues()[k];
+    const std::complex<double> lambda = eigenvalues[k];
     Eigen::MatrixXcd pencil(3 * n + 1, 2 * n);
     pencil.topRows(2 * n) =
         lambda * Eigen::MatrixXcd::Identity(2 * n, 2 * n) - a.cast<std::complex<double>>();
     pencil.bottomRows(n + 1) = c.cast<std::complex<double>>();
-    Eigen::BDCSVD<Eigen::MatrixXcd> svd(pencil);
-    const auto& s = svd.singularValues();
+    const Eigen::VectorXd s = core::singular_values(pencil);
     const double tol = std::max(1e-12, 1e-9 * s[0]);
     int rank = 0;
     for (int q = 0; q < s.size(); ++q) rank += s[q] > tol;

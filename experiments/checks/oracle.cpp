@@ -1,7 +1,7 @@
 // thm:detectability_local as an ORACLE check (experiments/checks/checks.hpp).
 //
-// DESIGN.md does not spell out eq. res_threshold, so this is the bound implemented,
-// derived for the attack-free run. For detector i with local node set I_i (n nodes),
+// Not the paper's eq. res_threshold: this is a bound derived here for the attack-free
+// run. For detector i with local node set I_i (n nodes),
 // the local truth x_I = [p~_I; v_I] obeys x_I' = A^I x_I + [0; -alpha M p~], where M
 // holds the rows, for the nodes of I_i, of the plant's Laplacian less the model's
 // (links a 2-hop node has outside the model). The observer error e = x_I - xhat obeys

@@ -1,5 +1,5 @@
 #pragma once
-// Graph results as the JSON users read (DESIGN.md section 3).
+// Graph results as the JSON users read (docs/graphs.md).
 #include <nlohmann/json.hpp>
 
 #include "graph/metrics.hpp"

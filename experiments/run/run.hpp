@@ -1,6 +1,6 @@
 #pragma once
 // One run of a scenario, end to end: wire the Scenario into a Simulator with its
-// schedules and defence, run it, and summarise (DESIGN.md section 3).
+// schedules and defence, run it, and summarise (docs/outputs.md).
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -20,7 +20,7 @@ struct RunOptions {
   std::vector<int> residual_agents;   // detectors whose residuals are written (empty: all)
 };
 
-// The summary object (keys of DESIGN.md section 3). Throws events::NumericalError
+// The summary object (keys in docs/outputs.md). Throws events::NumericalError
 // if the trajectory goes non-finite, core::InputError for model errors found while
 // running (an observer gain that is not Hurwitz).
 nlohmann::ordered_json run_scenario(const Scenario& scenario, const RunOptions& options = {});

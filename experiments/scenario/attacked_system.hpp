@@ -1,5 +1,5 @@
 #pragma once
-// The network-level attacked system of a scenario on one mode (DESIGN.md section 1),
+// The network-level attacked system of a scenario on one mode (docs/model.md),
 // for the pencil of lemma:net_level_obs and the zero-dynamics attack:
 //   x = [p~; v], x' = A x + B u, y = C x,
 // A = [[0, I], [-alpha L, -gamma I]] with the rows of replace-mode attackers reduced to

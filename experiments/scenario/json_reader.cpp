@@ -164,6 +164,8 @@ void JsonReader::expect_object() const {
 
 void JsonReader::allow_only(std::initializer_list<const char*> keys) const {
   expect_object();
+  if (KeyRecording::active_) [[unlikely]]
+    KeyRecording::active_->records_.push_back({file_, path_, {keys.begin(), keys.end()}});
   for (const auto& [k, v] : v_->items()) {
     bool ok = false;
     for (const char* a : keys) ok = ok || k == a;
@@ -273,6 +275,18 @@ std::string JsonReader::one_of(std::initializer_list<const char*> choices) const
 bool JsonReader::boolean() const {
   if (!v_->is_boolean()) fail("expected true or false" + got());
   return v_->get<bool>();
+}
+
+// ---- KeyRecording (tests only) --------------------------------------------------
+
+thread_local KeyRecording* KeyRecording::active_ = nullptr;
+
+KeyRecording::KeyRecording() : outer_(active_) {
+  active_ = this;
+}
+
+KeyRecording::~KeyRecording() {
+  active_ = outer_;
 }
 
 }  // namespace rescue::experiments

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rescue::experiments {
 
@@ -59,6 +60,35 @@ class JsonReader {
   std::string got() const;
   const nlohmann::json* v_;
   std::string file_, path_;
+};
+
+// ---- Test and introspection only: the keys each object allows -----------------
+// tests/schema/ keeps docs/schema/*.schema.json and the loaders from drifting apart: it
+// loads every repository input file with a KeyRecording alive, so that every allow_only
+// call (the one place a loader states the keys an object may hold) appends the object's
+// file, JSON path and allowed keys. An object read by several allow_only calls (a
+// discriminated object narrowed after its "kind") is recorded once per call: the keys
+// it accepts are their intersection. Off (no KeyRecording alive on the thread, always
+// so outside that test), allow_only pays one thread-local pointer test.
+struct AllowedKeys {
+  std::string file, path;
+  std::vector<std::string> keys;
+};
+
+class KeyRecording {
+ public:
+  KeyRecording();   // records this thread's allow_only calls (an inner recording takes over)
+  ~KeyRecording();  // stops, handing back to the outer recording if any
+  KeyRecording(const KeyRecording&) = delete;
+  KeyRecording& operator=(const KeyRecording&) = delete;
+
+  const std::vector<AllowedKeys>& records() const { return records_; }
+
+ private:
+  friend class JsonReader;
+  static thread_local KeyRecording* active_;
+  KeyRecording* outer_;
+  std::vector<AllowedKeys> records_;
 };
 
 }  // namespace rescue::experiments

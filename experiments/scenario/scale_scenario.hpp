@@ -23,7 +23,7 @@ struct ScaleOptions {
   std::string kind = "geometric";  // or "attachment"
 };
 
-// The scenario as JSON (DESIGN.md section 5). Throws std::invalid_argument on bad options.
+// The scenario as JSON (docs/scenario.md). Throws std::invalid_argument on bad options.
 nlohmann::ordered_json scale_scenario(const ScaleOptions& options);
 
 }  // namespace rescue::experiments

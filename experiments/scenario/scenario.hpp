@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (DESIGN.md section 5) loaded into an immutable, validated
+// A scenario file (docs/scenario.md) loaded into an immutable, validated
 // Scenario. Any mistake is a core::InputError naming the file and JSON path.
 #include <nlohmann/json.hpp>
 

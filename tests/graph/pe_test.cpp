@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "core/linalg.hpp"
+
 #include "graph/pe.hpp"
 #include "graph/spectral.hpp"
 #include "tests/graph/test_util.hpp"
@@ -63,8 +65,7 @@ double dense_lambda2(Eigen::MatrixXd L, const std::vector<char>& gone) {
   Eigen::MatrixXd S(keep.size(), keep.size());
   for (std::size_t a = 0; a < keep.size(); ++a)
     for (std::size_t b = 0; b < keep.size(); ++b) S(a, b) = L(keep[a], keep[b]);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
-  return es.eigenvalues()(1);
+  return rescue::core::symmetric_eigen(S, /*vectors=*/true).values(1);
 }
 
 TEST(Pe, Example1IntegralLaplacianIsHalfTheOverlay) {
