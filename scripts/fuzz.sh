@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (CMake preset `fuzz`: clang, ASan + UBSan, in
-# build-fuzz/) and runs each one for a bounded time, one after the other. Fails on
-# any crash, hang (> 10 s for one input), leak, memory blow-up (> 2 GiB) or
-# sanitizer report; the offending input is kept in build-fuzz/run/artifacts/TARGET/.
+# Builds the libFuzzer targets (the sanitizer tree of CMake preset `asan`: clang, ASan +
+# UBSan, in build-asan/) and runs each one for a bounded time, one after the other. Fails
+# on any crash, hang (> 10 s for one input), leak, memory blow-up (> 2 GiB) or sanitizer
+# report; the offending input is kept in build-asan/fuzz-run/artifacts/TARGET/.
 #
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]   (default: 30 s, every target)
 #
@@ -10,18 +10,20 @@
 # fuzz/TARGET.seeds, the dictionary from fuzz/TARGET.dict (see fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/phase.sh
 seconds=${1:-30}
 shift $(($# > 0 ? 1 : 0))
 RESCUE_WITH_TESTS=1 bash scripts/install-deps.sh
 cmake --preset asan >/dev/null
-cmake --build --preset fuzz -j "${RESCUE_FUZZ_BUILD_JOBS:-$(nproc)}"
+phase "fuzzers build" cmake --build --preset fuzz -j "${RESCUE_FUZZ_BUILD_JOBS:-$(nproc)}"
+fuzz_start=$SECONDS
 
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for src in fuzz/*_fuzz.cpp; do targets+=("$(basename "$src" _fuzz.cpp)"); done
 fi
 
-run=build-fuzz/run
+run=build-asan/fuzz-run
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 failed=()
@@ -39,7 +41,7 @@ for t in "${targets[@]}"; do
   [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
   echo "fuzz: $t for ${seconds} s ($(ls "$seeds" | wc -l) seeds)" >&2
   status=ok
-  if ! "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "build-asan/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "${dict[@]}" "$corpus" "$seeds" \
     >"$log" 2>&1; then
     status=FAILED
@@ -50,6 +52,9 @@ for t in "${targets[@]}"; do
   summary+=("$(printf '%-16s %12s executions  %6s corpus files  %s' "$t" "${execs:-?}" \
     "$(ls "$corpus" | wc -l)" "$status")")
 done
+if [ -n "${RESCUE_PHASE_LOG:-}" ]; then
+  echo "$((SECONDS - fuzz_start)) fuzzing (${#targets[@]} targets, ${seconds} s each)" >>"$RESCUE_PHASE_LOG"
+fi
 printf 'fuzz summary (%s s per target; logs in %s):\n' "$seconds" "$run" >&2
 printf '  %s\n' "${summary[@]}" >&2
 if [ ${#failed[@]} -gt 0 ]; then

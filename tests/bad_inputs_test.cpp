@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -87,6 +88,60 @@ TEST_P(BadInput, ExitsTwoWithOneLineNamingFileAndPlaceAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, testing::ValuesIn(catalogue()), test_name);
+
+// Every command that takes a scenario refuses a bad one alike: the same exit status 2 and
+// the same one line, whether it runs the scenario, checks it, analyses its switching
+// signal (with or without the detector's isolations) or sweeps it in a campaign (whose
+// line names the campaign and the run before the scenario's own message). They all load
+// and assemble it through the same functions (experiments/run/assembly.hpp).
+class BadScenario : public testing::TestWithParam<Case> {};
+
+std::vector<Case> scenario_cases() {
+  std::vector<Case> out;
+  for (const auto& c : catalogue())
+    if (c.command() == "run") out.push_back(c);
+  return out;
+}
+
+TEST_P(BadScenario, EveryCommandThatTakesAScenarioRefusesItAlike) {
+  const Case& c = GetParam();
+  const fs::path out = scratch("bad_scenario_" + test_name({c, 0}));
+  const std::string file = (kDir / c.file).string();
+  const Command run = run_rescue("run " + file);
+  ASSERT_EQ(run.status, 2) << run.err;
+  ASSERT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  const std::string prefix = "rescue: ";
+  ASSERT_EQ(run.err.rfind(prefix, 0), 0u) << run.err;
+  const std::string message = run.err.substr(prefix.size());  // "FILE: PATH: expected\n"
+  for (const std::string& args : {"check " + file + " --json", "check " + file + " --graph-only",
+                                  "graph pe " + file + " --window 0.5 --json",
+                                  "graph pe " + file + " --window 0.5 --isolations --json"}) {
+    const Command r = run_rescue(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.err, run.err) << args;
+    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+  }
+  // A campaign gives every run its own seed, so the base scenario's seed is never used.
+  if (c.expect.value("where", "") == "seed") return;
+  const fs::path campaign = out / "campaign.json";
+  std::ofstream(campaign) << json{
+      {"name", "bad-scenario"}, {"scenario", file}, {"repetitions", 1}, {"seed", 1}};
+  const Command r = run_rescue("campaign run " + campaign.string() + " --out " +
+                               (out / "results").string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // The same line, or (when the file parses and only a value is wrong, found while
+  // resolving the runs) the campaign and the run first, then the same message.
+  const bool same = r.err == run.err;
+  const bool named = r.err.rfind(prefix + campaign.string() + ": run 0 ", 0) == 0 &&
+                     r.err.size() >= message.size() &&
+                     r.err.compare(r.err.size() - message.size(), message.size(), message) == 0;
+  EXPECT_TRUE(same || named) << "campaign: " << r.err << "run:      " << run.err;
+  EXPECT_FALSE(fs::exists(out / "results")) << "the campaign wrote its results folder";
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadScenario, testing::ValuesIn(scenario_cases()), test_name);
 
 TEST(BadInputCatalogue, CoversEveryInputKindAndListsEveryFile) {
   std::map<std::string, int> kinds;

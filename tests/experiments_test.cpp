@@ -9,6 +9,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/input_error.hpp"
+#include "experiments/run/assembly.hpp"
 #include "experiments/run/run.hpp"
 #include "experiments/run/switching.hpp"
 #include "experiments/scenario/json_reader.hpp"
@@ -350,4 +351,62 @@ TEST(Validation, ModesFromGraphFilesAndGenerators) {
   EXPECT_NE(error_of_in(j, dir).find("network.modes[0].generate.k: expected an integer in 0..2"),
             std::string::npos)
       << error_of_in(j, dir);
+}
+
+// The one assembly (experiments/run/assembly.hpp): its options, and the errors it maps.
+TEST(Assembly, AttackFreeTwinHasNoAttacksAndTheSameNetwork) {
+  const auto sc = experiments::load_scenario(test_support::paper("example1.json"));
+  experiments::AssemblyOptions options;
+  options.attacks = false;
+  experiments::Assembly twin = experiments::assemble(sc, options);
+  EXPECT_TRUE(twin.spec().attacks.empty());
+  EXPECT_FALSE(sc.simulation->attacks.empty());  // the scenario itself is untouched
+  twin.run();
+  // With its attacks removed, Example 1 is Example 1 attack-free, event for event.
+  experiments::Assembly free =
+      experiments::assemble(experiments::load_scenario(test_support::paper("example1_free.json")));
+  free.run();
+  EXPECT_EQ(twin.context().fingerprint(), free.context().fingerprint());
+  for (int i = 0; i < sc.simulation->agents(); ++i)
+    EXPECT_EQ(twin.context().position(i), free.context().position(i)) << i;
+}
+
+TEST(Assembly, WithoutTheDefenceNoDetectorRunsAndNoLinkIsCut) {
+  const auto sc = experiments::load_scenario(test_support::paper("example1.json"));
+  experiments::AssemblyOptions options;
+  options.defence = false;
+  experiments::Assembly a = experiments::assemble(sc, options);
+  EXPECT_EQ(a.defence(), nullptr);
+  a.run();
+  EXPECT_TRUE(a.context().network().isolated().empty());
+  EXPECT_EQ(a.context().event_counts().count("detector_sample"), 0u);
+  experiments::Assembly with = experiments::assemble(sc);
+  ASSERT_NE(with.observers(), nullptr);
+  with.run();
+  EXPECT_FALSE(with.context().network().isolated().empty());  // Example 1 isolates 4 and 5
+}
+
+// The loader refuses hv <= 0; a Scenario built in code can still carry one, and the
+// assembly reports the failing observer as an input error at detector.hv, as the
+// command line does for a file.
+TEST(Assembly, AGainThatIsNotHurwitzIsAnInputErrorAtDetectorHv) {
+  auto sc = experiments::load_scenario(test_support::paper("example1.json"));
+  sc.detector.hv = -8;
+  experiments::Assembly a = experiments::assemble(sc);
+  try {
+    a.run();
+    FAIL() << "ran with hv = -8";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.file(), sc.file);
+    EXPECT_EQ(e.where(), "detector.hv");
+    EXPECT_NE(std::string(e.what()).find("not Hurwitz"), std::string::npos) << e.what();
+  }
+  json j = test_support::read_json(test_support::paper("example1.json"));
+  j["detector"]["hv"] = -8;
+  try {
+    experiments::parse_scenario(j, "s.json", ".");
+    FAIL() << "the loader took hv = -8";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where(), "detector.hv");
+  }
 }

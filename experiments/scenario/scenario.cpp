@@ -57,7 +57,15 @@ DetectorSpec read_detector(const JsonReader& r, double horizon, int agents) {
   }
   r.allow_only({"kind", "hv", "sample_period", "threshold", "isolate", "noise"});
   d.kind = kind == "two_hop" ? DetectorSpec::Kind::two_hop : DetectorSpec::Kind::one_hop;
-  if (auto hv = r.find("hv")) d.hv = hv->number(-kMaxMagnitude, kMaxMagnitude);
+  if (auto hv = r.find("hv")) {
+    d.hv = hv->number(-kMaxMagnitude, kMaxMagnitude);
+    // An agent without neighbours has the observer s^2 + (gamma + hv) s + alpha hv: with
+    // hv <= 0 it is not Hurwitz, and every agent is alone under a DoS window.
+    if (!(d.hv > 0))
+      hv->fail(
+          "expected a number > 0: with hv <= 0 the observer of an agent without "
+          "neighbours (A^I - H C) is not Hurwitz");
+  }
   if (auto sp = r.find("sample_period")) {
     d.sample_period = detail::read_time(*sp, horizon);
     if (d.sample_period <= 0) sp->fail("expected a sample period of at least 1 ns");

@@ -52,10 +52,7 @@ BASE_DIRS = {"fuzz/seeds/scenario": "fuzz/data"}
 # Files the real loader refuses for a reason outside their JSON, with a piece of the
 # expected message: the records made up to the failure are still checked. An entry that
 # no longer fails is an error, so that this list stays exact.
-EXPECTED_LOAD_FAILURES = {
-    # Its modes name fuzz/data/g4.{npy,graphml,dot}, which the repository lacks.
-    "fuzz/seeds/scenario/files_and_generators.json": "g4.npy",
-}
+EXPECTED_LOAD_FAILURES = {}
 
 
 def classify(value):
