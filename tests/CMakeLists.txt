@@ -15,6 +15,7 @@ target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)
 add_subdirectory(layout)
+add_subdirectory(docs)
 add_subdirectory(schema)
 
 rescue_test(events_tests events_test.cpp)

@@ -18,7 +18,8 @@ add_library(rescue_campaign
   cluster.cpp
   runner.cpp
 )
-target_link_libraries(rescue_campaign PUBLIC rescue_checks PRIVATE SQLite::SQLite3 Threads::Threads)
+target_link_libraries(rescue_campaign PUBLIC rescue_checks
+                      PRIVATE SQLite::SQLite3 Threads::Threads Boost::headers)  # stats: Student t
 # MPI campaigns: only the cluster transport needs MPI; everything compiles without it.
 # The transport is a module loaded at run time (cluster.hpp), so that only MPI jobs
 # load Open MPI.
