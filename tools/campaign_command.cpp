@@ -1,4 +1,4 @@
-// rescue campaign run|show|status|plot: Monte-Carlo campaigns (README, "Campaigns").
+// rescue campaign run|show|status|plot: Monte-Carlo campaigns (docs/campaign.md).
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -103,7 +103,7 @@ void plot(const PlotArgs& a) {
 
 void add_campaign_commands(CLI::App& app) {
   auto* campaign = app.add_subcommand(
-      "campaign", "Monte-Carlo campaigns: sweeps and random draws over a scenario (README)");
+      "campaign", "Monte-Carlo campaigns: sweeps and random draws over a scenario (docs/campaign.md)");
   campaign->require_subcommand(1);
 
   auto run_args = std::make_shared<CampaignRunArgs>();

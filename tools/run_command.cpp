@@ -84,7 +84,7 @@ void add_run_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)");
   cmd->add_option("--trace", args->trace,
-                  "Write one JSON line per applied event to FILE (README: Trace)");
+                  "Write one JSON line per applied event to FILE (docs/outputs.md, Trace)");
   cmd->add_option("--samples", args->samples,
                   "Write the state every --sample-dt seconds to FILE.csv");
   cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");

@@ -1,5 +1,5 @@
 #pragma once
-// Theorem checks as campaign metrics (README "Campaigns", key "checks"): the campaign
+// Theorem checks as campaign metrics (docs/campaign.md, key "checks"): the campaign
 // file's "checks" key, the verdict of each check on a run's resolved scenario, and its
 // JSON form in the results store. results.csv gets a column check:LABEL per check and
 // summary.json a holds rate per check (experiments/campaign/report.cpp).

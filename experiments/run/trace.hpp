@@ -1,5 +1,5 @@
 #pragma once
-// Trace outputs: JSON Lines of applied events and CSV state samples (README, "Trace").
+// Trace outputs: JSON Lines of applied events and CSV state samples (docs/outputs.md).
 #include <ostream>
 
 #include "events/simulator.hpp"

@@ -12,7 +12,7 @@
 
 namespace rescue::experiments {
 
-// Input limits (documented in the README): refuse before exhausting memory.
+// Input limits (docs/scenario.md, "Input limits"): refuse before exhausting memory.
 inline constexpr std::uintmax_t kMaxInputFileBytes = 64u << 20;
 inline constexpr int kMaxJsonDepth = 64;
 

@@ -13,7 +13,7 @@
 
 namespace rescue::experiments {
 
-// Documented input limits (README, "Input limits").
+// Documented input limits (docs/scenario.md, "Input limits").
 inline constexpr int kMaxAgents = 100'000;
 inline constexpr std::size_t kMaxEdges = 10'000'000;
 inline constexpr double kMaxHorizon = 1e6;          // seconds

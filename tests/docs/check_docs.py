@@ -8,6 +8,7 @@
 2. Every example in docs/examples/ runs: scenarios with `rescue run`, campaigns with
    `rescue campaign run` (into a scratch folder), graphs with `rescue graph metrics`;
    each must exit 0.
+3. tools/validate accepts the examples and names a misspelt key in a bad copy.
 Prints one line per problem and exits 1 if there is any.
 """
 import glob
@@ -104,15 +105,37 @@ def check_examples(src, rescue):
     return problems, ran
 
 
+def check_validate(src):
+    """tools/validate (docs/schema/README.md) passes the examples and names a misspelt key."""
+    problems = []
+    tool = os.path.join(src, "tools", "validate")
+    examples = sorted(p for p in glob.glob(os.path.join(src, "docs", "examples", "*.json"))
+                      if kind(p) in ("scenario", "campaign"))
+    r = subprocess.run([tool] + examples, capture_output=True, text=True)
+    if r.returncode != 0:
+        problems.append(f"tools/validate on docs/examples exited {r.returncode}: {r.stdout}{r.stderr}")
+    with tempfile.TemporaryDirectory() as tmp:
+        bad = json.load(open(os.path.join(src, "docs", "examples", "minimal.json")))
+        bad["control"]["gama"] = bad["control"].pop("gamma")
+        path = os.path.join(tmp, "typo.json")
+        json.dump(bad, open(path, "w"))
+        r = subprocess.run([tool, path], capture_output=True, text=True)
+        if r.returncode != 1 or "control:" not in r.stdout or "'gama'" not in r.stdout:
+            problems.append(f"tools/validate on a misspelt control.gamma: exit {r.returncode}, "
+                            f"printed {r.stdout!r}")
+    return problems
+
+
 def main():
     src, rescue = sys.argv[1], sys.argv[2]
     links, pages = check_links(src)
     examples, ran = check_examples(src, rescue)
-    for p in links + examples:
+    validate = check_validate(src)
+    for p in links + examples + validate:
         print(p)
-    print(f"docs: {pages} pages' links checked, {ran} examples run, "
-          f"{len(links) + len(examples)} problems")
-    return 1 if links or examples else 0
+    print(f"docs: {pages} pages' links checked, {ran} examples run, tools/validate checked, "
+          f"{len(links) + len(examples) + len(validate)} problems")
+    return 1 if links or examples or validate else 0
 
 
 if __name__ == "__main__":

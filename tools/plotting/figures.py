@@ -98,6 +98,14 @@ def run_figure(run_dir, stem, agent=None, pe_path=None):
     has_res = os.path.exists(res_path)
     panels = 2 + (1 if has_res else 0) + (1 if pe_path else 0)
     fig, axes = plt.subplots(panels, 1, figsize=(7.5, 2.3 * panels), sharex=True)
+    # One colour per agent in every panel: red (dashed) for adversaries only, viridis for
+    # the cooperative agents in id order.
+    coop = [i for i in range(len(pos)) if i not in adversaries]
+    cmap = plt.get_cmap("viridis")
+
+    def colour(i):
+        return "tab:red" if i in adversaries else cmap(0.9 * coop.index(i) / max(1, len(coop) - 1))
+
     title = f"{summary['scenario']}: {summary.get('detector', '')}, {len(detections)} detections, " \
             f"{summary['false_alarms']} false alarms"
     axes[0].set_title(title, fontsize=10)
@@ -105,12 +113,9 @@ def run_figure(run_dir, stem, agent=None, pe_path=None):
         ax = axes[k]
         _shade(ax, windows)
         _mark(ax, detections)
-        coop = [i for i in range(len(series)) if i not in adversaries]
-        cmap = plt.get_cmap("viridis")
         for i, s in enumerate(series):
             bad = i in adversaries
-            color = "tab:red" if bad else cmap(0.9 * coop.index(i) / max(1, len(coop) - 1))
-            ax.plot(t, s, lw=1.4 if bad else 0.9, ls="--" if bad else "-", color=color,
+            ax.plot(t, s, lw=1.4 if bad else 0.9, ls="--" if bad else "-", color=colour(i),
                     label=f"agent {i}" + (" (adv.)" if bad else ""))
         ax.set_ylabel(label)
         if adversaries and k == 0:
@@ -134,7 +139,7 @@ def run_figure(run_dir, stem, agent=None, pe_path=None):
         for j, pts in sorted(res.items()):
             bad = j in adversaries
             ax.plot([p[0] for p in pts], [max(p[1], floor) for p in pts], ".", ms=1.8 if bad else 1.2,
-                    color="tab:red" if bad else None, label=f"|r| of {j}" + (" (adv.)" if bad else ""))
+                    color=colour(j), label=f"|r| of {j}" + (" (adv.)" if bad else ""))
         thr = sorted({(p[0], p[2]) for pts in res.values() for p in pts})
         ax.plot([p[0] for p in thr], [p[1] for p in thr], "k-", lw=0.9, label="threshold")
         ax.set_ylim(floor, 5 * max(p[1] for p in thr))
@@ -143,7 +148,7 @@ def run_figure(run_dir, stem, agent=None, pe_path=None):
                 ax.axvline(d["time"], color="tab:red", lw=0.8, ls=":")
         ax.set_ylabel(f"agent {agent}\n|residual|")
         ax.set_yscale("log")
-        ax.legend(fontsize=6, ncol=3, loc="upper left")
+        ax.legend(fontsize=6, ncol=3, loc="best")
     if pe_path:
         pe = json.load(open(_read(pe_path, "rescue graph pe --json")))
         ax = axes[row]
