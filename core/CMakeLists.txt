@@ -10,7 +10,7 @@ add_library(rescue_core
   parallel.cpp
   row_runs.cpp
   row_runs_avx2.cpp
-  roots.cpp
+  crossings.cpp
   zero_dynamics.cpp
   linalg.cpp
   linalg_svd.cpp

@@ -72,6 +72,28 @@ class CascadePropagator final : public Propagator {
     ++ahead_.position;
     take(model, ahead_.position, to);
   }
+  void read_out(const CascadeModel& model, std::uint64_t revision, double h,
+                const CascadeState& from, CascadeState& to) override {
+    if (!config_ || revision != revision_) select(model, revision);
+    to.blocks.resize(model.blocks.size());
+    Step& step = config_->steps[std::bit_cast<std::uint64_t>(h)];
+    if (!step.ready && ++step.uses < 2) {
+      unpack(model, expmv(config_->joint, h, pack(model, from)), to);
+      return;
+    }
+    if (!step.ready) build(model, h, step);
+    // One step of the products look_ahead() makes, from `from`; the lookahead is untouched.
+    to.plant.noalias() = step.plant * from.plant;
+    const Eigen::VectorXd coupled = step.coupling * from.plant;
+    int at = 0, k = 0;
+    for (std::size_t b = 0; b < model.blocks.size(); ++b) {
+      if (!model.blocks[b]) continue;
+      const int d = model.blocks[b]->dim();
+      to.blocks[b] = coupled.segment(at, d);
+      to.blocks[b].noalias() += *step.blocks[k++] * from.blocks[b];
+      at += d;
+    }
+  }
   std::string_view name() const override { return "cascade"; }
 
  private:

@@ -222,16 +222,23 @@ class AutomaticPropagator final : public Propagator {
  public:
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
                const CascadeState& from, CascadeState& to) override {
-    if (revision != revision_ || !chosen_) {
-      revision_ = revision;
-      chosen_ = prefers_cascade(model) ? cascade_.get() : sparse_.get();
-      used_sparse_ = used_sparse_ || chosen_ == sparse_.get();
-    }
+    choose(model, revision);
     chosen_->advance(model, revision, h, from, to);
+  }
+  void read_out(const CascadeModel& model, std::uint64_t revision, double h,
+                const CascadeState& from, CascadeState& to) override {
+    choose(model, revision);
+    chosen_->read_out(model, revision, h, from, to);
   }
   std::string_view name() const override { return used_sparse_ ? "sparse" : "cascade"; }
 
  private:
+  void choose(const CascadeModel& model, std::uint64_t revision) {
+    if (revision == revision_ && chosen_) return;
+    revision_ = revision;
+    chosen_ = prefers_cascade(model) ? cascade_.get() : sparse_.get();
+    used_sparse_ = used_sparse_ || chosen_ == sparse_.get();
+  }
   static constexpr double kTypicalDegree = 10;
   static bool prefers_cascade(const CascadeModel& model) {
     if (model.dim() > kCascadeLimit) return false;

@@ -37,6 +37,13 @@ class Propagator {
   // (assembly, exponentials, plans) is done once per revision.
   virtual void advance(const CascadeModel& model, std::uint64_t revision, double h,
                        const CascadeState& from, CascadeState& to) = 0;
+  // The same state as advance() gives, for a readout: it leaves alone whatever advance()
+  // keeps from one call to the next (the cascade's lookahead along a run of equal steps),
+  // so readouts between steps cost a product, not a broken run.
+  virtual void read_out(const CascadeModel& model, std::uint64_t revision, double h,
+                        const CascadeState& from, CascadeState& to) {
+    advance(model, revision, h, from, to);
+  }
   virtual std::string_view name() const = 0;
 };
 

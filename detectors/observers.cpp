@@ -1,12 +1,13 @@
 #include "detectors/observers.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
 
+#include "core/crossings.hpp"
 #include "core/parallel.hpp"
-#include "core/roots.hpp"
 
 namespace rescue::detectors {
 
@@ -124,27 +125,75 @@ void ObserverDefence::network_changed(events::Context& c) {
   if (!replaced.empty()) c.record({.time = c.now(), .type = "observer_model", .agents = replaced});
 }
 
+// eps(T + s) for s in [0, h] as a Taylor model of `terms` terms (exact series of the
+// exponential, with its Lagrange remainder).
+core::TaylorModel ObserverDefence::threshold_model(const Observer& o, double at, double h,
+                                                   int terms) const {
+  const Threshold& th = detector_.threshold;
+  core::TaylorModel f;
+  f.terms = terms;
+  if (th.kind == Threshold::Kind::constant) {
+    f.coef[0] = th.value;
+    return f;
+  }
+  const double t0 = th.since == Threshold::Since::reset ? events::to_seconds(o.reset_time) : 0.0;
+  double term = th.k * std::exp(-th.rate * (at - t0));  // A (-rate)^m / m!
+  f.coef[0] = th.floor;
+  for (int m = 0; m < terms; ++m) {
+    f.coef[m] += term;
+    term *= -th.rate / (m + 1);
+  }
+  f.error = std::abs(term) * std::pow(h, terms) * std::exp(std::max(0.0, -th.rate) * h) +
+            core::kRoundingMargin * (std::abs(th.floor) + f.magnitude(h));
+  return f;
+}
+
+// The first instant in (t - period, t], after the last reset, at which the noise-free
+// |r| reaches eps: certified on each segment of the period in turn (core/crossings.hpp),
+// however many there are.
 double ObserverDefence::crossing_time(const events::Context& c, const Observer& o, int k,
                                       events::Time t) const {
+  constexpr double kGrid = 1e-9;
   const int j = o.model.nodes[k];
   const events::Time previous = t - detector_.sample_period;
   for (const auto& seg : c.recent_segments()) {
     // Only segments since the last re-initialisation share the current node order.
-    if (seg.end <= previous || seg.end > t || seg.start < o.reset_time) continue;
+    if (seg.end <= previous || seg.start < o.reset_time) continue;
     const int np = seg.model->plant_dim();
-    // g(tau) = |p~_j - p^_j| - eps on this segment's closed-form trajectory.
-    const core::JointTrajectory trajectory(*seg.model, seg.state, o.block);
-    auto g = [&](double tau) {
-      const Eigen::VectorXd z = trajectory(tau);
-      const double r = z[j] - z[np + k];
-      return std::abs(r) - threshold_at(o, seg.start + events::from_seconds(tau));
-    };
-    const double a = events::to_seconds(std::max(seg.start, previous) - seg.start);
-    const double b = events::to_seconds(seg.end - seg.start);
-    const double ga = g(a);
-    if (ga > 0) return events::to_seconds(seg.start) + a;
-    if (auto root = core::first_sign_change(g, a, b, 4, 1e-12))
-      return events::to_seconds(seg.start) + *root;
+    const std::array<std::pair<int, double>, 2> residual{
+        {{c.layout().position(j), 1.0}, {np + k, -1.0}}};
+    const Eigen::SparseMatrix<double> m = core::joint_matrix(*seg.model, o.block);
+    const double log_norm = core::log_norm_inf(m);
+    const core::ExpmAction advance(m);
+    const std::int64_t last = seg.end - seg.start;
+    std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);
+    Eigen::VectorXd z = core::pack(*seg.model, seg.state, o.block);
+    if (at > 0) z = advance(events::to_seconds(at), z);
+    const double r0 = z[residual[0].first] - z[residual[1].first];
+    if (std::abs(r0) >= threshold_at(o, seg.start + at)) return events::to_seconds(seg.start + at);
+    while (at < last) {
+      core::LinearTaylor taylor(m, log_norm, z);
+      const double at_s = events::to_seconds(seg.start + at);
+      const double h_max = events::to_seconds(last - at);
+      const double eps = std::min(threshold_at(o, seg.start + at), threshold_at(o, seg.end));
+      const double target = 0.25 * kCrossingTolerance * std::max(eps, 1e-9);
+      const std::int64_t steps = std::clamp<std::int64_t>(
+          static_cast<std::int64_t>(std::floor(taylor.choose_step(target, h_max) / kGrid)), 1,
+          last - at);
+      const double h = static_cast<double>(steps) * kGrid;
+      const core::TaylorModel r = taylor.model(residual, 0.0, h);
+      const core::TaylorModel e = threshold_model(o, at_s, h, taylor.order());
+      std::optional<std::int64_t> hit;
+      for (double sign : {1.0, -1.0}) {  // sign * r - eps reaches 0
+        core::TaylorModel g = r;
+        for (int q = 0; q < g.terms; ++q) g.coef[q] = sign * g.coef[q] - e.coef[q];
+        g.error = r.error + e.error;
+        if (auto n = core::first_reach(g, steps, kGrid, false); n && (!hit || *n < *hit)) hit = n;
+      }
+      if (hit) return events::to_seconds(seg.start + at + *hit);
+      at += steps;
+      if (at < last) z = advance(h, z);
+    }
   }
   return events::to_seconds(t);  // only the noisy measurement crossed
 }

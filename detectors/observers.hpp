@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "core/crossings.hpp"
 #include "detectors/defence.hpp"
 #include "detectors/local_model.hpp"
 #include "detectors/observer_models.hpp"
@@ -48,6 +49,9 @@ class ObserverDefence final : public Defence {
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
+  core::TaylorModel threshold_model(const Observer& o, double at, double h, int terms) const;
+  // crossing_time: a crossing no deeper than this fraction of eps may be passed over.
+  static constexpr double kCrossingTolerance = 1e-12;
   double threshold_at(const Observer& o, events::Time t) const;
 
   /// @name Configuration (fixed for the run)

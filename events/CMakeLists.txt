@@ -3,5 +3,6 @@ add_library(rescue_events
   network.cpp
   simulator.cpp
   schedules.cpp
+  proximity.cpp
 )
 target_link_libraries(rescue_events PUBLIC rescue_core OpenSSL::Crypto)

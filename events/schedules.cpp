@@ -3,29 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/roots.hpp"
+#include "events/proximity.hpp"
 
 namespace rescue::events {
-namespace {
-
-double physical_position(const Context& c, const Eigen::VectorXd& plant, int i) {
-  return plant[c.layout().position(i)] + c.spec().formation[i];
-}
-
-}  // namespace
-
 // ---- topology -------------------------------------------------------------
 
 void TopologySchedule::start(Context& c) {
   const auto& t = c.spec().topology;
   if (t.kind == TopologySpec::Kind::proximity) {
-    core::EdgeList edges;
-    const int n = c.spec().agents();
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j)
-        if (std::abs(physical_position(c, c.state().plant, i) -
-                     physical_position(c, c.state().plant, j)) < t.radius)
-          edges.emplace_back(i, j);
+    const core::EdgeList edges = links_within_radius(c);
     c.network().set_base(edges);
     c.record({.time = 0, .type = "topology", .links = edges, .values = {{"radius", t.radius}}});
     return;
@@ -54,10 +40,13 @@ void TopologySchedule::schedule_next(Context& c, Time now, std::size_t index) {
   }
 }
 
-void TopologySchedule::toggle_link(Context& c, core::Edge link) {
-  const bool on = !std::binary_search(c.network().base().begin(), c.network().base().end(), link);
-  c.network().set_link(link, on);
-  c.record({.time = c.now(), .type = on ? "link_up" : "link_down", .links = {link}});
+void TopologySchedule::toggle_links(Context& c, const core::EdgeList& links) {
+  for (const core::Edge& link : links) {
+    const auto& base = c.network().base();
+    const bool on = !std::binary_search(base.begin(), base.end(), link);
+    c.network().set_link(link, on);
+    c.record({.time = c.now(), .type = on ? "link_up" : "link_down", .links = {link}});
+  }
 }
 
 void TopologySchedule::switch_mode(Context& c) {
@@ -75,47 +64,13 @@ void TopologySchedule::switch_mode(Context& c) {
   schedule_next(c, c.now(), mode_index_);
 }
 
-// Proximity: scan (t0, t1) in steps of at most crossing_step for a pair whose
-// distance crosses the radius, then refine on the closed-form trajectory.
-std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t0, Time t1) {
-  const auto& t = c.spec().topology;
-  if (t.kind != TopologySpec::Kind::proximity) return std::nullopt;
-  const int n = c.spec().agents();
-  const core::CascadeModel& model = c.model();
-  const core::CascadeState& state = c.state();
-  const core::JointTrajectory plant_trajectory(model, state, core::kPlantOnly);
-  auto plant_at = [&](double tau) { return plant_trajectory(tau); };
-  const core::EdgeList& base = c.network().base();
-  // g < 0 while the pair keeps its current link state; crossing: g reaches 0.
-  auto g_of = [&](const Eigen::VectorXd& z, int i, int j, bool on) {
-    const double d = std::abs(physical_position(c, z, i) - physical_position(c, z, j)) - t.radius;
-    return on ? d : -d;
-  };
-  const Time step = std::max<Time>(1, c.spec().crossing_step);
-  Eigen::VectorXd z_prev = state.plant;
-  Time prev = t0;
-  while (prev < t1) {
-    const Time next = std::min(t1, prev + step);
-    Eigen::VectorXd z_next = plant_at(to_seconds(next - t0));
-    std::optional<std::pair<Time, core::Edge>> best;
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) {
-        const bool on = std::binary_search(base.begin(), base.end(), core::Edge(i, j));
-        const double g0 = g_of(z_prev, i, j, on), g1 = g_of(z_next, i, j, on);
-        if (g1 < 0 || g0 >= 0) continue;  // no crossing here (g0 >= 0: just toggled)
-        auto g = [&](double tau) { return g_of(plant_at(tau), i, j, on); };
-        const double root =
-            core::bracketed_root(g, to_seconds(prev - t0), to_seconds(next - t0), g0, g1, 1e-10);
-        Time at = std::max(prev + 1, t0 + from_seconds(root));
-        if (at >= t1) continue;
-        if (!best || at < best->first) best.emplace(at, core::Edge(i, j));
-      }
-    if (best)
-      return Witness{best->first, make_action(&TopologySchedule::toggle_link, this, best->second)};
-    z_prev = std::move(z_next);
-    prev = next;
-  }
-  return std::nullopt;
+// Proximity: the first certified change of a pair's link state (events/proximity.hpp).
+std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t1) {
+  if (c.spec().topology.kind != TopologySpec::Kind::proximity) return std::nullopt;
+  auto change = first_proximity_change(c, t1);
+  if (!change) return std::nullopt;
+  return Witness{change->time,
+                 make_action(&TopologySchedule::toggle_links, this, std::move(change->links))};
 }
 
 // ---- DoS ------------------------------------------------------------------

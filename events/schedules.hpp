@@ -13,13 +13,13 @@ namespace rescue::events {
 class TopologySchedule final : public Participant {
  public:
   void start(Context&) override;
-  std::optional<Witness> witness(Context&, Time t0, Time t1) override;
+  std::optional<Witness> witness(Context&, Time t1) override;
 
  private:
   /// @name Events
   //@{
-  void switch_mode(Context&);                   // the next mode of the schedule
-  void toggle_link(Context&, core::Edge link);  // a proximity crossing
+  void switch_mode(Context&);                                // the next mode of the schedule
+  void toggle_links(Context&, const core::EdgeList& links);  // proximity crossings
   //@}
   void schedule_next(Context&, Time now, std::size_t index);
   std::size_t mode_index_ = 0;  // periodic: position in the cycle; switches: next switch

@@ -48,6 +48,12 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec)
 }
 
 void Context::schedule(Time time, Phase phase, EventAction action) {
+  if (phase == Phase::record) {
+    readouts_.push(Event{time, phase, 0, std::move(action)});
+    return;
+  }
+  if (reading_out_)
+    throw std::logic_error("a readout (Phase::record) scheduled an event of the dynamics");
   queue_.push(Event{time, phase, 0, std::move(action)});
 }
 
@@ -157,8 +163,8 @@ void Simulator::run() {
     std::optional<Participant::Witness> first;
     if (next > c.now_) {
       for (Participant* p : participants_) {
-        auto w = p->witness(c, c.now_, next);
-        if (w && w->time > c.now_ && w->time < next && (!first || w->time < first->time))
+        auto w = p->witness(c, next);
+        if (w && w->time > c.now_ && w->time <= next && (!first || w->time < first->time))
           first = std::move(w);
       }
     }
@@ -166,6 +172,7 @@ void Simulator::run() {
       next = first->time;
       c.schedule(next, Phase::network, std::move(first->action));
     }
+    read_out_before(next);
     if (next > c.now_) advance_to(next);
     if (next >= horizon) break;
     apply_instant(next);
@@ -173,15 +180,32 @@ void Simulator::run() {
   for (Participant* p : participants_) p->finish(c);
 }
 
+void Simulator::propagate(double h, const core::CascadeState& from, core::CascadeState& to,
+                          bool readout) {
+  Context& c = context_;
+  const core::CascadeModel& model = c.model();
+  try {
+    if (readout)
+      propagator_->read_out(model, c.revision_, h, from, to);
+    else
+      propagator_->advance(model, c.revision_, h, from, to);
+  } catch (const core::PropagationError& e) {
+    char msg[128];
+    std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(c.now_),
+                  to_seconds(c.now_) + h, c.last_event_.c_str());
+    throw NumericalError(e.what() + std::string(msg));
+  }
+}
+
 void Simulator::advance_to(Time t) {
   Context& c = context_;
   const core::CascadeModel& model = c.model();
-  // The newest segment no reader needs any more (or the oldest, when the ring is full)
-  // lends its buffers to the new one.
+  // The newest segment no reader needs any more lends its buffers to the new one. A
+  // reader that said how far back it reads keeps every segment of that span, however
+  // many; without one the ring holds kRecentSegments.
   std::optional<Segment> spare;
-  while (!c.recent_.empty() &&
-         (c.recent_.size() >= Context::kRecentSegments ||
-          (c.lookback_ >= 0 && c.recent_.front().end <= c.now_ - c.lookback_))) {
+  while (!c.recent_.empty() && (c.lookback_ >= 0 ? c.recent_.front().end <= c.now_ - c.lookback_
+                                                 : c.recent_.size() >= Context::kRecentSegments)) {
     spare = std::move(c.recent_.front());
     c.recent_.pop_front();
   }
@@ -194,14 +218,7 @@ void Simulator::advance_to(Time t) {
   if (!c.shared_model_) c.shared_model_ = std::make_shared<const core::CascadeModel>(model);
   seg.model = c.shared_model_;
   std::swap(seg.state, c.state_);
-  try {
-    propagator_->advance(model, c.revision_, to_seconds(t - c.now_), seg.state, c.state_);
-  } catch (const core::PropagationError& e) {
-    char msg[128];
-    std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(c.now_),
-                  to_seconds(t), c.last_event_.c_str());
-    throw NumericalError(e.what() + std::string(msg));
-  }
+  propagate(to_seconds(t - c.now_), seg.state, c.state_, /*readout=*/false);
   // x * 0 is 0 for finite x and NaN otherwise: one vectorised sum per vector, where
   // allFinite's early exit tests element by element (7% of the N = 1000 scale run).
   double zero = (c.state_.plant.array() * 0.0).sum();
@@ -216,6 +233,33 @@ void Simulator::advance_to(Time t) {
   c.now_ = t;
 }
 
+// The readouts due before t: each sees the state at its instant, propagated from the
+// present one into scratch, while the run's own state and clock stay where they are.
+void Simulator::read_out_before(Time t) {
+  Context& c = context_;
+  while (!c.readouts_.empty() && c.readouts_.top().time < t) {
+    const Time at = c.readouts_.top().time;
+    const Time now = c.now_;
+    if (at > now) propagate(to_seconds(at - now), c.state_, readout_state_, /*readout=*/true);
+    // The readout's view: its instant and state, restored however it ends.
+    struct View {
+      Context& c;
+      core::CascadeState& other;
+      Time now;
+      bool swapped;
+      ~View() {
+        c.reading_out_ = false;
+        if (swapped) std::swap(c.state_, other);
+        c.now_ = now;
+      }
+    } view{c, readout_state_, now, at > now};
+    if (view.swapped) std::swap(c.state_, readout_state_);
+    c.now_ = at;
+    c.reading_out_ = true;
+    while (!c.readouts_.empty() && c.readouts_.top().time == at) c.readouts_.pop().action(c);
+  }
+}
+
 void Simulator::apply_instant(Time t) {
   Context& c = context_;
   bool any = false;
@@ -228,6 +272,10 @@ void Simulator::apply_instant(Time t) {
     e.action(c);
   }
   if (any) end_phase(phase);
+  // This instant's readouts come after its events (the record phase is the last).
+  c.reading_out_ = true;
+  while (!c.readouts_.empty() && c.readouts_.top().time == t) c.readouts_.pop().action(c);
+  c.reading_out_ = false;
 }
 
 void Simulator::end_phase(Phase phase) {

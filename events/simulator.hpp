@@ -2,9 +2,14 @@
 // The simulator loop and a run's mutable state (Drake's Simulator / Context split):
 // the SimulationSpec is immutable; everything that changes lives in a Context.
 //
-//   loop { next event time (or an earlier witness crossing); advance plant and
-//          driven blocks in closed form to it; apply that instant's events in
-//          phase order, committing network changes once per phase }
+//   loop { next event time (or an earlier witness crossing); read out (record phase)
+//          every instant before it from the present state, without starting a
+//          segment; advance plant and driven blocks in closed form to it; apply that
+//          instant's events in phase order, committing network changes once per phase }
+//
+// Readouts (Phase::record) are therefore outside the dynamics: a run applies the same
+// events at the same nanoseconds and reaches the same state, bit for bit, whatever it
+// records.
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -49,14 +54,16 @@ class Participant {
   virtual void network_changed(Context&) {}  // after each committed change
   virtual void finish(Context&) {}           // at the horizon
 
-  // A crossing that must become an event: the first instant in (t0, t1) where one
-  // of its witness functions changes sign on the closed-form trajectory, and what to
-  // do then (applied in the network phase).
+  // A crossing that must become an event: the first instant in (now, t1] at which one
+  // of its witness functions changes sign on the closed-form trajectory from the
+  // present state, and what to do then (applied in the network phase of that instant).
+  // It must be a function of the dynamics alone: t1 is the next event of the dynamics,
+  // never a readout.
   struct Witness {
     Time time;
     EventAction action;
   };
-  virtual std::optional<Witness> witness(Context&, Time /*t0*/, Time /*t1*/) { return {}; }
+  virtual std::optional<Witness> witness(Context&, Time /*t1*/) { return {}; }
 };
 
 class TraceSink {
@@ -88,6 +95,8 @@ class Context {
 
   // Calls (owner->*method)(*this, args...) at `time`, in `phase` (ns-3's
   // Simulator::Schedule): the event's payload is the method's own typed arguments.
+  // Phase::record events are readouts: they see the state at their time, computed from
+  // the present one, and may schedule only further readouts.
   template <class C, class... Params, class... Args>
   void schedule(Time time, Phase phase, void (C::*method)(Context&, Params...), C* owner,
                 Args&&... args) {
@@ -119,13 +128,15 @@ class Context {
   const core::CascadeModel& model();
   std::uint64_t revision() const { return revision_; }
   const core::CascadeState& state() const { return state_; }
-  // The most recent propagated intervals, oldest first (at most kRecentSegments).
+  // The most recent propagated intervals, oldest first: every one that ends less than
+  // the longest keep_segments_for span before the present, or, until a reader says
+  // so, the last kRecentSegments.
   static constexpr std::size_t kRecentSegments = 8;
   const std::deque<Segment>& recent_segments() const { return recent_; }
-  // A reader of recent_segments() says it only ever reads segments that end less than
-  // `span` before the present: older ones are then recycled first, so the buffers a
-  // step writes are ones it wrote a moment ago, still in cache (a 1,000-agent team's
-  // state is 0.3 MB; eight of them are not). Until a reader says so, all are kept.
+  // A reader of recent_segments() says it reads segments that end less than `span`
+  // before the present: they are all kept, and older ones are recycled first, so the
+  // buffers a step writes are ones it wrote a moment ago, still in cache (a 1,000-agent
+  // team's state is 0.3 MB; eight of them are not).
   void keep_segments_for(Time span) { lookback_ = std::max(lookback_, span); }
   const Segment& last_segment() const { return recent_.back(); }
 
@@ -141,7 +152,9 @@ class Context {
 
   std::shared_ptr<const SimulationSpec> spec_;
   Time now_ = 0;
-  EventQueue queue_;
+  EventQueue queue_;     // the dynamics' events
+  EventQueue readouts_;  // Phase::record
+  bool reading_out_ = false;
   NetworkState network_;
   std::vector<std::optional<core::AttackInput>> attacks_;
   core::PlantLayout layout_;
@@ -174,13 +187,16 @@ class Simulator {
   const core::Propagator& propagator() const { return *propagator_; }
 
  private:
+  void propagate(double h, const core::CascadeState& from, core::CascadeState& to, bool readout);
   void advance_to(Time t);
+  void read_out_before(Time t);
   void apply_instant(Time t);
   void end_phase(Phase phase);
 
   Context context_;
   std::unique_ptr<core::Propagator> propagator_;
   std::vector<Participant*> participants_;
+  core::CascadeState readout_state_;  // scratch: the state at a readout's instant
 };
 
 }  // namespace rescue::events

@@ -35,6 +35,10 @@ struct TopologySpec {
   std::vector<Time> dwell;                     // periodic: dwell[m] of mode m
   std::vector<std::pair<Time, int>> switches;  // explicit: ascending (time, mode); mode 0 before
   double radius = 0;                           // proximity: link iff |p_i - p_j| < radius
+  // Proximity: an excursion across the radius no deeper than this fraction of it may be
+  // missed; any deeper one is found (docs/model.md, "Switching").
+  double crossing_tolerance = kDefaultCrossingTolerance;
+  static constexpr double kDefaultCrossingTolerance = 1e-12;
 };
 
 struct DosWindow {
@@ -70,7 +74,6 @@ struct SimulationSpec {
   DosSpec dos;
   PacketLossSpec packet_loss;
   std::vector<AttackSpec> attacks;
-  Time crossing_step = 10'000'000;  // proximity witness: scan step (10 ms)
 
   int agents() const { return protocol.agents; }
   bool malicious(int i) const;

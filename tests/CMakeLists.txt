@@ -10,13 +10,14 @@ function(rescue_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rescue_test(core_tests core_test.cpp cascade_operator_test.cpp)
+rescue_test(core_tests core_test.cpp cascade_operator_test.cpp crossings_test.cpp)
 target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)
 add_subdirectory(layout)
 add_subdirectory(docs)
 add_subdirectory(schema)
+add_subdirectory(proximity)
 
 rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)
@@ -44,7 +45,7 @@ rescue_test(bad_inputs_tests bad_inputs_test.cpp)
 target_link_libraries(bad_inputs_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(bad_inputs_tests rescue)
 
-rescue_test(determinism_tests determinism_test.cpp)
+rescue_test(determinism_tests determinism_test.cpp readouts_test.cpp)
 target_link_libraries(determinism_tests PRIVATE rescue_run)
 add_dependencies(determinism_tests rescue)
 

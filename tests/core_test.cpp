@@ -10,7 +10,6 @@
 #include "core/plant.hpp"
 #include "core/propagator.hpp"
 #include "core/random.hpp"
-#include "core/roots.hpp"
 #include "core/signal.hpp"
 
 using namespace rescue::core;
@@ -141,16 +140,6 @@ TEST(Plant, MatrixHasConsensusRowsAndReplacedAttackerRows) {
   EXPECT_EQ(m.row(5).segment(0, 6).norm(), 0.0);  // replaced: no consensus, no damping
   EXPECT_EQ(m(5, 6), 1.0);                        // driven by the ramp's value state
   EXPECT_EQ(m(6, 7), 1.0);
-}
-
-TEST(Roots, FirstSignChangeIsTheEarliestCrossing) {
-  auto f = [](double t) {
-    return std::sin(3 * t) - 0.5;
-  };  // roots at asin(0.5)/3 and (pi - asin 0.5)/3
-  auto r = first_sign_change(f, 0.0, 2.0, 16, 1e-13);
-  ASSERT_TRUE(r);
-  EXPECT_NEAR(*r, std::asin(0.5) / 3, 1e-12);
-  EXPECT_FALSE(first_sign_change([](double) { return 1.0; }, 0, 1, 4, 1e-12));
 }
 
 TEST(Random, StreamsArePureFunctionsOfSeedAndPath) {

@@ -345,8 +345,7 @@ struct LookBack : events::Participant {
     EXPECT_EQ(r.back().end, c.now());
     for (std::size_t i = 0; i + 1 < r.size(); ++i) EXPECT_EQ(r[i].end, r[i + 1].start);
     // Everything it reads is there: the segments reach back past now - span...
-    EXPECT_TRUE(r.front().start <= c.now() - span || r.front().start == 0 ||
-                r.size() == events::Context::kRecentSegments)
+    EXPECT_TRUE(r.front().start <= c.now() - span || r.front().start == 0)
         << "t " << events::to_seconds(c.now());
     // ...and none that ended before the last step began, span back, is kept.
     EXPECT_GT(r.front().end, r.back().start - span) << "t " << events::to_seconds(c.now());

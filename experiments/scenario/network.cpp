@@ -172,9 +172,10 @@ void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t)
       t.switches.emplace_back(at, mode);
     }
   } else {
-    r.allow_only({"kind", "radius"});
+    r.allow_only({"kind", "radius", "crossing_tolerance"});
     t.kind = events::TopologySpec::Kind::proximity;
     t.radius = r.at("radius").positive(kMaxMagnitude);
+    if (auto tol = r.find("crossing_tolerance")) t.crossing_tolerance = tol->number(1e-15, 1e-3);
   }
 }
 

@@ -1,0 +1,145 @@
+#include "core/crossings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace rescue::core {
+
+double log_norm_inf(const Eigen::SparseMatrix<double>& m) {
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(m.rows());
+  for (int k = 0; k < m.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(m, k); it; ++it)
+      row[it.row()] += it.row() == it.col() ? it.value() : std::abs(it.value());
+  return m.rows() > 0 ? row.maxCoeff() : 0.0;
+}
+
+double TaylorModel::value(double s) const {
+  double v = 0;
+  for (int k = terms - 1; k >= 0; --k) v = v * s + coef[k];
+  return v;
+}
+
+std::pair<double, double> TaylorModel::range(double a, double b) const {
+  if (a == b) {
+    const double v = value(a);
+    return {v, v};
+  }
+  // Centred form: q(t) = p(m + t), |t| <= r, by repeated synthetic division (Taylor shift).
+  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+  std::array<double, kMaxTaylorOrder> q = coef;
+  for (int i = 0; i < terms; ++i)
+    for (int k = terms - 2; k >= i; --k) q[k] += m * q[k + 1];
+  double spread = 0, rk = 1;
+  for (int k = 1; k < terms; ++k) {
+    rk *= r;
+    spread += std::abs(q[k]) * rk;
+  }
+  // The shift's own rounding, relative to the terms it summed.
+  double scale = 0, mk = 1;
+  for (int k = 0; k < terms; ++k, mk *= std::max(std::abs(a), std::abs(b)))
+    scale += std::abs(coef[k]) * mk;
+  spread += kRoundingMargin * scale;
+  return {q[0] - spread, q[0] + spread};
+}
+
+double TaylorModel::magnitude(double h) const {
+  double s = 0, hk = 1;
+  for (int k = 0; k < terms; ++k, hk *= h) s += std::abs(coef[k]) * hk;
+  return s;
+}
+
+LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, double log_norm,
+                           const Eigen::VectorXd& z0)
+    : coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(log_norm) {
+  coef_.col(0) = z0;
+  norm_[0] = z0.size() > 0 ? z0.cwiseAbs().maxCoeff() : 0.0;
+  for (int k = 1; k <= kMaxTaylorOrder; ++k) {
+    coef_.col(k).noalias() = m * coef_.col(k - 1);
+    coef_.col(k) /= static_cast<double>(k);
+    norm_[k] = z0.size() > 0 ? coef_.col(k).cwiseAbs().maxCoeff() : 0.0;
+  }
+}
+
+double LinearTaylor::remainder(double h) const {
+  return std::exp(std::max(log_norm_, 0.0) * h) * norm_[order_] * std::pow(h, order_);
+}
+
+double LinearTaylor::choose_step(double target, double h_max) {
+  // For each order K, the h where log R(h) = mu+ h + log ||c_K|| + K log h meets log target.
+  // It is increasing and concave in h, so a Newton step from above (the root without
+  // the exponential factor) lands at or below the root.
+  const double mu = std::max(log_norm_, 0.0), log_target = std::log(target);
+  double best_h = -1;
+  int best_k = kMaxTaylorOrder;
+  for (int k = 8; k <= kMaxTaylorOrder; k += 4) {
+    double h = h_max;
+    if (norm_[k] > 0) {
+      const double rhs = log_target - std::log(norm_[k]);
+      h = std::exp(rhs / k);
+      for (int round = 0; round < 8; ++round) {
+        const double f = mu * h + k * std::log(h) - rhs;
+        if (f <= 0) break;
+        h -= f / (mu + k / h);
+      }
+      h = std::min(h * (1 - 1e-9), h_max);
+    }
+    if (h > best_h) {
+      best_h = h;
+      best_k = k;
+    }
+  }
+  order_ = best_k;
+  // Rounding may leave the bound a hair above the target: step back until it holds.
+  while (best_h > 0 && remainder(best_h) > target) best_h *= 0.99;
+  return std::max(best_h, 0.0);
+}
+
+namespace {
+
+bool reached(double v, bool strict) {
+  return strict ? v > 0 : v >= 0;
+}
+
+// Between `clear` (not reached) and `hit` (reached): the grid instant where p's sign turns.
+std::int64_t locate(const TaylorModel& f, std::int64_t clear, std::int64_t hit, double grid,
+                    bool strict) {
+  while (hit - clear > 1) {
+    const std::int64_t mid = clear + (hit - clear) / 2;
+    if (reached(f.value(static_cast<double>(mid) * grid), strict))
+      hit = mid;
+    else
+      clear = mid;
+  }
+  return hit;
+}
+
+}  // namespace
+
+std::optional<std::int64_t> first_reach(const TaylorModel& f, std::int64_t n_end, double grid,
+                                        bool strict) {
+  if (n_end < 1) return std::nullopt;
+  const double e = f.error;
+  std::int64_t clear = 0;  // the latest instant where f < 0 is proved (0: the start)
+  struct Span {
+    std::int64_t a, b;
+  };
+  std::vector<Span> todo{{1, n_end}};  // a stack: the earlier half on top
+  while (!todo.empty()) {
+    const Span s = todo.back();
+    todo.pop_back();
+    const auto [lo, hi] = f.range(static_cast<double>(s.a) * grid, static_cast<double>(s.b) * grid);
+    if (hi + e < 0) {
+      clear = s.b;
+      continue;
+    }
+    if (hi <= e) continue;  // within the error band of zero: may be passed over
+    if (lo - e > 0) return locate(f, clear, s.a, grid, strict);
+    const std::int64_t mid = s.a + (s.b - s.a) / 2;  // s.a < s.b: a point has lo == hi
+    todo.push_back({mid + 1, s.b});
+    todo.push_back({s.a, mid});
+  }
+  return std::nullopt;
+}
+
+}  // namespace rescue::core

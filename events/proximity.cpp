@@ -1,0 +1,149 @@
+#include "events/proximity.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+#include "core/crossings.hpp"
+
+namespace rescue::events {
+namespace {
+
+// Where each agent is at the start of a step, and how far it can be from there during it.
+struct Reach {
+  std::vector<double> x;       // true position at the step's start
+  std::vector<double> spread;  // bound on |x_i(s) - x_i(0)| over the step
+};
+
+Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h) {
+  const int n = c.spec().agents();
+  const double remainder = taylor.remainder(h);
+  Reach r{std::vector<double>(n), std::vector<double>(n)};
+  for (int i = 0; i < n; ++i) {
+    const int p = c.layout().position(i);
+    r.x[i] = taylor.coefficient(0, p) + c.spec().formation[i];
+    double moved = 0, scale = std::abs(r.x[i]), hk = 1;
+    for (int k = 1; k < taylor.order(); ++k) {
+      hk *= h;
+      const double term = std::abs(taylor.coefficient(k, p)) * hk;
+      moved += term;
+      scale += term;
+    }
+    r.spread[i] = moved + remainder + core::kRoundingMargin * scale;
+  }
+  return r;
+}
+
+// The first instant n in [1, steps] at which the pair's link state changes: a link that
+// is up goes when |d| >= radius, one that is down comes when |d| < radius (strict).
+std::optional<std::int64_t> pair_change(const core::TaylorModel& d, double d0, double radius,
+                                        bool up, std::int64_t steps) {
+  constexpr double kGrid = 1e-9;
+  auto shifted = [&](double sign) {  // sign * d - radius
+    core::TaylorModel f = d;
+    for (int k = 0; k < f.terms; ++k) f.coef[k] *= sign;
+    f.coef[0] -= radius;
+    return f;
+  };
+  if (!up) {
+    core::TaylorModel f = shifted(d0 >= 0 ? 1.0 : -1.0);  // radius - |d|, entered from d0's side
+    for (int k = 0; k < f.terms; ++k) f.coef[k] = -f.coef[k];
+    return core::first_reach(f, steps, kGrid, /*strict=*/true);
+  }
+  auto out_above = core::first_reach(shifted(1.0), steps, kGrid, false);
+  auto out_below = core::first_reach(shifted(-1.0), steps, kGrid, false);
+  if (out_above && out_below) return std::min(*out_above, *out_below);
+  return out_above ? out_above : out_below;
+}
+
+}  // namespace
+
+core::EdgeList links_within_radius(const Context& c) {
+  const int n = c.spec().agents();
+  const double radius = c.spec().topology.radius;
+  core::EdgeList edges;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (std::abs(c.position(i) + c.spec().formation[i] - c.position(j) - c.spec().formation[j]) <
+          radius)
+        edges.emplace_back(i, j);
+  return edges;
+}
+
+std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
+  const Time t0 = c.now();
+  const TopologySpec& topology = c.spec().topology;
+  const double radius = topology.radius;
+  // Each agent's remainder is a quarter of the tolerance: a pair's is then half of it,
+  // and an excursion deeper than twice a pair's error is found.
+  const double target = topology.crossing_tolerance * radius / 4;
+  const core::CascadeModel& model = c.model();
+  const Eigen::SparseMatrix<double>& m = *model.plant;
+  const double log_norm = core::log_norm_inf(m);
+  const int n = c.spec().agents();
+  const core::EdgeList& base = c.network().base();
+  // Each step starts from the closed form at the end of the one before (an expm action
+  // over that step, never over the whole interval: the search stays linear in its steps).
+  std::optional<core::ExpmAction> advance;
+  Eigen::VectorXd z = c.state().plant;
+  std::vector<int> order(n);
+  std::vector<double> sorted(n);
+  for (Time at = t0; at < t1;) {
+    core::LinearTaylor taylor(m, log_norm, z);
+    const Time left = t1 - at;
+    const double h_best = taylor.choose_step(target, to_seconds(left));
+    const Time steps = std::clamp<Time>(static_cast<Time>(std::floor(h_best * 1e9)), 1, left);
+    const double h = to_seconds(steps);
+    const Reach reach = agent_reach(c, taylor, h);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return reach.x[a] != reach.x[b] ? reach.x[a] < reach.x[b] : a < b;
+    });
+    for (int a = 0; a < n; ++a) sorted[a] = reach.x[order[a]];
+    const double widest = n > 0 ? *std::max_element(reach.spread.begin(), reach.spread.end()) : 0;
+    std::optional<Time> first;
+    core::EdgeList links;
+    for (int a = 0; a < n; ++a) {
+      const int i = order[a];
+      const double slack = reach.spread[i] + widest;  // bounds the pair's spread
+      const double nearest = reach.x[i] + radius - slack;
+      int b = a + 1;
+      if (radius > slack)
+        b = std::max(
+            b, static_cast<int>(std::lower_bound(sorted.begin() + a + 1, sorted.end(), nearest) -
+                                sorted.begin()));
+      for (; b < n && sorted[b] - reach.x[i] <= radius + slack; ++b) {
+        const int j = order[b];
+        const double d0 = reach.x[j] - reach.x[i];
+        const double spread = reach.spread[i] + reach.spread[j];
+        if (std::abs(d0 - radius) > spread && d0 + radius > spread) continue;  // stays put
+        const core::Edge e(std::min(i, j), std::max(i, j));
+        const bool up = std::binary_search(base.begin(), base.end(), e);
+        const std::array<std::pair<int, double>, 2> weights{
+            {{c.layout().position(j), 1.0}, {c.layout().position(i), -1.0}}};
+        const core::TaylorModel d =
+            taylor.model(weights, c.spec().formation[j] - c.spec().formation[i], h);
+        const auto hit = pair_change(d, d0, radius, up, steps);
+        if (!hit) continue;
+        const Time when = at + *hit;
+        if (first && when > *first) continue;
+        if (!first || when < *first) links.clear();
+        first = when;
+        links.push_back(e);
+      }
+    }
+    if (first) {
+      core::normalize(links);
+      return ProximityChange{*first, std::move(links)};
+    }
+    at += steps;
+    if (at < t1) {
+      if (!advance) advance.emplace(m);
+      z = (*advance)(h, z);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace rescue::events

@@ -1,0 +1,207 @@
+// Proximity switching against an independent solution (odeint_reference.hpp: Dormand-Prince
+// with event location on dense output, no production code): the same link events, the
+// same pairs, the same directions, times within 1e-6 s, final states within 1e-6. The
+// cases: the two scenarios of issue 15, a near-grazing excursion, and randomised teams of
+// 3 to 8 agents with oscillating attackers.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "experiments/run/run.hpp"
+#include "odeint_reference.hpp"
+#include "support.hpp"
+
+using namespace rescue;
+using nlohmann::json;
+
+namespace {
+
+struct LinkEvent {
+  double time;
+  int i, j;
+  bool up;
+};
+
+struct Simulated {
+  std::vector<LinkEvent> events;
+  json summary;
+};
+
+Simulated simulate(const json& scenario) {
+  const experiments::Scenario sc =
+      experiments::parse_scenario(scenario, "<test>", std::filesystem::current_path());
+  std::ostringstream trace;
+  experiments::RunOptions options;
+  options.trace = &trace;
+  Simulated out{{}, json(experiments::run_scenario(sc, options))};
+  std::istringstream lines(trace.str());
+  for (std::string line; std::getline(lines, line);) {
+    const json e = json::parse(line);
+    const std::string type = e["type"];
+    if (type != "link_up" && type != "link_down") continue;
+    for (const auto& l : e["links"])
+      out.events.push_back(
+          {e["t_ns"].get<double>() * 1e-9, l[0].get<int>(), l[1].get<int>(), type == "link_up"});
+  }
+  return out;
+}
+
+void expect_agree(const json& scenario, double time_tol = 1e-6, double state_tol = 1e-6) {
+  const Simulated sim = simulate(scenario);
+  const rescue::testing::ReferenceRun ref = rescue::testing::proximity_reference(scenario);
+  ASSERT_EQ(sim.events.size(), ref.events.size()) << scenario.dump();
+  ASSERT_FALSE(ref.events.empty()) << "a case without link events tests nothing";
+  for (std::size_t k = 0; k < ref.events.size(); ++k) {
+    SCOPED_TRACE("event " + std::to_string(k));
+    EXPECT_EQ(sim.events[k].i, ref.events[k].i);
+    EXPECT_EQ(sim.events[k].j, ref.events[k].j);
+    EXPECT_EQ(sim.events[k].up, ref.events[k].up);
+    EXPECT_NEAR(sim.events[k].time, ref.events[k].time, time_tol);
+  }
+  const auto& p = sim.summary["final_state"]["position"];
+  const auto& v = sim.summary["final_state"]["velocity"];
+  for (std::size_t i = 0; i < ref.position.size(); ++i) {
+    EXPECT_NEAR(p[i].get<double>(), ref.position[i], state_tol) << "agent " << i;
+    EXPECT_NEAR(v[i].get<double>(), ref.velocity[i], state_tol) << "agent " << i;
+  }
+}
+
+json load(const std::string& name) {
+  std::ifstream in(test_support::source_dir() + "/tests/data/proximity/" + name);
+  return json::parse(in);
+}
+
+json sinusoid(double amplitude, double hz, double phase) {
+  return {{"kind", "sinusoid"}, {"amplitude", amplitude}, {"frequency", hz}, {"phase", phase}};
+}
+
+}  // namespace
+
+TEST(Proximity, AnAttackerSwingingAcrossTheRadiusAt200HzGivesEveryCrossing) {
+  const json s = load("attacker_200hz.json");
+  expect_agree(s);
+  EXPECT_GT(simulate(s).events.size(), 250u);  // two crossings per period, 200 periods
+}
+
+TEST(Proximity, ThreeAgentsFindTheDipInsideTheRadius) {
+  const json s = load("three_agents_dip.json");
+  expect_agree(s);
+  const auto events = simulate(s).events;
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].i, 1);
+  EXPECT_EQ(events[0].j, 2);
+  EXPECT_NEAR(events[0].time, 0.765, 0.001);
+}
+
+// Agent 0 alone at 0; the attacker's position is 1.5 - 0.5 (1 - cos 2 pi s) ... its nearest
+// approach to agent 0 is radius (1 - depth), a shallow but certain excursion.
+TEST(Proximity, ANearGrazingExcursionIsFoundWithItsBothCrossings) {
+  for (double depth : {1e-4, 1e-7}) {
+    SCOPED_TRACE("depth " + std::to_string(depth));
+    const double radius = 1.0, omega = 2 * M_PI;
+    const double swing = 0.25;  // p1(s) = p1(0) - swing (1 - cos w s), nearest at s = 0.5
+    const double p1 = radius * (1 - depth) + 2 * swing;
+    const json s = {{"name", "grazing"},
+                    {"horizon", 0.9},
+                    {"agents", {{"count", 2}, {"position", {0.0, p1}}, {"velocity", {0.0, 0.0}}}},
+                    {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
+                    {"network", {{"schedule", {{"kind", "proximity"}, {"radius", radius}}}}},
+                    {"attacks",
+                     {{{"agent", 1},
+                       {"mode", "replace"},
+                       {"start", 0.0},
+                       {"signal", sinusoid(-swing * omega * omega, 1.0, M_PI / 2)}}}},
+                    {"detector", {{"kind", "none"}}}};
+    expect_agree(s);
+    const auto events = simulate(s).events;
+    ASSERT_GE(events.size(), 1u);
+    // Before the link pulls agent 0, the entry is where 2 swing sin^2(w s / 2) reaches
+    // 2 swing - radius * depth... i.e. cos(w s) = 1 - (p1 - radius) / swing.
+    const double entry = std::acos(1 - (p1 - radius) / swing) / omega;
+    EXPECT_NEAR(events[0].time, entry, 2e-9);
+    EXPECT_TRUE(events[0].up);
+  }
+}
+
+TEST(Proximity, RandomTeamsWithOscillatingAttackersAgreeWithTheReference) {
+  int cases = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    const int n = 3 + static_cast<int>(seed % 6);
+    const double radius = 1.0;
+    json position = json::array(), velocity = json::array();
+    for (int i = 0; i < n; ++i) {
+      position.push_back(0.9 * i + 0.2 * u(rng));
+      velocity.push_back(0.6 * (u(rng) - 0.5));
+    }
+    json attacks = json::array();
+    const int attackers = 1 + static_cast<int>(seed % 2);
+    for (int k = 0; k < attackers; ++k) {
+      const double hz = 1 + 9 * u(rng), omega = 2 * M_PI * hz;
+      const double swing = 0.1 + 0.3 * u(rng);  // position amplitude
+      attacks.push_back({{"agent", (k == 0) ? n - 1 : 0},
+                         {"mode", u(rng) < 0.5 ? "replace" : "additive"},
+                         {"start", 0.2 * u(rng)},
+                         {"signal", sinusoid(swing * omega * omega, hz, 2 * M_PI * u(rng))}});
+    }
+    const json s = {{"name", "random"},
+                    {"horizon", 2.0},
+                    {"agents", {{"count", n}, {"position", position}, {"velocity", velocity}}},
+                    {"control", {{"alpha", 0.5 + 4 * u(rng)}, {"gamma", 0.5 + 2.5 * u(rng)}}},
+                    {"network", {{"schedule", {{"kind", "proximity"}, {"radius", radius}}}}},
+                    {"attacks", attacks},
+                    {"detector", {{"kind", "none"}}}};
+    expect_agree(s);
+    ++cases;
+  }
+  EXPECT_EQ(cases, 8);
+}
+
+// The tolerance is the boundary of what may be missed: with crossing_tolerance 1e-6, an
+// excursion 3e-6 deep is always found; one 1e-9 deep may be passed over, and is found
+// with the default tolerance (1e-12). The 1e-9 excursion lasts 28 us, shorter than the
+// reference's sample spacing, so its entry is checked against the closed form instead.
+TEST(Proximity, TheCrossingToleranceIsTheBoundaryOfWhatMayBeMissed) {
+  auto grazing = [](double depth, std::optional<double> tolerance) {
+    const double radius = 1.0, omega = 2 * M_PI, swing = 0.25;
+    json schedule = {{"kind", "proximity"}, {"radius", radius}};
+    if (tolerance) schedule["crossing_tolerance"] = *tolerance;
+    return json{{"name", "grazing"},
+                {"horizon", 0.9},
+                {"agents",
+                 {{"count", 2},
+                  {"position", {0.0, radius * (1 - depth) + 2 * swing}},
+                  {"velocity", {0.0, 0.0}}}},
+                {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
+                {"network", {{"schedule", schedule}}},
+                {"attacks",
+                 {{{"agent", 1},
+                   {"mode", "replace"},
+                   {"start", 0.0},
+                   {"signal", sinusoid(-swing * omega * omega, 1.0, M_PI / 2)}}}},
+                {"detector", {{"kind", "none"}}}};
+  };
+  const json deep = grazing(3e-6, 1e-6);
+  EXPECT_EQ(simulate(deep).events.size(), 2u);
+  expect_agree(deep);
+  const double p1 = 1.0 * (1 - 1e-9) + 0.5;
+  const double entry = std::acos(1 - (p1 - 1.0) / 0.25) / (2 * M_PI);
+  const auto passed = simulate(grazing(1e-9, 1e-6)).events;
+  EXPECT_TRUE(passed.empty() || passed.size() == 2u);
+  if (!passed.empty()) {
+    EXPECT_NEAR(passed[0].time, entry, 2e-9);
+  }
+  const auto found = simulate(grazing(1e-9, std::nullopt)).events;
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_TRUE(found[0].up);
+  EXPECT_NEAR(found[0].time, entry, 2e-9);
+  EXPECT_FALSE(found[1].up);
+  // Once linked, agent 0 is pulled towards the attacker: the exit comes a little later.
+  EXPECT_GT(found[1].time, 1.0 - entry);
+  EXPECT_LT(found[1].time, 1.0 - entry + 1e-5);
+}
