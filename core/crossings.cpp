@@ -51,13 +51,17 @@ double TaylorModel::magnitude(double h) const {
 
 LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, double log_norm,
                            const Eigen::VectorXd& z0)
-    : coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(log_norm) {
+    : m_(m), coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(log_norm) {
   coef_.col(0) = z0;
   norm_[0] = z0.size() > 0 ? z0.cwiseAbs().maxCoeff() : 0.0;
-  for (int k = 1; k <= kMaxTaylorOrder; ++k) {
-    coef_.col(k).noalias() = m * coef_.col(k - 1);
-    coef_.col(k) /= static_cast<double>(k);
-    norm_[k] = z0.size() > 0 ? coef_.col(k).cwiseAbs().maxCoeff() : 0.0;
+}
+
+void LinearTaylor::compute_through(int k) {
+  for (; computed_ < k; ++computed_) {
+    const int q = computed_ + 1;
+    coef_.col(q).noalias() = m_ * coef_.col(q - 1);
+    coef_.col(q) /= static_cast<double>(q);
+    norm_[q] = coef_.rows() > 0 ? coef_.col(q).cwiseAbs().maxCoeff() : 0.0;
   }
 }
 
@@ -72,7 +76,9 @@ double LinearTaylor::choose_step(double target, double h_max) {
   const double mu = std::max(log_norm_, 0.0), log_target = std::log(target);
   double best_h = -1;
   int best_k = kMaxTaylorOrder;
-  for (int k = 8; k <= kMaxTaylorOrder; k += 4) {
+  // Orders 8, 12, ..., 24, the higher ones only while the step falls short of h_max.
+  for (int k = 8; k <= kMaxTaylorOrder && best_h < h_max; k += 4) {
+    compute_through(k);
     double h = h_max;
     if (norm_[k] > 0) {
       const double rhs = log_target - std::log(norm_[k]);

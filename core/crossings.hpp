@@ -65,10 +65,14 @@ class LinearTaylor {
   TaylorModel model(const Weights& weights, double offset, double h) const;
 
  private:
-  Eigen::MatrixXd coef_;                            // column k: M^k z0 / k!
+  void compute_through(int k);  // coefficients up to order k (computed when first needed)
+
+  const Eigen::SparseMatrix<double>& m_;
+  Eigen::MatrixXd coef_;  // column k: M^k z0 / k!, for k <= computed_
+  int computed_ = 0;
   std::array<double, kMaxTaylorOrder + 1> norm_{};  // ||column k||_inf
   double log_norm_ = 0;
-  int order_ = kMaxTaylorOrder;
+  int order_ = 0;  // until choose_step: the zero polynomial, remainder e^{mu h} ||z0||
 };
 
 // The first grid instant n * grid, n in [1, n_end], at which f reaches zero (f >= 0, or

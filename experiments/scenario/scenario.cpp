@@ -2,7 +2,9 @@
 
 #include <openssl/evp.h>
 
+#include <cmath>
 #include <cstdio>
+#include <variant>
 
 #include "core/input_error.hpp"
 #include "experiments/scenario/parts.hpp"
@@ -100,6 +102,29 @@ double estimated_events(const events::SimulationSpec& s, const DetectorSpec& d) 
   return n;
 }
 
+// Proximity: the crossing search takes steps of about 1.6 / omega seconds, omega the
+// fastest rate of the dynamics (an attack exosystem's, bounded by ||S||_inf, or the
+// consensus' own, sqrt(2 alpha (N - 1)) + gamma), so its steps over the horizon are
+// about horizon * omega.
+double estimated_crossing_steps(const events::SimulationSpec& s) {
+  if (s.topology.kind != events::TopologySpec::Kind::proximity) return 0;
+  double omega = std::sqrt(2 * s.protocol.alpha * std::max(0, s.agents() - 1)) + s.protocol.gamma;
+  auto fastest = [&](const core::Signal& sig) {
+    const Eigen::MatrixXd S = core::exosystem_at(sig, 0).S;
+    if (S.size() > 0) omega = std::max(omega, S.cwiseAbs().rowwise().sum().maxCoeff());
+  };
+  for (const auto& a : s.attacks) {
+    if (const auto* sig = std::get_if<core::Signal>(&a.law)) {
+      fastest(*sig);
+    } else {
+      const auto& f = std::get<events::Feedback>(a.law);
+      for (const auto* sig : {&f.position, &f.velocity, &f.feedforward}) fastest(*sig);
+      omega = std::max(omega, std::abs(f.kp) + std::abs(f.kv));
+    }
+  }
+  return events::to_seconds(s.horizon) * omega;
+}
+
 }  // namespace
 
 std::vector<int> Scenario::adversaries() const {
@@ -162,6 +187,14 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
     r.fail(
         "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
         "dwell times too small for the horizon); raise them or shorten the horizon");
+  if (estimated_crossing_steps(*spec) > kMaxScheduledEvents)
+    r.at("network")
+        .at("schedule")
+        .fail(
+            "the proximity crossing search would take more than 2e8 steps: horizon times the "
+            "fastest rate of the dynamics (attack signal frequencies, feedback gains, alpha) is "
+            "too "
+            "large; shorten the horizon or slow the signals");
   sc.simulation = std::move(spec);
   sc.sha256 = sha256_hex(j.dump());
   return sc;

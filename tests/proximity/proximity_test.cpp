@@ -2,7 +2,8 @@
 // with event location on dense output, no production code): the same link events, the
 // same pairs, the same directions, times within 1e-6 s, final states within 1e-6. The
 // cases: the two scenarios of issue 15, a near-grazing excursion, and randomised teams of
-// 3 to 8 agents with oscillating attackers.
+// 3 to 8 agents with oscillating attackers. Each is also run with samples every 0.7 and
+// 2 ms, which must change nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,12 +31,17 @@ struct Simulated {
   json summary;
 };
 
-Simulated simulate(const json& scenario) {
+// With `sample_dt` > 0 the run also writes samples (readouts, which change nothing).
+Simulated simulate(const json& scenario, events::Time sample_dt = 0) {
   const experiments::Scenario sc =
       experiments::parse_scenario(scenario, "<test>", std::filesystem::current_path());
-  std::ostringstream trace;
+  std::ostringstream trace, samples;
   experiments::RunOptions options;
   options.trace = &trace;
+  if (sample_dt > 0) {
+    options.samples = &samples;
+    options.sample_dt = sample_dt;
+  }
   Simulated out{{}, json(experiments::run_scenario(sc, options))};
   std::istringstream lines(trace.str());
   for (std::string line; std::getline(lines, line);) {
@@ -60,6 +66,11 @@ void expect_agree(const json& scenario, double time_tol = 1e-6, double state_tol
     EXPECT_EQ(sim.events[k].j, ref.events[k].j);
     EXPECT_EQ(sim.events[k].up, ref.events[k].up);
     EXPECT_NEAR(sim.events[k].time, ref.events[k].time, time_tol);
+  }
+  for (events::Time dt : {700'000, 2'000'000}) {  // the same run, bit for bit, when sampled
+    const Simulated sampled = simulate(scenario, dt);
+    EXPECT_EQ(sampled.summary["fingerprint"], sim.summary["fingerprint"]) << dt;
+    EXPECT_EQ(sampled.summary["final_state"].dump(), sim.summary["final_state"].dump()) << dt;
   }
   const auto& p = sim.summary["final_state"]["position"];
   const auto& v = sim.summary["final_state"]["velocity"];
