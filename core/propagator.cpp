@@ -8,6 +8,7 @@
 
 #include "core/cascade_operator.hpp"
 #include "core/expm.hpp"
+#include "core/input_error.hpp"
 
 namespace rescue::core {
 
@@ -66,6 +67,15 @@ class DensePropagator final : public Propagator {
   };
 
   void select(const CascadeModel& model, std::uint64_t revision) {
+    const int states = model.dim();
+    if (states > kMaxDenseStates)
+      throw InputError(
+          "", "--propagation dense",
+          "the joint system has " + std::to_string(states) +
+              " states, more than the dense method's limit of " + std::to_string(kMaxDenseStates) +
+              " (its exponential alone would take " +
+              std::to_string(static_cast<long long>(8.0 * states * states / (1 << 20))) +
+              " MiB); use --propagation auto, sparse or cascade");
     Eigen::MatrixXd m = Eigen::MatrixXd(joint_matrix(model));
     const std::uint64_t h = content_hash(m);
     revision_ = revision;

@@ -49,6 +49,9 @@ class Propagator {
 
 // exp(h M) of the joint matrix, cached by matrix content and step, so a configuration
 // that recurs (a DoS window that ends, a mode that returns) reuses its exponentials.
+// A configuration of more than kMaxDenseStates states is refused (core::InputError at
+// "--propagation dense") before its matrix is formed.
+inline constexpr int kMaxDenseStates = 4096;
 std::unique_ptr<Propagator> make_dense_propagator(std::size_t cache_bytes = std::size_t{1} << 30);
 
 // exp(h M) z by a Taylor series on the structured cascade (no matrix is assembled,

@@ -20,11 +20,27 @@ void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+// Refuses, before any allocation, a graph expected to hold more than kMaxGeneratedEdges.
+void bounded(double expected_edges, int nodes) {
+  if (nodes > kMaxGeneratedNodes)
+    throw std::invalid_argument("more than " + std::to_string(kMaxGeneratedNodes) + " nodes");
+  if (expected_edges > kMaxGeneratedEdges)
+    throw std::invalid_argument("would generate about " +
+                                std::to_string(static_cast<long long>(expected_edges)) +
+                                " edges, more than the limit of " +
+                                std::to_string(static_cast<long long>(kMaxGeneratedEdges)));
+}
+
+double pairs(int n) {
+  return 0.5 * n * (n - 1.0);
+}
+
 }  // namespace
 
 Graph erdos_renyi(int n, double p, std::uint64_t seed) {
   require(n >= 0, "erdos_renyi: n must be >= 0");
   require(p >= 0.0 && p <= 1.0, "erdos_renyi: p must be in [0, 1]");
+  bounded(p * pairs(n), n);
   Graph g{n, {}};
   if (p == 0.0 || n < 2) return g;
   if (p == 1.0) return complete(n);
@@ -45,6 +61,7 @@ Graph erdos_renyi(int n, double p, std::uint64_t seed) {
 Graph random_geometric(int n, double radius, std::uint64_t seed) {
   require(n >= 0, "random_geometric: n must be >= 0");
   require(radius >= 0.0 && std::isfinite(radius), "random_geometric: radius must be >= 0");
+  bounded(std::min(1.0, M_PI * radius * radius) * pairs(n), n);
   auto rng = stream(seed, Kind::geometric);
   std::vector<double> x(n), y(n);
   for (int i = 0; i < n; ++i) x[i] = rng.uniform(), y[i] = rng.uniform();
@@ -71,6 +88,7 @@ Graph random_geometric(int n, double radius, std::uint64_t seed) {
 Graph random_geometric_torus(int n, double radius, std::uint64_t seed) {
   require(n >= 0, "random_geometric_torus: n must be >= 0");
   require(radius >= 0.0 && radius <= 0.5, "random_geometric_torus: radius must be in [0, 1/2]");
+  bounded(M_PI * radius * radius * pairs(n), n);
   auto rng = stream(seed, Kind::geometric);
   std::vector<double> x(n), y(n);
   for (int i = 0; i < n; ++i) x[i] = rng.uniform(), y[i] = rng.uniform();
@@ -110,6 +128,7 @@ Graph random_geometric_torus(int n, double radius, std::uint64_t seed) {
 Graph random_regular(int n, int k, std::uint64_t seed) {
   require(n >= 0 && k >= 0 && (k < n || n == 0), "random_regular: need 0 <= k < n");
   require((static_cast<long long>(n) * k) % 2 == 0, "random_regular: n*k must be even");
+  bounded(0.5 * n * k, n);
   auto rng = stream(seed, Kind::regular);
   const std::size_t half = static_cast<std::size_t>(n) * k / 2;
   for (int attempt = 0; attempt < 1000; ++attempt) {
@@ -153,6 +172,7 @@ Graph random_regular(int n, int k, std::uint64_t seed) {
 Graph preferential_attachment_robust(int n, int r, std::uint64_t seed) {
   require(r >= 1, "preferential_attachment_robust: r must be >= 1");
   require(n >= 2 * r - 1, "preferential_attachment_robust: need n >= 2r - 1");
+  bounded(std::min(pairs(n), pairs(2 * r - 1) + static_cast<double>(n) * r), n);
   auto rng = stream(seed, Kind::attachment);
   Graph g = complete(2 * r - 1);
   g.nodes = n;
@@ -173,6 +193,7 @@ Graph preferential_attachment_robust(int n, int r, std::uint64_t seed) {
 
 Graph circulant(int n, int k) {
   require(k >= 1 && 2 * k < n, "circulant: need 1 <= k and 2k < n");
+  bounded(static_cast<double>(n) * k, n);
   Graph g{n, {}};
   for (int i = 0; i < n; ++i)
     for (int d = 1; d <= k; ++d) g.edges.emplace_back(i, (i + d) % n);
@@ -182,6 +203,7 @@ Graph circulant(int n, int k) {
 
 Graph complete(int n) {
   require(n >= 0, "complete: n must be >= 0");
+  bounded(pairs(n), n);
   Graph g{n, {}};
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) g.edges.emplace_back(i, j);
@@ -190,6 +212,7 @@ Graph complete(int n) {
 
 Graph complete_bipartite(int a, int b) {
   require(a >= 0 && b >= 0, "complete_bipartite: part sizes must be >= 0");
+  bounded(static_cast<double>(a) * b, a + b);
   Graph g{a + b, {}};
   for (int i = 0; i < a; ++i)
     for (int j = a; j < a + b; ++j) g.edges.emplace_back(i, j);
@@ -198,6 +221,7 @@ Graph complete_bipartite(int a, int b) {
 
 Graph path(int n) {
   require(n >= 0, "path: n must be >= 0");
+  bounded(n, n);
   Graph g{n, {}};
   for (int i = 0; i + 1 < n; ++i) g.edges.emplace_back(i, i + 1);
   return g;
@@ -213,6 +237,7 @@ Graph cycle(int n) {
 
 Graph star(int n) {
   require(n >= 1, "star: n must be >= 1");
+  bounded(n, n);
   Graph g{n, {}};
   for (int i = 1; i < n; ++i) g.edges.emplace_back(0, i);
   return g;

@@ -1,12 +1,16 @@
 #pragma once
 // Graph generators. Seeded ones draw only from core::RandomStream(seed,
 // {Stream::generator, kind}), so a (kind, parameters, seed) triple gives the same
-// graph on every platform. Each throws std::invalid_argument on bad parameters.
+// graph on every platform. Each throws std::invalid_argument on bad parameters, and,
+// before allocating, on graphs expected to exceed these sizes (docs/graphs.md):
 #include <cstdint>
 
 #include "graph/graph.hpp"
 
 namespace rescue::graph {
+
+inline constexpr int kMaxGeneratedNodes = 100'000;
+inline constexpr double kMaxGeneratedEdges = 1e7;  // expected edges
 
 // G(n, p): each pair independently with probability p in [0, 1]. Geometric
 // skipping over the pair sequence (Batagelj & Brandes 2005): O(n + m).

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/expm.hpp"
+#include "core/input_error.hpp"
 #include "core/plant.hpp"
 #include "core/propagator.hpp"
 #include "core/random.hpp"
@@ -219,4 +220,32 @@ TEST(Guards, TaylorActionRefusesAFarTooStiffStep) {
   EXPECT_NO_THROW(expmv(a, 1e-5, Eigen::VectorXd(Eigen::VectorXd::Ones(2))));
   // Even an unbounded norm gives a well-defined plan, refused as too stiff.
   EXPECT_TRUE(too_stiff(taylor_plan(std::numeric_limits<double>::infinity())));
+}
+
+TEST(DensePropagator, RefusesASystemAboveItsLimitBeforeFormingTheMatrix) {
+  const int n = kMaxDenseStates + 1;
+  Eigen::SparseMatrix<double> plant(n, n);
+  plant.setIdentity();
+  CascadeModel model;
+  model.plant = std::make_shared<const Eigen::SparseMatrix<double>>(plant);
+  CascadeState from, to;
+  from.plant = Eigen::VectorXd::Ones(n);
+  auto dense = make_dense_propagator();
+  try {
+    dense->advance(model, 1, 0.1, from, to);
+    ADD_FAILURE() << "a " << n << "-state system was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--propagation dense");
+    EXPECT_NE(std::string(e.what()).find("more than the dense method's limit of 4096"),
+              std::string::npos)
+        << e.what();
+  }
+  // A system within the limit runs.
+  const int m = 64;
+  Eigen::SparseMatrix<double> small(m, m);
+  small.setIdentity();
+  model.plant = std::make_shared<const Eigen::SparseMatrix<double>>(small);
+  from.plant = Eigen::VectorXd::Ones(m);
+  dense->advance(model, 2, 0.1, from, to);
+  EXPECT_NEAR(to.plant[0], std::exp(0.1), 1e-14);
 }

@@ -46,7 +46,17 @@ void place(const Campaign& c, ResolvedRun& r) {
   const auto adversaries =
       place_adversaries(*c.placement, topology.simulation->agents(),
                         placement_reference_edges(topology, *c.placement), random);
-  r.scenario["attacks"] = assign_attacks(r.scenario.at("attacks"), adversaries);
+  const auto templates = r.scenario.find("attacks");
+  if (templates == r.scenario.end() || !templates->is_array() || templates->empty())
+    throw std::invalid_argument(
+        "placement: expected the scenario's \"attacks\" to be a non-empty array of attack "
+        "templates (placement assigns them to the chosen agents), got " +
+        (templates == r.scenario.end() ? std::string("none") : shortened(*templates)));
+  for (const auto& t : *templates)
+    if (!t.is_object())
+      throw std::invalid_argument(
+          "placement: expected every attack template to be an object, got " + shortened(t));
+  r.scenario["attacks"] = assign_attacks(*templates, adversaries);
 }
 
 }  // namespace
@@ -77,6 +87,10 @@ ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
     throw core::InputError(c.file, describe(r), e.what());
   } catch (const core::InputError& e) {
     throw core::InputError(c.file, describe(r), e.what());
+  } catch (const nlohmann::json::exception& e) {  // a swept value of the wrong JSON type
+    throw core::InputError(
+        c.file, describe(r),
+        std::string("the swept or randomised values do not fit the scenario (") + e.what() + ")");
   }
   return r;
 }

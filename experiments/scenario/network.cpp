@@ -50,7 +50,8 @@ namespace {
 
 // A mode generated from a seeded graph generator on the scenario's agents. The
 // expected number of links is checked against kMaxEdges before generating.
-core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed) {
+core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed,
+                             std::size_t links_before) {
   const std::string kind = g.at("kind").one_of({"erdos_renyi", "random_geometric", "random_regular",
                                                 "preferential_attachment", "circulant", "complete",
                                                 "complete_bipartite", "path", "cycle", "star"});
@@ -64,6 +65,11 @@ core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed) {
       g.fail("would generate about " + std::to_string(static_cast<long long>(links)) +
              " links for " + std::to_string(n) + " agents, more than the limit of " +
              std::to_string(kMaxEdges) + " per mode");
+    if (links + static_cast<double>(links_before) > static_cast<double>(kMaxTotalLinks))
+      g.fail("would generate about " + std::to_string(static_cast<long long>(links)) +
+             " links after " + std::to_string(links_before) +
+             " in the modes before it, more than the limit of " + std::to_string(kMaxTotalLinks) +
+             " links over all modes");
   };
   if (g.has("seed")) seed = g.at("seed").unsigned_integer();
   try {
@@ -119,7 +125,7 @@ core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed) {
 // One mode: {"edges": [...]}, {"file": graph file} or {"generate": {...}}. A generated
 // mode without its own seed draws from (scenario seed, mode index).
 core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem::path& base_dir,
-                         std::uint64_t seed, std::size_t index) {
+                         std::uint64_t seed, std::size_t index, std::size_t links_before) {
   r.expect_object();
   if (r.has("edges") + r.has("file") + r.has("generate") != 1)
     r.fail("expected exactly one of \"edges\", \"file\" or \"generate\"");
@@ -128,7 +134,8 @@ core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem:
   if (r.has("generate"))
     return generate_mode(
         r.at("generate"), agents,
-        core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}));
+        core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
+        links_before);
   const std::string name = r.at("file").string();
   const auto path =
       std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
@@ -260,8 +267,16 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
   } else {
     const JsonReader modes = r.at("modes");
     const std::size_t m = modes.size(1, 100'000);
-    for (std::size_t k = 0; k < m; ++k)
-      spec.topology.modes.push_back(read_mode(modes[k], spec.agents(), base_dir, spec.seed, k));
+    std::size_t links = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      spec.topology.modes.push_back(
+          read_mode(modes[k], spec.agents(), base_dir, spec.seed, k, links));
+      links += spec.topology.modes.back().size();
+      if (links > kMaxTotalLinks)
+        modes[k].fail("the modes so far hold " + std::to_string(links) +
+                      " links, more than the limit of " + std::to_string(kMaxTotalLinks) +
+                      " over all modes");
+    }
   }
   read_schedule(schedule, horizon, spec.topology);
   if (auto d = r.find("dos")) read_dos(*d, spec, spec.dos);
