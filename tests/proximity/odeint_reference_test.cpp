@@ -103,8 +103,8 @@ TEST(OdeintReference, DampedDriftLinksAtTheAnalyticTimes) {
 // (b) A replace-mode sinusoid from t = 0.25: p_1 = 3.3 - s + sin(2 pi s) / (2 pi).
 TEST(OdeintReference, ReplaceAttackerFollowsItsSignalFromItsStart) {
   const json sinusoid = {{"kind", "sinusoid"}, {"amplitude", -2 * kPi}, {"frequency", 1.0}};
-  json scenario =
-      line_scenario({0, 3.3}, {0, 0}, 0, 1, 5.25, {attack(1, "replace", 0.25, sinusoid)});
+  json scenario = line_scenario({0, 3.3}, {0, 0}, 0, 1, 5.25,
+                                json::array({attack(1, "replace", 0.25, sinusoid)}));
   scenario["detector"] = {{"kind", "two_hop"},
                           {"isolate", false},
                           {"threshold", {{"kind", "constant"}, {"value", 1.0}}}};
@@ -129,8 +129,8 @@ TEST(OdeintReference, AdditiveAttackerAddsItsSignalToTheProtocol) {
                          {{"kind", "ramp"}, {"slope", 0.5}, {"offset", 0.5}},
                          {{"kind", "polynomial"}, {"coefficients", {0.25, 0.5}}}}}};
   const double a = 1, b = 1, gamma = 2, s = 1.5;
-  const ReferenceRun run = proximity_reference(
-      line_scenario({-10, 0}, {0, 0}, 1, gamma, 0.5 + s, {attack(1, "additive", 0.5, signal)}));
+  const ReferenceRun run = proximity_reference(line_scenario(
+      {-10, 0}, {0, 0}, 1, gamma, 0.5 + s, json::array({attack(1, "additive", 0.5, signal)})));
   const double k = a / gamma - b / (gamma * gamma), decay = 1 - std::exp(-gamma * s);
   EXPECT_TRUE(run.events.empty());
   EXPECT_NEAR(run.velocity[1], k * decay + b * s / gamma, kTol);
@@ -141,7 +141,8 @@ TEST(OdeintReference, AdditiveAttackerAddsItsSignalToTheProtocol) {
 // p0'' + 2 p0' + 4 p0 = 4 (p1 - 0.2) with p1 = 0.5 + 3t until the link breaks at distance 1,
 // then p0'' = -2 p0'.
 TEST(OdeintReference, LinkedAgentIsTheDampedOscillatorUntilTheLinkBreaks) {
-  json scenario = line_scenario({0, 0.5}, {0, 3}, 4, 2, 2, {attack(1, "replace", 0, constant(0))});
+  json scenario =
+      line_scenario({0, 0.5}, {0, 3}, 4, 2, 2, json::array({attack(1, "replace", 0, constant(0))}));
   scenario["agents"]["formation"] = {0, 0.2};
   const ReferenceRun run = proximity_reference(scenario);
   const DampedOscillator p0(
@@ -158,8 +159,8 @@ TEST(OdeintReference, LinkedAgentIsTheDampedOscillatorUntilTheLinkBreaks) {
 // (c) p1 = 1 - 1e-8 + (t - 0.5)^2: inside for 2e-4 s, a fifth of the 1 ms step cap the
 // solver takes on this quadratic.
 TEST(OdeintReference, ExcursionShorterThanOneStepGivesTwoEvents) {
-  const ReferenceRun run = proximity_reference(
-      line_scenario({0, 1.25 - 1e-8}, {0, -1}, 0, 1, 1, {attack(1, "replace", 0, constant(2))}));
+  const ReferenceRun run = proximity_reference(line_scenario(
+      {0, 1.25 - 1e-8}, {0, -1}, 0, 1, 1, json::array({attack(1, "replace", 0, constant(2))})));
   ASSERT_EQ(run.events.size(), 2u);
   expect_event(run.events[0], 0.5 - 1e-4, 0, 1, true);
   expect_event(run.events[1], 0.5 + 1e-4, 0, 1, false);
@@ -169,8 +170,9 @@ TEST(OdeintReference, ExcursionShorterThanOneStepGivesTwoEvents) {
 // Distance 1 reached from outside (p1 = 1.25 - t + t^2) or inside (p1 = 0.75 + t - t^2).
 TEST(OdeintReference, TouchingTheRadiusChangesNoLink) {
   for (const double side : {1.0, -1.0}) {
-    const ReferenceRun run = proximity_reference(line_scenario(
-        {0, 1 + side / 4}, {0, -side}, 0, 1, 1, {attack(1, "replace", 0, constant(2 * side))}));
+    const ReferenceRun run = proximity_reference(
+        line_scenario({0, 1 + side / 4}, {0, -side}, 0, 1, 1,
+                      json::array({attack(1, "replace", 0, constant(2 * side))})));
     EXPECT_TRUE(run.events.empty()) << "side " << side << ": " << run.events.size();
     EXPECT_NEAR(run.position[1], 1 + side / 4, kTol);
   }
@@ -192,7 +194,7 @@ TEST(OdeintReference, HighFrequencyAttackerDrivesTheForcedOscillator) {
   const json sinusoid = {
       {"kind", "sinusoid"}, {"amplitude", amplitude}, {"frequency", 200.0}, {"phase", -kPi / 2}};
   const ReferenceRun run = proximity_reference(
-      line_scenario({0, 1}, {0, 0}, 1, 3, 1, {attack(1, "replace", 0, sinusoid)}));
+      line_scenario({0, 1}, {0, 0}, 1, 3, 1, json::array({attack(1, "replace", 0, sinusoid)})));
   const std::complex<double> gain = 1.0 / std::complex<double>(1 - omega * omega, 3 * omega);
   const auto wave = [=](double t) {
     return a * gain * std::exp(std::complex<double>(0, omega * t));
@@ -218,8 +220,8 @@ TEST(OdeintReference, RefusesWhatChangesThePlant) {
       {{"network", {{"schedule", {{"kind", "periodic"}, {"dwell", {1.0}}}}}}},
       {{"detector", {{"kind", "dp_msr"}, {"F", 1}, {"period", 0.05}}}},
       {{"detector", {{"kind", "two_hop"}, {"threshold", {{"kind", "constant"}, {"value", 1.0}}}}}},
-      {{"attacks", {attack(1, "replace", 0, samples)}}},
-      {{"attacks", {attack(1, "additive", 0, feedback)}}},
+      {{"attacks", json::array({attack(1, "replace", 0, samples)})}},
+      {{"attacks", json::array({attack(1, "additive", 0, feedback)})}},
   };
   for (const json& change : changes) {
     json scenario = base;
