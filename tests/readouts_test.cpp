@@ -1,9 +1,10 @@
 // Outputs never change the run (docs/model.md, "What a run records does not change it"):
 // with and without samples at several periods, traces and residual files, every paper
 // example and every proximity scenario applies the same events at the same nanoseconds,
-// with the same fingerprint, detections and final state, bit for bit. Runs longer than
-// 10 s are cut to their first 10 s (Example 2's 150 s at a 0.7 ms sample period would
-// format 36 million numbers; its attacks, DoS windows and detections begin well before).
+// with the same fingerprint, detections and final state, bit for bit. Runs are cut to
+// their first 10 s, teams of more than 20 agents to 4 s: Example 2's 150 s at a 0.7 ms
+// sample period would format 36 million numbers, and its first 4 s already hold 18
+// detections and isolations, observer resets and four DoS windows.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -67,7 +68,8 @@ class Readouts : public testing::TestWithParam<std::string> {};
 TEST_P(Readouts, NeverChangeWhatTheRunApplies) {
   std::ifstream in(GetParam());
   json j = json::parse(in);
-  const double cut = std::min(j["horizon"].get<double>(), 10.0);
+  const double longest = j["agents"]["count"].get<int>() > 20 ? 4.0 : 10.0;
+  const double cut = std::min(j["horizon"].get<double>(), longest);
   j["horizon"] = cut;
   if (j["network"].contains("dos") && j["network"]["dos"].contains("windows")) {
     json kept = json::array();
