@@ -3,7 +3,7 @@
 // example and every proximity scenario applies the same events at the same nanoseconds,
 // with the same fingerprint, detections and final state, bit for bit. Runs are cut to
 // their first 10 s, teams of more than 20 agents to 4 s: Example 2's 150 s at a 0.7 ms
-// sample period would format 36 million numbers, and its first 4 s already hold 18
+// sample period would format 36 million numbers, and its first 4 s already hold 28
 // detections and isolations, observer resets and four DoS windows.
 #include <gtest/gtest.h>
 
