@@ -254,6 +254,35 @@ TEST_F(SmallCampaign, ResumeRefusesADifferentCampaign) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// A results store some other program damaged: bad input (exit 2, one line naming the
+// file), whether it is no database at all or a database whose run rows do not parse.
+TEST_F(SmallCampaign, ADamagedResultsStoreIsRefusedNamingTheFile) {
+  const auto junk = dir() / "junk";
+  std::filesystem::create_directories(junk);
+  std::ofstream(junk / "results.sqlite") << "not a database, only some text\n";
+  for (const std::string& command :
+       {"campaign run " + campaign().string() + " --out " + junk.string() + " --resume",
+        "campaign status " + junk.string()}) {
+    const auto r = run_rescue(command);
+    EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find((junk / "results.sqlite").string() + ": not a readable campaign results"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const auto damaged = dir() / "damaged";
+  std::filesystem::copy(dir() / "jobs1", damaged);
+  const std::string db = (damaged / "results.sqlite").string();
+  const std::string damage = "python3 -c \"import sqlite3; c = sqlite3.connect('" + db +
+                             "'); c.execute(\\\"UPDATE runs SET seed = 'x' WHERE run = 1\\\"); "
+                             "c.commit()\"";
+  ASSERT_EQ(std::system(damage.c_str()), 0) << damage;
+  const auto r = run_rescue("campaign run " + campaign().string() + " --out " + damaged.string() +
+                            " --resume");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(db + ": runs, row 2: damaged run record"), std::string::npos) << r.err;
+}
+
 TEST_F(SmallCampaign, ShownScenarioRerunsToTheRowsFingerprint) {
   const auto rows = csv_rows(reference());
   for (std::size_t run : {std::size_t{3}, std::size_t{kRuns - 1}}) {

@@ -66,6 +66,19 @@ void write_meta(sqlite::Database& db, const CampaignInfo& info) {
   if (!info.checks.empty()) put("checks", ordered_json(info.checks).dump());
 }
 
+// A file that is not an SQLite database (or one damaged past reading) fails at its first
+// statement: say so as bad input, before anything is written to it.
+void readable_or_refuse(sqlite::Database& db) {
+  try {
+    sqlite::Statement s(db, "SELECT COUNT(*) FROM sqlite_master");
+    s.step();
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(db.path(), "",
+                           std::string("not a readable campaign results database (") + e.what() +
+                               "); choose another --out directory or remove the file");
+  }
+}
+
 CampaignInfo read_meta(sqlite::Database& db) {
   if (!db.has_table("meta") || !db.has_table("runs"))
     throw core::InputError(db.path(), "", "not a campaign results database (no meta/runs tables)");
@@ -145,6 +158,7 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
                            "continue it, or choose another --out directory");
   impl->db = std::make_unique<sqlite::Database>(path, false);
   auto& db = *impl->db;
+  if (existed) readable_or_refuse(db);
   db.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
   if (existed && db.has_table("meta")) {
     impl->info = read_meta(db);
@@ -170,6 +184,7 @@ ResultsStore ResultsStore::open_for_reading(const std::filesystem::path& dir) {
     throw core::InputError(path, "", "no campaign results here (run `rescue campaign run` first)");
   auto impl = std::make_unique<Impl>();
   impl->db = std::make_unique<sqlite::Database>(path, true);
+  readable_or_refuse(*impl->db);
   impl->info = read_meta(*impl->db);
   return ResultsStore(std::move(impl));
 }
@@ -240,7 +255,12 @@ std::vector<RunRecord> ResultsStore::records() const {
                       "SELECT run, point, repetition, seed, sweep_values, metrics, error, "
                       "wall_time_s FROM runs ORDER BY run");
   std::vector<RunRecord> out;
-  while (s.step()) out.push_back(read_record(s));
+  try {
+    while (s.step()) out.push_back(read_record(s));
+  } catch (const std::exception& e) {  // a row some other program wrote or damaged
+    throw core::InputError(impl_->db->path(), "runs, row " + std::to_string(out.size() + 1),
+                           std::string("damaged run record: ") + e.what());
+  }
   return out;
 }
 
