@@ -125,3 +125,23 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("nope.json"), std::string::npos);
 }
+
+// --sample-dt obeys the one rule for times (on the nanosecond grid) and the cap on sample
+// rows, decided before the run: exit 2, one line, no samples file.
+TEST(Cli, SampleIntervalsOffTheGridOrTooFineAreRefusedBeforeTheRun) {
+  const auto dir = scratch("sample_dt");
+  const auto samples = dir / "s.csv";
+  for (const auto& [dt, message] :
+       {std::pair<const char*, const char*>{"1.5e-9", "on the nanosecond grid"},
+        {"1e-9", "more than the limit of 10000000"},
+        {"nan", "expected a positive sampling interval"}}) {
+    const auto r = run_rescue("run " + paper("example1_free.json") + " --samples " +
+                              samples.string() + " --sample-dt " + dt);
+    EXPECT_EQ(r.status, 2) << dt << ": " << r.err;
+    EXPECT_NE(r.err.find("--sample-dt: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(std::filesystem::exists(samples)) << dt;
+  }
+}

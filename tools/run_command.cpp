@@ -30,6 +30,19 @@ void run_scenario_file(const RunArgs& a) {
                            "expected a positive sampling interval in seconds with --samples");
   if (a.samples.empty() && a.sample_dt > 0)
     throw core::InputError("", "--samples", "expected a CSV file name with --sample-dt");
+  if (!a.samples.empty()) {
+    if (const char* problem = events::off_grid(a.sample_dt))
+      throw core::InputError("", "--sample-dt", problem);
+    const double rows = static_cast<double>(sc.simulation->horizon) /
+                        static_cast<double>(events::from_seconds(a.sample_dt));
+    if (rows > experiments::kMaxSampleRows)
+      throw core::InputError(
+          "", "--sample-dt",
+          "would write " + std::to_string(static_cast<long long>(rows)) +
+              " sample rows over the horizon, more than the limit of " +
+              std::to_string(static_cast<long long>(experiments::kMaxSampleRows)) +
+              "; choose a larger interval");
+  }
   experiments::RunOptions options;
   options.propagation = a.propagation == "dense"     ? core::PropagationMethod::dense
                         : a.propagation == "sparse"  ? core::PropagationMethod::sparse

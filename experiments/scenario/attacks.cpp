@@ -1,5 +1,8 @@
 // The "attacks" part of a scenario: who attacks, how, and with which signal.
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -19,7 +22,10 @@ double param(const JsonReader& r, const char* key, double fallback = NAN) {
   return r.at(key).number(-kMaxMagnitude, kMaxMagnitude);
 }
 
-// CSV "time,value" (a header line is allowed); times strictly increasing.
+// CSV "time,value": an optional first line that is exactly the header "time,value",
+// then rows of exactly two numbers (nothing else on the line), times on the nanosecond
+// grid (events::off_grid) and strictly increasing there, values within kMaxMagnitude.
+// The same strictness as the JSON reader: anything else is refused with its line.
 core::Samples read_samples_file(const std::string& name, const std::filesystem::path& base_dir) {
   const std::filesystem::path path =
       std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
@@ -27,24 +33,44 @@ core::Samples read_samples_file(const std::string& name, const std::filesystem::
   core::Samples s;
   std::string line;
   int row = 0;
+  auto fail = [&](const std::string& what) {
+    throw core::InputError(path.string(), "line " + std::to_string(row), what);
+  };
+  // One number, the whole of `text`: strtod must consume it all.
+  auto number = [&](const std::string& text, const char* what) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    if (text.empty() || end != begin + text.size() ||
+        std::isspace(static_cast<unsigned char>(text[0])))
+      fail(std::string("expected a number for the ") + what + ", got \"" + text + "\"");
+    return v;
+  };
+  events::Time previous = -1;
   while (std::getline(in, line)) {
     ++row;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    double t, v;
-    char comma;
-    std::istringstream ls(line);
-    if (!(ls >> t >> comma >> v) || comma != ',') {
-      if (row == 1) continue;  // header
-      throw core::InputError(path.string(), "line " + std::to_string(row),
-                             "expected \"time,value\", got \"" + line + "\"");
-    }
-    if (!std::isfinite(t) || !std::isfinite(v) || t < 0)
-      throw core::InputError(path.string(), "line " + std::to_string(row),
-                             "expected a finite time >= 0 and a finite value");
-    if (!s.times.empty() && t <= s.times.back())
-      throw core::InputError(path.string(), "line " + std::to_string(row),
-                             "expected strictly increasing times");
+    if (row == 1 && line == "time,value") continue;
+    const auto comma = line.find(',');
+    if (comma == std::string::npos || line.find(',', comma + 1) != std::string::npos)
+      fail("expected exactly two fields \"time,value\", got \"" + line + "\"");
+    const double t = number(line.substr(0, comma), "time");
+    const double v = number(line.substr(comma + 1), "value");
+    if (!(t >= 0)) fail("expected a time >= 0, got " + line.substr(0, comma));
+    if (const char* problem = events::off_grid(t))
+      fail(std::string(problem) + ", got " + line.substr(0, comma) + " s");
+    if (t > kMaxHorizon)
+      fail("expected a time of at most the horizon limit (1e6 s), got " + line.substr(0, comma));
+    if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
+      fail("expected a finite value of magnitude at most 1e12, got " + line.substr(comma + 1));
+    const events::Time ns = events::from_seconds(t);
+    if (ns <= previous)
+      fail(previous == ns ? "expected strictly increasing times: this one falls on the same "
+                            "nanosecond as the row before"
+                          : "expected strictly increasing times");
+    previous = ns;
     s.times.push_back(t);
     s.values.push_back(v);
   }

@@ -18,7 +18,13 @@ Time read_time(const JsonReader& r, double horizon, bool allow_horizon) {
   const double s = r.number(0, horizon);
   if (!allow_horizon && s >= horizon)
     r.fail("expected a time before the horizon (" + std::to_string(horizon) + " s)");
-  return events::from_seconds(s);
+  return grid_time(r, s);
+}
+
+Time grid_time(const JsonReader& r, double seconds) {
+  if (const char* problem = events::off_grid(seconds))
+    r.fail(std::string(problem) + ", got " + r.json().dump() + " s");
+  return events::from_seconds(seconds);
 }
 
 core::Edge read_edge(const JsonReader& r, int agents) {
@@ -161,8 +167,9 @@ void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t)
     dwell.size(modes, modes);
     for (std::size_t m = 0; m < modes; ++m) {
       const double d = dwell[m].positive(kMaxHorizon);
-      if (events::from_seconds(d) <= 0) dwell[m].fail("expected a dwell time of at least 1 ns");
-      t.dwell.push_back(events::from_seconds(d));
+      const Time ns = grid_time(dwell[m], d);
+      if (ns <= 0) dwell[m].fail("expected a dwell time of at least 1 ns");
+      t.dwell.push_back(ns);
     }
   } else if (kind == "explicit") {
     r.allow_only({"kind", "switches"});
@@ -198,8 +205,13 @@ void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::D
     r.fail("expected exactly one of \"windows\" or \"bernoulli\"");
   if (auto b = r.find("bernoulli")) {
     b->allow_only({"trials", "p"});
-    dos.bernoulli = events::DosSpec::Bernoulli{
-        static_cast<int>(b->at("trials").integer(1, 10'000'000)), b->at("p").number(0, 1), links};
+    const auto trials = b->at("trials").integer(1, 10'000'000);
+    // Slot k is [floor(k H / trials), floor((k + 1) H / trials)) in ns: each must hold one.
+    if (trials > spec.horizon)
+      b->at("trials").fail("expected at most one trial per nanosecond of the horizon (" +
+                           std::to_string(spec.horizon) + " ns), got " + std::to_string(trials));
+    dos.bernoulli =
+        events::DosSpec::Bernoulli{static_cast<int>(trials), b->at("p").number(0, 1), links};
     return;
   }
   const JsonReader w = r.at("windows");

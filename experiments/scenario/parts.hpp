@@ -9,6 +9,9 @@
 namespace rescue::experiments::detail {
 
 events::Time read_time(const JsonReader& r, double horizon, bool allow_horizon = true);
+// `seconds` (read at r) as nanoseconds, refused at r unless it is on the grid
+// (events::off_grid: the one rule for every time).
+events::Time grid_time(const JsonReader& r, double seconds);
 core::Edge read_edge(const JsonReader& r, int agents);
 core::EdgeList read_edge_list(const JsonReader& r, int agents);
 

@@ -159,7 +159,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   if (auto d = r.find("description")) d->string();
   auto spec = std::make_shared<events::SimulationSpec>();
   const double horizon = r.at("horizon").positive(kMaxHorizon);
-  spec->horizon = events::from_seconds(horizon);
+  spec->horizon = detail::grid_time(r.at("horizon"), horizon);
   if (auto s = r.find("seed")) spec->seed = s->unsigned_integer();
 
   const JsonReader agents = r.at("agents");

@@ -20,6 +20,7 @@ inline constexpr std::size_t kMaxTotalLinks = 20'000'000;  // over all modes of 
 inline constexpr double kMaxHorizon = 1e6;                 // seconds
 inline constexpr double kMaxMagnitude = 1e12;       // positions, velocities, signal parameters
 inline constexpr double kMaxScheduledEvents = 2e8;  // samples, slots, switches over the horizon
+inline constexpr double kMaxSampleRows = 1e7;       // rows of a --samples file
 
 struct Scenario {
   std::string name;
