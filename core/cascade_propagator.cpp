@@ -76,12 +76,14 @@ class CascadePropagator final : public Propagator {
                 const CascadeState& from, CascadeState& to) override {
     if (!config_ || revision != revision_) select(model, revision);
     to.blocks.resize(model.blocks.size());
-    Step& step = config_->steps[std::bit_cast<std::uint64_t>(h)];
-    if (!step.ready && ++step.uses < 2) {
+    // Nothing advance() counts or caches is touched: a readout must not decide which
+    // path (expm action or cached products, with different roundings) a later step takes.
+    const auto found = config_->steps.find(std::bit_cast<std::uint64_t>(h));
+    if (found == config_->steps.end() || !found->second.ready) {
       unpack(model, expmv(config_->joint, h, pack(model, from)), to);
       return;
     }
-    if (!step.ready) build(model, h, step);
+    const Step& step = found->second;
     // One step of the products look_ahead() makes, from `from`; the lookahead is untouched.
     to.plant.noalias() = step.plant * from.plant;
     const Eigen::VectorXd coupled = step.coupling * from.plant;

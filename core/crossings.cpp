@@ -14,6 +14,33 @@ double log_norm_inf(const Eigen::SparseMatrix<double>& m) {
   return m.rows() > 0 ? row.maxCoeff() : 0.0;
 }
 
+LogNormScaling balanced_log_norm(const Eigen::SparseMatrix<double>& m) {
+  const auto n = m.rows();
+  LogNormScaling out{Eigen::VectorXd::Ones(n), log_norm_inf(m)};
+  Eigen::VectorXd d = out.d, row(n), col(n), sums(n);
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    row.setZero();
+    col.setZero();
+    for (int k = 0; k < m.outerSize(); ++k)  // column k: entries m_ik
+      for (Eigen::SparseMatrix<double>::InnerIterator it(m, k); it; ++it)
+        if (it.row() != it.col()) {
+          row[it.row()] += std::abs(it.value()) * d[k];  // row i of D^-1 M D, times d_i
+          col[k] += std::abs(it.value()) / d[it.row()];  // column k of it, divided by d_k
+        }
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (row[i] > 0 && col[i] > 0)
+        d[i] = std::exp2(std::round(0.5 * std::log2(row[i] / col[i])));  // a power of two
+    sums.setZero();
+    for (int k = 0; k < m.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(m, k); it; ++it)
+        sums[it.row()] +=
+            it.row() == it.col() ? it.value() : std::abs(it.value()) * d[k] / d[it.row()];
+    const double mu = n > 0 ? sums.maxCoeff() : 0.0;
+    if (mu < out.log_norm) out = {d, mu};
+  }
+  return out;
+}
+
 double TaylorModel::value(double s) const {
   double v = 0;
   for (int k = terms - 1; k >= 0; --k) v = v * s + coef[k];
@@ -49,11 +76,11 @@ double TaylorModel::magnitude(double h) const {
   return s;
 }
 
-LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, double log_norm,
+LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, const LogNormScaling& scaling,
                            const Eigen::VectorXd& z0)
-    : m_(m), coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(log_norm) {
+    : m_(m), scaling_(scaling), coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(scaling.log_norm) {
   coef_.col(0) = z0;
-  norm_[0] = z0.size() > 0 ? z0.cwiseAbs().maxCoeff() : 0.0;
+  norm_[0] = z0.size() > 0 ? z0.cwiseAbs().cwiseQuotient(scaling.d).maxCoeff() : 0.0;
 }
 
 void LinearTaylor::compute_through(int k) {
@@ -61,12 +88,14 @@ void LinearTaylor::compute_through(int k) {
     const int q = computed_ + 1;
     coef_.col(q).noalias() = m_ * coef_.col(q - 1);
     coef_.col(q) /= static_cast<double>(q);
-    norm_[q] = coef_.rows() > 0 ? coef_.col(q).cwiseAbs().maxCoeff() : 0.0;
+    norm_[q] =
+        coef_.rows() > 0 ? coef_.col(q).cwiseAbs().cwiseQuotient(scaling_.d).maxCoeff() : 0.0;
   }
 }
 
 double LinearTaylor::remainder(double h) const {
-  return std::exp(std::max(log_norm_, 0.0) * h) * norm_[order_] * std::pow(h, order_);
+  if (norm_[order_] == 0 || h == 0) return 0;  // an exact polynomial (never inf * 0)
+  return std::exp(std::max(log_norm_, 0.0) * h + std::log(norm_[order_]) + order_ * std::log(h));
 }
 
 double LinearTaylor::choose_step(double target, double h_max) {
@@ -141,7 +170,8 @@ std::optional<std::int64_t> first_reach(const TaylorModel& f, std::int64_t n_end
     }
     if (hi <= e) continue;  // within the error band of zero: may be passed over
     if (lo - e > 0) return locate(f, clear, s.a, grid, strict);
-    const std::int64_t mid = s.a + (s.b - s.a) / 2;  // s.a < s.b: a point has lo == hi
+    if (s.a == s.b) continue;  // only for a NaN error (callers refuse those): never loop
+    const std::int64_t mid = s.a + (s.b - s.a) / 2;
     todo.push_back({mid + 1, s.b});
     todo.push_back({s.a, mid});
   }

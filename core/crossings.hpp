@@ -25,6 +25,16 @@ namespace rescue::core {
 // mu_inf(M) = max_i (m_ii + sum_{j != i} |m_ij|), so ||e^{M s}||_inf <= e^{mu_inf s}, s >= 0.
 double log_norm_inf(const Eigen::SparseMatrix<double>& m);
 
+// A diagonal scaling D and mu_inf(D^-1 M D): in the norm ||x||_D = max_i |x_i| / d_i the
+// same bound holds with this log norm. D balances the off-diagonal row and column sums
+// (Osborne 1960, "On pre-conditioning of matrices"), which keeps a badly scaled input (an
+// attack signal of amplitude 1e10 times a factor 1e-10) from inflating the log norm.
+struct LogNormScaling {
+  Eigen::VectorXd d;
+  double log_norm = 0;
+};
+LogNormScaling balanced_log_norm(const Eigen::SparseMatrix<double>& m);
+
 // Relative margin for rounding in coefficients, shifts and Horner sums (of the sum of
 // the magnitudes of the terms; 2K unit roundoffs at K = 24 are 5e-15).
 inline constexpr double kRoundingMargin = 3e-14;
@@ -48,7 +58,9 @@ struct TaylorModel {
 // h with an order K whose remainder bound is small.
 class LinearTaylor {
  public:
-  LinearTaylor(const Eigen::SparseMatrix<double>& m, double log_norm, const Eigen::VectorXd& z0);
+  // Keeps a reference to m: it must outlive the LinearTaylor.
+  LinearTaylor(const Eigen::SparseMatrix<double>& m, const LogNormScaling& scaling,
+               const Eigen::VectorXd& z0);
 
   // Picks the order K and the largest h <= h_max whose remainder bound is <= target
   // (h may be below what a caller's grid can use: remainder(h) is then still a bound).
@@ -56,8 +68,9 @@ class LinearTaylor {
   int order() const { return order_; }
   // z_i^{(k)}(0) / k!.
   double coefficient(int k, int i) const { return coef_(i, k); }
-  // Bound on |z_i(s) - sum_{k < K} c_{k,i} s^k| over s in [0, h], the same for every i.
+  // Bound on |z_i(s) - sum_{k < K} c_{k,i} s^k| over s in [0, h] is scale(i) * remainder(h).
   double remainder(double h) const;
+  double scale(int i) const { return scaling_.d[i]; }
 
   // The model of sum_i weight_i z_i(s) + offset over [0, h] (remainder scaled by sum |w|,
   // rounding margin included).
@@ -68,10 +81,11 @@ class LinearTaylor {
   void compute_through(int k);  // coefficients up to order k (computed when first needed)
 
   const Eigen::SparseMatrix<double>& m_;
+  LogNormScaling scaling_;
   Eigen::MatrixXd coef_;  // column k: M^k z0 / k!, for k <= computed_
   int computed_ = 0;
-  std::array<double, kMaxTaylorOrder + 1> norm_{};  // ||column k||_inf
-  double log_norm_ = 0;
+  std::array<double, kMaxTaylorOrder + 1> norm_{};  // ||column k||_D
+  double log_norm_ = 0;                             // mu_inf(D^-1 M D)
   int order_ = 0;  // until choose_step: the zero polynomial, remainder e^{mu h} ||z0||
 };
 
@@ -93,7 +107,7 @@ TaylorModel LinearTaylor::model(const Weights& weights, double offset, double h)
   double scale = 0;
   for (const auto& [index, w] : weights) {
     for (int k = 0; k < order_; ++k) f.coef[k] += w * coef_(index, k);
-    scale += std::abs(w);
+    scale += std::abs(w) * scaling_.d[index];
   }
   f.coef[0] += offset;
   double magnitude = std::abs(offset);

@@ -163,7 +163,9 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
     const std::array<std::pair<int, double>, 2> residual{
         {{c.layout().position(j), 1.0}, {np + k, -1.0}}};
     const Eigen::SparseMatrix<double> m = core::joint_matrix(*seg.model, o.block);
-    const double log_norm = core::log_norm_inf(m);
+    const core::LogNormScaling scaling = core::balanced_log_norm(m);
+    const double widest_scale =
+        std::max(scaling.d[residual[0].first], scaling.d[residual[1].first]);
     const core::ExpmAction advance(m);
     const std::int64_t last = seg.end - seg.start;
     std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);
@@ -172,15 +174,19 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
     const double r0 = z[residual[0].first] - z[residual[1].first];
     if (std::abs(r0) >= threshold_at(o, seg.start + at)) return events::to_seconds(seg.start + at);
     while (at < last) {
-      core::LinearTaylor taylor(m, log_norm, z);
+      core::LinearTaylor taylor(m, scaling, z);
       const double at_s = events::to_seconds(seg.start + at);
       const double h_max = events::to_seconds(last - at);
       const double eps = std::min(threshold_at(o, seg.start + at), threshold_at(o, seg.end));
-      const double target = 0.25 * kCrossingTolerance * std::max(eps, 1e-9);
+      const double target = 0.25 * kCrossingTolerance * std::max(eps, 1e-9) / widest_scale;
       const std::int64_t steps = std::clamp<std::int64_t>(
           static_cast<std::int64_t>(std::floor(taylor.choose_step(target, h_max) / kGrid)), 1,
           last - at);
       const double h = static_cast<double>(steps) * kGrid;
+      if (!(taylor.remainder(h) <= target))  // only a step cut to 1 ns: no silent pass-over
+        throw events::NumericalError(
+            "crossing_time cannot be certified on the 1 ns grid at t = " + std::to_string(at_s) +
+            " s (the residual's dynamics are too fast or badly scaled)");
       const core::TaylorModel r = taylor.model(residual, 0.0, h);
       const core::TaylorModel e = threshold_model(o, at_s, h, taylor.order());
       std::optional<std::int64_t> hit;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
+#include <string>
 
 #include "core/crossings.hpp"
 
@@ -22,6 +24,7 @@ Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h) 
   Reach r{std::vector<double>(n), std::vector<double>(n)};
   for (int i = 0; i < n; ++i) {
     const int p = c.layout().position(i);
+    const double bound = remainder * taylor.scale(p);
     r.x[i] = taylor.coefficient(0, p) + c.spec().formation[i];
     double moved = 0, scale = std::abs(r.x[i]), hk = 1;
     for (int k = 1; k < taylor.order(); ++k) {
@@ -30,7 +33,7 @@ Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h) 
       moved += term;
       scale += term;
     }
-    r.spread[i] = moved + remainder + core::kRoundingMargin * scale;
+    r.spread[i] = moved + bound + core::kRoundingMargin * scale;
   }
   return r;
 }
@@ -47,14 +50,30 @@ std::optional<std::int64_t> pair_change(const core::TaylorModel& d, double d0, d
     return f;
   };
   if (!up) {
-    core::TaylorModel f = shifted(d0 >= 0 ? 1.0 : -1.0);  // radius - |d|, entered from d0's side
+    const double side = d0 >= 0 ? 1.0 : -1.0;
+    core::TaylorModel f = shifted(side);  // radius - side d: entered from d0's side
     for (int k = 0; k < f.terms; ++k) f.coef[k] = -f.coef[k];
-    return core::first_reach(f, steps, kGrid, /*strict=*/true);
+    const auto in = core::first_reach(f, steps, kGrid, /*strict=*/true);
+    // A pair that went past the whole ball between two nanoseconds was never inside it
+    // at a grid instant: no link (its side is taken afresh at the next step).
+    if (in && !(side * d.value(static_cast<double>(*in) * kGrid) > -radius)) return std::nullopt;
+    return in;
   }
   auto out_above = core::first_reach(shifted(1.0), steps, kGrid, false);
   auto out_below = core::first_reach(shifted(-1.0), steps, kGrid, false);
   if (out_above && out_below) return std::min(*out_above, *out_below);
   return out_above ? out_above : out_below;
+}
+
+std::string uncertifiable(Time at, double remainder, double target) {
+  char msg[320];
+  std::snprintf(msg, sizeof msg,
+                "proximity crossings cannot be certified from t = %.9g s: over one nanosecond "
+                "the bound on the positions' Taylor remainder is %.3g, above %.3g (a quarter "
+                "of crossing_tolerance x radius); the dynamics are too fast or badly scaled "
+                "for the 1 ns grid",
+                to_seconds(at), remainder, target);
+  return msg;
 }
 
 }  // namespace
@@ -80,7 +99,13 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
   const double target = topology.crossing_tolerance * radius / 4;
   const core::CascadeModel& model = c.model();
   const Eigen::SparseMatrix<double>& m = *model.plant;
-  const double log_norm = core::log_norm_inf(m);
+  const core::LogNormScaling scaling = core::balanced_log_norm(m);
+  // The positions' remainders are scale(p) * remainder(h): the step's target is for the
+  // largest of those scales.
+  double widest_scale = 0;
+  for (int i = 0; i < c.spec().agents(); ++i)
+    widest_scale = std::max(widest_scale, scaling.d[c.layout().position(i)]);
+  const double common_target = target / std::max(widest_scale, 1e-300);
   const int n = c.spec().agents();
   const core::EdgeList& base = c.network().base();
   // Each step starts from the closed form at the end of the one before (an expm action
@@ -90,11 +115,15 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
   std::vector<int> order(n);
   std::vector<double> sorted(n);
   for (Time at = t0; at < t1;) {
-    core::LinearTaylor taylor(m, log_norm, z);
+    core::LinearTaylor taylor(m, scaling, z);
     const Time left = t1 - at;
-    const double h_best = taylor.choose_step(target, to_seconds(left));
+    const double h_best = taylor.choose_step(common_target, to_seconds(left));
     const Time steps = std::clamp<Time>(static_cast<Time>(std::floor(h_best * 1e9)), 1, left);
     const double h = to_seconds(steps);
+    // Only a step cut to one nanosecond can miss the target: then the tolerance cannot be
+    // kept on this grid, and the run stops rather than pass crossings over.
+    if (!(taylor.remainder(h) <= common_target))
+      throw NumericalError(uncertifiable(at, taylor.remainder(h) * widest_scale, target));
     const Reach reach = agent_reach(c, taylor, h);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -124,7 +153,8 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
             {{c.layout().position(j), 1.0}, {c.layout().position(i), -1.0}}};
         const core::TaylorModel d =
             taylor.model(weights, c.spec().formation[j] - c.spec().formation[i], h);
-        const auto hit = pair_change(d, d0, radius, up, steps);
+        // Only instants up to the earliest change found so far can matter.
+        const auto hit = pair_change(d, d0, radius, up, first ? *first - at : steps);
         if (!hit) continue;
         const Time when = at + *hit;
         if (first && when > *first) continue;

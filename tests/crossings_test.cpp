@@ -47,7 +47,7 @@ TEST(LinearTaylor, PolynomialAndRemainderEncloseTheAnalyticTrajectory) {
   for (double sigma : {0.5, -0.5}) {  // decaying, and growing (the log norm is then > 0)
     const double omega = 2 * M_PI * 200;
     const auto m = damped_rotation(sigma, omega);
-    LinearTaylor taylor(m, log_norm_inf(m), Eigen::Vector2d(1, 0));
+    LinearTaylor taylor(m, balanced_log_norm(m), Eigen::Vector2d(1, 0));
     const double target = 1e-13;
     const double h = taylor.choose_step(target, 0.01);
     ASSERT_GT(h, 1e-5);
@@ -73,7 +73,7 @@ TEST(LinearTaylor, AnExactPolynomialTrajectoryHasNoRemainder) {
   Eigen::SparseMatrix<double> m(3, 3);  // p' = v, v' = a, a' = 0
   m.insert(0, 1) = 1;
   m.insert(1, 2) = 1;
-  LinearTaylor taylor(m, log_norm_inf(m), Eigen::Vector3d(1, -2, 3));
+  LinearTaylor taylor(m, balanced_log_norm(m), Eigen::Vector3d(1, -2, 3));
   const double h = taylor.choose_step(1e-15, 5.0);
   EXPECT_EQ(h, 5.0);
   EXPECT_EQ(taylor.remainder(h), 0.0);
@@ -95,7 +95,7 @@ TEST(FirstReach, FindsTheFirstGridInstantOfASinusoidAgainstBruteForce) {
   const auto m = damped_rotation(0.0, omega);
   int found = 0;
   for (double level : {0.3, 0.9, 0.99, -0.5}) {
-    LinearTaylor taylor(m, log_norm_inf(m), Eigen::Vector2d(0, 1));  // z0 = sin(w s) at s = 0
+    LinearTaylor taylor(m, balanced_log_norm(m), Eigen::Vector2d(0, 1));  // z0 = sin(w s) at s = 0
     const double h = taylor.choose_step(1e-14, 1.2e-3);
     const auto steps = static_cast<std::int64_t>(h / kGrid);
     // f(s) = sin(w s) - level, from z = (sin, cos): component 0 from (0, 1) is sin(w s).

@@ -157,7 +157,7 @@ TEST(Proximity, RandomTeamsWithOscillatingAttackersAgreeWithTheReference) {
       const double swing = 0.1 + 0.3 * u(rng);  // position amplitude
       attacks.push_back({{"agent", (k == 0) ? n - 1 : 0},
                          {"mode", u(rng) < 0.5 ? "replace" : "additive"},
-                         {"start", 0.2 * u(rng)},
+                         {"start", std::round(0.2e9 * u(rng)) * 1e-9},  // on the ns grid
                          {"signal", sinusoid(swing * omega * omega, hz, 2 * M_PI * u(rng))}});
     }
     const json s = {{"name", "random"},
@@ -215,4 +215,54 @@ TEST(Proximity, TheCrossingToleranceIsTheBoundaryOfWhatMayBeMissed) {
   // Once linked, agent 0 is pulled towards the attacker: the exit comes a little later.
   EXPECT_GT(found[1].time, 1.0 - entry);
   EXPECT_LT(found[1].time, 1.0 - entry + 1e-5);
+}
+
+// Cases found in review, each once wrong: an exact polynomial motion over a long step
+// (the remainder bound was inf * 0 = NaN and every pair was passed over); a badly scaled
+// signal (amplitude 6e11 times 1e-12: the unbalanced log norm cut steps below 1 ns); a pair
+// that jumps over a 1e-9 ball between two nanoseconds (no grid instant is inside it); a
+// noise-only detection on a state at rest with a long sample period (crossing_time looped).
+TEST(Proximity, ReviewCasesFindEveryCrossingAndFinish) {
+  const json drifting = json::parse(R"({"name": "drift", "horizon": 1500.0,
+    "agents": {"count": 2, "position": [0.0, 1000.0], "velocity": [0.0, -1.0]},
+    "control": {"alpha": 1.0, "gamma": 1.0},
+    "network": {"schedule": {"kind": "proximity", "radius": 1.0}},
+    "attacks": [{"agent": 1, "mode": "replace", "start": 0.0,
+                 "signal": {"kind": "constant", "value": 0.0}}]})");
+  const auto drift = simulate(drifting).events;
+  ASSERT_EQ(drift.size(), 2u);
+  EXPECT_TRUE(drift[0].up);
+  EXPECT_NEAR(drift[0].time, 999.000000001, 1e-9);  // the first nanosecond with d < 1
+  EXPECT_FALSE(drift[1].up);
+
+  const json scaled = json::parse(R"({"name": "scaled", "horizon": 2e-4,
+    "agents": {"count": 2, "position": [0.0, 1.5], "velocity": [0.0, -1e4]},
+    "control": {"alpha": 1.0, "gamma": 1.0},
+    "network": {"schedule": {"kind": "proximity", "radius": 1.0}},
+    "attacks": [{"agent": 1, "mode": "replace", "start": 0.0, "signal": {"kind": "product",
+      "factors": [{"kind": "sinusoid", "amplitude": 6e11, "frequency": 1.0},
+                  {"kind": "constant", "value": 1e-12}]}}]})");
+  json plain = scaled;
+  plain["attacks"][0]["signal"] = sinusoid(0.6, 1.0, 0.0);
+  const auto a = simulate(scaled).events, b = simulate(plain).events;
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(a[0].time, b[0].time);
+  EXPECT_NEAR(a[0].time, 50001e-9, 1e-12);
+
+  const json jump = json::parse(R"({"name": "jump", "horizon": 1e-6,
+    "agents": {"count": 2, "position": [0.0, 1.5015e-6], "velocity": [0.0, -3.0]},
+    "control": {"alpha": 1.0, "gamma": 1e-9},
+    "network": {"schedule": {"kind": "proximity", "radius": 1e-9}}})");
+  EXPECT_TRUE(simulate(jump).events.empty());
+
+  const json rest = json::parse(R"({"name": "rest", "seed": 1, "horizon": 2000.0,
+    "agents": {"count": 3, "position": [0.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]},
+    "control": {"alpha": 1.0, "gamma": 1.0},
+    "network": {"schedule": {"kind": "proximity", "radius": 1.0}},
+    "detector": {"kind": "two_hop", "threshold": {"kind": "constant", "value": 0.001},
+                 "isolate": false, "sample_period": 800.0, "noise": {"std": 1.0}}})");
+  const Simulated r = simulate(rest);
+  EXPECT_FALSE(r.summary["detections"].empty());  // noise alone: crossing_time is the sample
+  for (const auto& d : r.summary["detections"]) EXPECT_EQ(d["crossing_time"], d["time"]);
 }
