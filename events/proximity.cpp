@@ -90,7 +90,7 @@ core::EdgeList links_within_radius(const Context& c) {
   return edges;
 }
 
-std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
+std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, ProximityMemo& memo) {
   const Time t0 = c.now();
   const TopologySpec& topology = c.spec().topology;
   const double radius = topology.radius;
@@ -99,7 +99,12 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1) {
   const double target = topology.crossing_tolerance * radius / 4;
   const core::CascadeModel& model = c.model();
   const Eigen::SparseMatrix<double>& m = *model.plant;
-  const core::LogNormScaling scaling = core::balanced_log_norm(m);
+  if (!memo.valid || memo.revision != c.revision()) {
+    memo.scaling = core::balanced_log_norm(m);
+    memo.revision = c.revision();
+    memo.valid = true;
+  }
+  const core::LogNormScaling& scaling = memo.scaling;
   // The positions' remainders are scale(p) * remainder(h): the step's target is for the
   // largest of those scales.
   double widest_scale = 0;

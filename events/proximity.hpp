@@ -6,6 +6,7 @@
 // examined: agents are sorted by position and each looks up the few it can meet.
 #include <optional>
 
+#include "core/crossings.hpp"
 #include "events/simulator.hpp"
 
 namespace rescue::events {
@@ -21,6 +22,13 @@ struct ProximityChange {
 // The first such instant in (t0, t1] of the trajectory from the present state (t0 =
 // c.now()), or none. Excursions across the radius no deeper than the topology's
 // crossing_tolerance times the radius may be passed over; deeper ones never are.
-std::optional<ProximityChange> first_proximity_change(Context& c, Time t1);
+// What depends on the model alone (its balanced log norm), kept between calls by the
+// caller and recomputed when the model's revision changes.
+struct ProximityMemo {
+  std::uint64_t revision = 0;
+  bool valid = false;
+  core::LogNormScaling scaling;
+};
+std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, ProximityMemo& memo);
 
 }  // namespace rescue::events

@@ -67,7 +67,7 @@ void TopologySchedule::switch_mode(Context& c) {
 // Proximity: the first certified change of a pair's link state (events/proximity.hpp).
 std::optional<Participant::Witness> TopologySchedule::witness(Context& c, Time t1) {
   if (c.spec().topology.kind != TopologySpec::Kind::proximity) return std::nullopt;
-  auto change = first_proximity_change(c, t1);
+  auto change = first_proximity_change(c, t1, proximity_);
   if (!change) return std::nullopt;
   return Witness{change->time,
                  make_action(&TopologySchedule::toggle_links, this, std::move(change->links))};

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "events/proximity.hpp"
 #include "events/simulator.hpp"
 
 namespace rescue::events {
@@ -23,6 +24,7 @@ class TopologySchedule final : public Participant {
   //@}
   void schedule_next(Context&, Time now, std::size_t index);
   std::size_t mode_index_ = 0;  // periodic: position in the cycle; switches: next switch
+  ProximityMemo proximity_;     // proximity: the model's balanced log norm
 };
 
 class DosSchedule final : public Participant {
