@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -89,6 +90,36 @@ json sinusoid(double amplitude, double hz, double phase) {
   return {{"kind", "sinusoid"}, {"amplitude", amplitude}, {"frequency", hz}, {"phase", phase}};
 }
 
+// Agent 0 alone at 0 and a replace-mode attacker whose position is p1 - swing (1 - cos
+// 2 pi s), p1 = radius (1 - depth) + 2 swing: its nearest approach, at s = 0.5, is
+// radius (1 - depth), a shallow excursion of that depth into the ball.
+constexpr double kSwing = 0.25;
+json grazing(double depth, std::optional<double> tolerance = std::nullopt) {
+  const double radius = 1.0, omega = 2 * M_PI;
+  json schedule = {{"kind", "proximity"}, {"radius", radius}};
+  if (tolerance) schedule["crossing_tolerance"] = *tolerance;
+  return json{{"name", "grazing"},
+              {"horizon", 0.9},
+              {"agents",
+               {{"count", 2},
+                {"position", {0.0, radius * (1 - depth) + 2 * kSwing}},
+                {"velocity", {0.0, 0.0}}}},
+              {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
+              {"network", {{"schedule", schedule}}},
+              {"attacks",
+               {{{"agent", 1},
+                 {"mode", "replace"},
+                 {"start", 0.0},
+                 {"signal", sinusoid(-kSwing * omega * omega, 1.0, M_PI / 2)}}}},
+              {"detector", {{"kind", "none"}}}};
+}
+
+// Before the link pulls agent 0, the entry is where p1 - swing (1 - cos w s) = radius.
+double grazing_entry(double depth) {
+  const double p1 = 1.0 * (1 - depth) + 2 * kSwing;
+  return std::acos(1 - (p1 - 1.0) / kSwing) / (2 * M_PI);
+}
+
 }  // namespace
 
 TEST(Proximity, AnAttackerSwingingAcrossTheRadiusAt200HzGivesEveryCrossing) {
@@ -107,32 +138,14 @@ TEST(Proximity, ThreeAgentsFindTheDipInsideTheRadius) {
   EXPECT_NEAR(events[0].time, 0.765, 0.001);
 }
 
-// Agent 0 alone at 0; the attacker's position is 1.5 - 0.5 (1 - cos 2 pi s) ... its nearest
-// approach to agent 0 is radius (1 - depth), a shallow but certain excursion.
 TEST(Proximity, ANearGrazingExcursionIsFoundWithItsBothCrossings) {
   for (double depth : {1e-4, 1e-7}) {
     SCOPED_TRACE("depth " + std::to_string(depth));
-    const double radius = 1.0, omega = 2 * M_PI;
-    const double swing = 0.25;  // p1(s) = p1(0) - swing (1 - cos w s), nearest at s = 0.5
-    const double p1 = radius * (1 - depth) + 2 * swing;
-    const json s = {{"name", "grazing"},
-                    {"horizon", 0.9},
-                    {"agents", {{"count", 2}, {"position", {0.0, p1}}, {"velocity", {0.0, 0.0}}}},
-                    {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
-                    {"network", {{"schedule", {{"kind", "proximity"}, {"radius", radius}}}}},
-                    {"attacks",
-                     {{{"agent", 1},
-                       {"mode", "replace"},
-                       {"start", 0.0},
-                       {"signal", sinusoid(-swing * omega * omega, 1.0, M_PI / 2)}}}},
-                    {"detector", {{"kind", "none"}}}};
+    const json s = grazing(depth);
     expect_agree(s);
     const auto events = simulate(s).events;
     ASSERT_GE(events.size(), 1u);
-    // Before the link pulls agent 0, the entry is where 2 swing sin^2(w s / 2) reaches
-    // 2 swing - radius * depth... i.e. cos(w s) = 1 - (p1 - radius) / swing.
-    const double entry = std::acos(1 - (p1 - radius) / swing) / omega;
-    EXPECT_NEAR(events[0].time, entry, 2e-9);
+    EXPECT_NEAR(events[0].time, grazing_entry(depth), 2e-9);
     EXPECT_TRUE(events[0].up);
   }
 }
@@ -178,30 +191,10 @@ TEST(Proximity, RandomTeamsWithOscillatingAttackersAgreeWithTheReference) {
 // with the default tolerance (1e-12). The 1e-9 excursion lasts 28 us, shorter than the
 // reference's sample spacing, so its entry is checked against the closed form instead.
 TEST(Proximity, TheCrossingToleranceIsTheBoundaryOfWhatMayBeMissed) {
-  auto grazing = [](double depth, std::optional<double> tolerance) {
-    const double radius = 1.0, omega = 2 * M_PI, swing = 0.25;
-    json schedule = {{"kind", "proximity"}, {"radius", radius}};
-    if (tolerance) schedule["crossing_tolerance"] = *tolerance;
-    return json{{"name", "grazing"},
-                {"horizon", 0.9},
-                {"agents",
-                 {{"count", 2},
-                  {"position", {0.0, radius * (1 - depth) + 2 * swing}},
-                  {"velocity", {0.0, 0.0}}}},
-                {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
-                {"network", {{"schedule", schedule}}},
-                {"attacks",
-                 {{{"agent", 1},
-                   {"mode", "replace"},
-                   {"start", 0.0},
-                   {"signal", sinusoid(-swing * omega * omega, 1.0, M_PI / 2)}}}},
-                {"detector", {{"kind", "none"}}}};
-  };
   const json deep = grazing(3e-6, 1e-6);
   EXPECT_EQ(simulate(deep).events.size(), 2u);
   expect_agree(deep);
-  const double p1 = 1.0 * (1 - 1e-9) + 0.5;
-  const double entry = std::acos(1 - (p1 - 1.0) / 0.25) / (2 * M_PI);
+  const double entry = grazing_entry(1e-9);
   const auto passed = simulate(grazing(1e-9, 1e-6)).events;
   EXPECT_TRUE(passed.empty() || passed.size() == 2u);
   if (!passed.empty()) {
