@@ -193,12 +193,28 @@ void read_schedule(const JsonReader& r, double horizon, events::TopologySpec& t)
   }
 }
 
+// A DoS link list may name only links the topology offers (any pair, under proximity).
+core::EdgeList read_dos_links(const JsonReader& l, const events::SimulationSpec& spec) {
+  core::EdgeList links = read_edge_list(l, spec.agents());
+  if (spec.topology.kind == events::TopologySpec::Kind::proximity) return links;
+  const core::EdgeList offered = events::union_of_modes(spec.topology);
+  for (std::size_t q = 0; q < l.size(0, kMaxEdges); ++q) {
+    const core::Edge e = read_edge(l[q], spec.agents());
+    if (!std::binary_search(offered.begin(), offered.end(), e))
+      l[q].fail("expected a link of some mode of the topology, got [" + std::to_string(e.i) + ", " +
+                std::to_string(e.j) +
+                "], which no mode has (a DoS window cuts only links "
+                "that exist)");
+  }
+  return links;
+}
+
 void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::DosSpec& dos) {
   r.allow_only({"windows", "bernoulli", "links"});
   const double horizon = events::to_seconds(spec.horizon);
   core::EdgeList links;
   if (auto l = r.find("links")) {
-    links = read_edge_list(*l, spec.agents());
+    links = read_dos_links(*l, spec);
     if (links.empty()) l->fail("expected at least one link (omit \"links\" for every link)");
   }
   if (r.has("windows") == r.has("bernoulli"))
@@ -224,7 +240,7 @@ void read_dos(const JsonReader& r, const events::SimulationSpec& spec, events::D
       w[k].allow_only({"start", "end", "links"});
       win.start = read_time(w[k].at("start"), horizon);
       win.end = read_time(w[k].at("end"), horizon);
-      if (auto l = w[k].find("links")) win.links = read_edge_list(*l, spec.agents());
+      if (auto l = w[k].find("links")) win.links = read_dos_links(*l, spec);
     } else {
       w[k].size(2, 2);
       win.start = read_time(w[k][0], horizon);

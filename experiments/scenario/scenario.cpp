@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <variant>
@@ -181,6 +182,13 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda);
   if (auto d = r.find("detector")) sc.detector = read_detector(*d, horizon, n);
   build_zda(zda, sc.detector.kind, *spec);
+  if (!spec->attacks.empty()) {
+    std::vector<char> attacked(n, 0);
+    for (const auto& a : spec->attacks) attacked[a.agent] = 1;
+    if (std::count(attacked.begin(), attacked.end(), 1) == n)
+      r.at("attacks").fail("expected at least one cooperative agent, but every one of the " +
+                           std::to_string(n) + " agents is attacked");
+  }
   spec->protocol.sampled = sc.detector.kind == DetectorSpec::Kind::dp_msr;
 
   if (estimated_events(*spec, sc.detector) > kMaxScheduledEvents)
