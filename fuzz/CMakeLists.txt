@@ -18,6 +18,7 @@ rescue_fuzzer(graph_json rescue_graph)
 rescue_fuzzer(graph_graphml rescue_graph)
 rescue_fuzzer(graph_dot rescue_graph)
 rescue_fuzzer(graph_npy rescue_graph)
+rescue_fuzzer(samples rescue_scenario)
 
 # A new *_fuzz.cpp must be declared above (with its library), or the build says so.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)

@@ -29,7 +29,18 @@ double param(const JsonReader& r, const char* key, double fallback = NAN) {
 core::Samples read_samples_file(const std::string& name, const std::filesystem::path& base_dir) {
   const std::filesystem::path path =
       std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
-  std::istringstream in(read_text_file(path.string(), kMaxSampleFileBytes));
+  return parse_samples_csv(read_text_file(path.string(), kMaxSampleFileBytes), path.string());
+}
+
+}  // namespace
+
+}  // namespace rescue::experiments::detail
+
+namespace rescue::experiments {
+
+core::Samples parse_samples_csv(const std::string& text, const std::string& file) {
+  const std::filesystem::path path(file);
+  std::istringstream in(text);
   core::Samples s;
   std::string line;
   int row = 0;
@@ -79,7 +90,9 @@ core::Samples read_samples_file(const std::string& name, const std::filesystem::
   return s;
 }
 
-}  // namespace
+}  // namespace rescue::experiments
+
+namespace rescue::experiments::detail {
 
 core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_dir,
                          double horizon) {

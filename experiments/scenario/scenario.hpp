@@ -41,4 +41,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
 
 std::string sha256_hex(const std::string& bytes);
 
+// The text of a samples CSV (docs/scenario.md, "Samples file"); `file` names it in errors.
+core::Samples parse_samples_csv(const std::string& text, const std::string& file);
+
 }  // namespace rescue::experiments
