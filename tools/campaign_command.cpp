@@ -103,7 +103,8 @@ void plot(const PlotArgs& a) {
 
 void add_campaign_commands(CLI::App& app) {
   auto* campaign = app.add_subcommand(
-      "campaign", "Monte-Carlo campaigns: sweeps and random draws over a scenario (docs/campaign.md)");
+      "campaign",
+      "Monte-Carlo campaigns: sweeps and random draws over a scenario (docs/campaign.md)");
   campaign->require_subcommand(1);
 
   auto run_args = std::make_shared<CampaignRunArgs>();
