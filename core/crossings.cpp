@@ -130,6 +130,13 @@ double LinearTaylor::choose_step(double target, double h_max) {
   return std::max(best_h, 0.0);
 }
 
+std::int64_t LinearTaylor::choose_grid_steps(double target, std::int64_t max_steps, double grid) {
+  const double h_max = static_cast<double>(max_steps) * grid;
+  const double h = choose_step(target, h_max);
+  if (h >= h_max) return max_steps;  // not floor(h_max / grid), which may round to one short
+  return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(h / grid)), 1, max_steps);
+}
+
 namespace {
 
 bool reached(double v, bool strict) {

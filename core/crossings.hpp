@@ -65,6 +65,9 @@ class LinearTaylor {
   // Picks the order K and the largest h <= h_max whose remainder bound is <= target
   // (h may be below what a caller's grid can use: remainder(h) is then still a bound).
   double choose_step(double target, double h_max);
+  // The same on a grid: the most whole grid steps, between 1 and max_steps, within the
+  // step choose_step gives (1 when even that is shorter than one grid step).
+  std::int64_t choose_grid_steps(double target, std::int64_t max_steps, double grid);
   int order() const { return order_; }
   // z_i^{(k)}(0) / k!.
   double coefficient(int k, int i) const { return coef_(i, k); }

@@ -176,12 +176,9 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
     while (at < last) {
       core::LinearTaylor taylor(m, scaling, z);
       const double at_s = events::to_seconds(seg.start + at);
-      const double h_max = events::to_seconds(last - at);
       const double eps = std::min(threshold_at(o, seg.start + at), threshold_at(o, seg.end));
       const double target = 0.25 * kCrossingTolerance * std::max(eps, 1e-9) / widest_scale;
-      const std::int64_t steps = std::clamp<std::int64_t>(
-          static_cast<std::int64_t>(std::floor(taylor.choose_step(target, h_max) / kGrid)), 1,
-          last - at);
+      const std::int64_t steps = taylor.choose_grid_steps(target, last - at, kGrid);
       const double h = static_cast<double>(steps) * kGrid;
       if (!(taylor.remainder(h) <= target))  // only a step cut to 1 ns: no silent pass-over
         throw events::NumericalError(

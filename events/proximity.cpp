@@ -121,9 +121,7 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, Proxi
   std::vector<double> sorted(n);
   for (Time at = t0; at < t1;) {
     core::LinearTaylor taylor(m, scaling, z);
-    const Time left = t1 - at;
-    const double h_best = taylor.choose_step(common_target, to_seconds(left));
-    const Time steps = std::clamp<Time>(static_cast<Time>(std::floor(h_best * 1e9)), 1, left);
+    const Time steps = taylor.choose_grid_steps(common_target, t1 - at, 1e-9);
     const double h = to_seconds(steps);
     // Only a step cut to one nanosecond can miss the target: then the tolerance cannot be
     // kept on this grid, and the run stops rather than pass crossings over.
