@@ -11,6 +11,7 @@ add_library(rescue_core
   row_runs.cpp
   row_runs_avx2.cpp
   crossings.cpp
+  output_file.cpp
   zero_dynamics.cpp
   linalg.cpp
   linalg_svd.cpp

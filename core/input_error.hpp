@@ -9,6 +9,9 @@
 
 namespace rescue::core {
 
+// The "file" of an InputError about a command-line option (the place is the option).
+inline constexpr const char* kCommandLine = "command line";
+
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string where, std::string expected)

@@ -8,7 +8,11 @@ add_library(rescue_graph
   io.cpp
   io_json.cpp
   io_npy.cpp
-  io_boost.cpp
+  io_rules.cpp
+  io_graphml.cpp
+  io_dot.cpp
+  dot_order.cpp
+  io_boost_writers.cpp
   metrics.cpp
   pe.cpp
 )

@@ -1,15 +1,13 @@
 #include "graph/io.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 
 namespace rescue::graph {
 namespace fs = std::filesystem;
@@ -78,41 +76,24 @@ Graph read_graph_file(const std::string& path) {
   return parse_dot(bytes, path);
 }
 
-void write_graph_file(const std::string& path, const Graph& g) {
+void require_graph_extension(const std::string& path, const std::string& option) {
   const std::string ext = extension(path);
-  std::string bytes;
-  if (ext == ".json")
-    bytes = format_graph_json(g);
-  else if (ext == ".npy")
-    bytes = format_graph_npy(g);
-  else if (ext == ".graphml")
-    bytes = format_graphml(g);
-  else if (ext == ".dot" || ext == ".gv")
-    bytes = format_dot(g);
-  else
-    throw InputError(path, "", std::string("unknown output extension: expected ") + kFormats);
-  const fs::path target(path);
-  std::string tmp_name(".");  // hidden sibling: same file system, so rename is atomic
-  tmp_name += target.filename().string();
-  tmp_name += ".tmp.";
-  tmp_name += std::to_string(::getpid());
-  const fs::path tmp = target.parent_path() / tmp_name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", "cannot create output file");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path, "", "write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path, "", "cannot rename temporary file into place: " + ec.message());
-  }
+  if (ext != ".json" && ext != ".npy" && ext != ".graphml" && ext != ".dot" && ext != ".gv")
+    throw InputError(path, option, std::string("unknown output extension: expected ") + kFormats);
+}
+
+std::string format_graph_file(const std::string& path, const Graph& g) {
+  require_graph_extension(path, "");
+  const std::string ext = extension(path);
+  if (ext == ".json") return format_graph_json(g);
+  if (ext == ".npy") return format_graph_npy(g);
+  if (ext == ".graphml") return format_graphml(g);
+  return format_dot(g);
+}
+
+void write_graph_file(const std::string& path, const Graph& g) {
+  const std::string bytes = format_graph_file(path, g);
+  core::write_output_file(path, "", bytes);
 }
 
 }  // namespace rescue::graph

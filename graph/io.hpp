@@ -8,11 +8,12 @@
 // such as edges[3], an entry [i, j], a byte offset) and what was expected.
 // Self-loops and repeated edges are errors in every format.
 //
-// Vertex ids. DOT: when every node id is a decimal k or "n" followed by k and the
-// ids are exactly 0..N-1, node "k" / "nk" is vertex k; otherwise vertices are
-// numbered in order of appearance. GraphML: vertices are numbered in document
-// order of their <node> elements (Boost's reader does not expose the ids; our
-// writer emits n0..n{N-1} in order, so files written here read back unchanged).
+// GraphML and DOT keep the ids they declare (graph/io_rules.hpp): numeric ids "k"
+// or "nk" must be exactly 0..N-1 and node k is vertex k; named nodes are numbered
+// in declaration order. Mixed or gapped ids, nodes declared twice, edges naming an
+// undeclared GraphML node, hyperedges, nested graphs and edge weights other than 1
+// are refused. Our writers emit 0..N-1 ("n0".. in GraphML), so files read back
+// unchanged.
 // Directed GraphML / DOT graphs are rejected.
 #include <cstdint>
 #include <string>
@@ -28,11 +29,14 @@ inline constexpr int kMaxGraphNodes = 100000;
 // kMaxGraphNodes vertices.
 Graph read_graph_file(const std::string& path);
 
-// Writes g in the format given by the extension, atomically: a temporary file in
-// the same directory, then rename(2). On failure nothing is left at `path` (nor a
-// temporary). Throws core::InputError for an unknown extension or an unwritable
-// path. .npy is written as |u1 (one byte per entry), C order.
+// Writes g in the format given by the extension, through core::OutputFile (whole
+// or not at all). Throws core::InputError for an unknown extension or an
+// unwritable path. .npy is written as |u1 (one byte per entry), C order.
 void write_graph_file(const std::string& path, const Graph& g);
+// The bytes write_graph_file writes, and the extension check it starts with
+// (InputError naming `option`), for callers that open the file themselves.
+std::string format_graph_file(const std::string& path, const Graph& g);
+void require_graph_extension(const std::string& path, const std::string& option);
 
 // Per-format readers and writers (used by the two functions above). `name` is the
 // file name used in error messages.

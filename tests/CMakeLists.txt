@@ -37,7 +37,7 @@ else()
   target_compile_definitions(campaign_e2e_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
 
-rescue_test(e2e_tests e2e_test.cpp)
+rescue_test(e2e_tests e2e_test.cpp output_paths_test.cpp)
 target_link_libraries(e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(e2e_tests rescue)
 

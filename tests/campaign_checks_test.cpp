@@ -178,7 +178,7 @@ TEST(CampaignChecksRecords, RoundTripThroughJsonAndMpiAndOldRecordsHaveNone) {
 }
 
 TEST(CampaignChecksStore, KeepsLabelsAndOutcomesAndReadsStoresWithoutThem) {
-  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 1, 2, {}, {"a", "b", "c"}};
+  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 1, 2, {}, {"a", "b", "c"}, {}};
   RunRecord r;
   r.scenario = "{}";
   r.metrics = metrics_with(kOutcomes);
@@ -198,7 +198,7 @@ TEST(CampaignChecksStore, KeepsLabelsAndOutcomesAndReadsStoresWithoutThem) {
 }
 
 TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
-  const CampaignInfo info{"x", "c.json", "h", "{}", 5, 1, 5, {}, {"a", "b"}};
+  const CampaignInfo info{"x", "c.json", "h", "{}", 5, 1, 5, {}, {"a", "b"}, {}};
   const auto with = [](CheckStatus a, CheckStatus b) {
     return metrics_with(std::vector<CheckOutcome>{{"a", a, "", {}}, {"b", b, "", {}}});
   };
@@ -244,7 +244,7 @@ TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
 }
 
 TEST(CampaignChecksReport, NoCheckColumnsOrRatesWithoutChecks) {
-  const CampaignInfo info{"x", "c.json", "h", "{}", 1, 1, 1, {}, {}};
+  const CampaignInfo info{"x", "c.json", "h", "{}", 1, 1, 1, {}, {}, {}};
   std::vector<RunRecord> records(1);
   records[0].metrics = metrics_with(kOutcomes);  // even if a record held some
   const std::string csv = results_csv(info, records);

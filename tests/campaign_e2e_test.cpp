@@ -461,3 +461,49 @@ TEST(CampaignCli, RocFigureOfANoisyThresholdSweep) {
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "roc.png"), 1000u);
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "roc.pdf"), 1000u);
 }
+
+// A campaign's identity covers the files its scenarios name: edit a mode's graph file
+// or an attack's samples between two runs and --resume refuses, naming the file,
+// instead of mixing rows of both versions; with the file restored it resumes again.
+TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
+  const auto dir = scratch("campaign_inputs");
+  namespace fs = std::filesystem;
+  for (const char* f : {"g4.json", "attack.csv"})
+    fs::copy_file(source_dir() + "/fuzz/data/" + f, dir / f);
+  json sc = read_json(source_dir() + "/fuzz/seeds/scenario/files_and_generators.json");
+  sc["network"]["modes"] =
+      json::array({json{{"file", "g4.json"}}, json{{"generate", {{"kind", "complete"}}}}});
+  sc["network"]["schedule"]["switches"] =
+      json::array({json{{"time", 0.0}, {"mode", 0}}, json{{"time", 1.0}, {"mode", 1}}});
+  std::ofstream(dir / "scenario.json") << sc.dump();
+  std::ofstream(dir / "campaign.json") << json{
+      {"name", "inputs"},
+      {"scenario", "scenario.json"},
+      {"repetitions", 2},
+      {"seed", 1}}.dump();
+  const std::string run = "campaign run " + (dir / "campaign.json").string() + " --out " +
+                          (dir / "out").string() + " --quiet";
+  ASSERT_EQ(run_rescue(run).status, 0);
+  const auto unchanged = run_rescue(run + " --resume");
+  EXPECT_EQ(unchanged.status, 0) << unchanged.err;
+
+  for (const auto& [file, edit] :
+       {std::pair<std::string, std::string>{
+            "g4.json", "{\"nodes\": 4, \"edges\": [[0, 1], [1, 2], [2, 3], [0, 3]]}"},
+        {"attack.csv", "time,value\n0,0\n0.5,3\n"}}) {
+    SCOPED_TRACE(file);
+    const std::string original = [&] {
+      std::ifstream in(dir / file);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    std::ofstream(dir / file) << edit;
+    const auto r = run_rescue(run + " --resume");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find((dir / file).string() + ": changed since the campaign"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    std::ofstream(dir / file) << original;
+    const auto restored = run_rescue(run + " --resume");
+    EXPECT_EQ(restored.status, 0) << restored.err;
+  }
+}

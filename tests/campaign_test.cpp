@@ -347,7 +347,7 @@ TEST(CampaignMetrics, CountDetectedPairsAndTimeFromAttackStart) {
 }
 
 TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
-  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}};
+  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}, {}};
   RunRecord ok, failed;
   ok.values = {{"network.dos", {{"windows", {{1, 2}}}}}};
   ok.metrics = RunMetrics{{4}, 3, 4, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff", std::nullopt};
@@ -376,7 +376,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
 
 TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   const auto dir = test_support::scratch("store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}, {}};
+  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}, {}, {}};
   RunRecord r;
   r.run = 2;
   r.point = 1;

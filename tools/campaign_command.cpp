@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 #include "experiments/campaign/results_store.hpp"
 #include "experiments/campaign/runner.hpp"
 #include "tools/commands.hpp"
@@ -35,17 +36,18 @@ void run_campaign_file(CampaignRunArgs& a) {
     throw CLI::RuntimeError(e.status);  // another rank printed the error
   }
   if (!report.wrote_outputs) return;
-  std::cout << ordered_json{{"runs", report.runs},
-                            {"skipped", report.skipped},
-                            {"ran", report.ran},
-                            {"failed", report.failed},
-                            {"ranks", report.ranks},
-                            {"jobs", report.jobs},
-                            {"results", (a.options.out_dir / "results.csv").string()},
-                            {"summary", (a.options.out_dir / "summary.json").string()},
-                            {"wall_time_s", report.wall_time_s}}
-                   .dump()
-            << "\n";
+  std::cout
+      << ordered_json{{"runs", report.runs},
+                      {"skipped", report.skipped},
+                      {"ran", report.ran},
+                      {"failed", report.failed},
+                      {"ranks", report.ranks},
+                      {"jobs", report.jobs},
+                      {"results", core::utf8_path((a.options.out_dir / "results.csv").string())},
+                      {"summary", core::utf8_path((a.options.out_dir / "summary.json").string())},
+                      {"wall_time_s", report.wall_time_s}}
+             .dump()
+      << "\n";
 }
 
 void show(const std::string& dir, std::size_t run) {
@@ -80,7 +82,8 @@ struct PlotArgs {
 // The figure is drawn by tools/plot (Python, matplotlib); this runs it and passes its status on.
 void plot(const PlotArgs& a) {
   if (!a.roc && a.y.empty())
-    throw core::InputError("", "--y", "expected a metric of summary.json (or --roc)");
+    throw core::InputError(core::kCommandLine, "--y",
+                           "expected a metric of summary.json (or --roc)");
   const char* python = std::getenv("RESCUE_PYTHON") ? std::getenv("RESCUE_PYTHON") : RESCUE_PYTHON;
   std::vector<std::string> args = {python, RESCUE_PLOT_SCRIPT, "campaign", a.dir, "--x", a.x};
   if (!a.y.empty()) args.insert(args.end(), {"--y", a.y});
@@ -115,7 +118,9 @@ void add_campaign_commands(CLI::App& app) {
       "written.\nExit status: 0 done (runs that failed are rows with an error), 2 bad campaign "
       "or directory (one line on stderr, before any run).");
   r->add_option("campaign", run_args->options.campaign_file, "Campaign JSON file")->required();
-  r->add_option("--out", run_args->out, "Output directory (created if missing)")->required();
+  r->add_option("--out", run_args->out, "Output directory (created if missing)")
+      ->required()
+      ->check(kOutputName);
   r->add_option("--jobs", run_args->options.jobs,
                 "Threads per process (default: the cores, shared among the MPI ranks of a node)")
       ->check(CLI::Range(1, 4096));

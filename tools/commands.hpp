@@ -5,6 +5,13 @@
 
 namespace rescue::tools {
 
+// For options naming an output: an empty name is refused, not taken for "no output".
+inline const CLI::Validator kOutputName(
+    [](const std::string& s) {
+      return s.empty() ? std::string("expected a file name, got \"\"") : "";
+    },
+    "PATH", "output name");
+
 void add_run_command(CLI::App& app);
 void add_graph_commands(CLI::App& app);
 void add_pe_command(CLI::App& graph);

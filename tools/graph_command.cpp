@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 #include "experiments/run/graph_json.hpp"
 #include "graph/generators.hpp"
 #include "graph/io.hpp"
@@ -109,15 +110,19 @@ void add_generate(CLI::App& graph) {
         ->capture_default_str();
     cmd->add_option("-o,--output", p->out,
                     "Output file (.json, .graphml, .dot, .gv, .npy), written atomically")
-        ->required();
+        ->required()
+        ->check(kOutputName);
     cmd->callback([p, make, name] {
+      graph::require_graph_extension(p->out, "--output");
+      core::OutputFile file(p->out, "--output");  // checked before the generation
       graph::Graph g;
       try {
         g = make(*p);
       } catch (const std::invalid_argument& e) {
         throw core::InputError(p->out, "graph generate " + name, e.what());
       }
-      graph::write_graph_file(p->out, g);
+      file.stream() << graph::format_graph_file(p->out, g);
+      file.commit();
       std::printf("wrote %s: %d nodes, %zu edges\n", p->out.c_str(), g.nodes, g.edges.size());
     });
   };

@@ -6,10 +6,12 @@
 #include <iostream>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 
 int main(int argc, char** argv) {
+  rescue::core::remove_temporaries_on_signal();  // no .tmp.PID left behind by Ctrl-C or kill
   CLI::App app{
       "rescue-sim: exact event-driven simulation of resilient multi-robot consensus\n"
       "(Bahrami & Jafarnejadsani, RESCUE) with DoS, packet loss and adversaries."};

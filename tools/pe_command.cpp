@@ -25,10 +25,10 @@ void run_pe(const PeArgs& a) {
   const auto sc = experiments::load_scenario(a.scenario);
   const double horizon = events::to_seconds(sc.simulation->horizon);
   if (!(a.window > 0) || a.window > horizon)
-    throw core::InputError("", "--window",
+    throw core::InputError(core::kCommandLine, "--window",
                            "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
   if (!(a.delta > 0) || a.delta > 1)
-    throw core::InputError("", "--delta", "expected a weight in (0, 1]");
+    throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
   std::vector<int> adversaries = a.adversaries_given ? a.adversaries : sc.adversaries();
   std::sort(adversaries.begin(), adversaries.end());
   for (int i : adversaries)

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 #include "core/parallel.hpp"
-#include "experiments/run/atomic_file.hpp"
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 
@@ -22,17 +22,37 @@ struct RunArgs {
   std::vector<int> residual_agents;
 };
 
+// --out DIR: a directory this run creates is removed again if the run fails (it
+// would hold nothing); one that existed is left as it was.
+class OutDirectory {
+ public:
+  explicit OutDirectory(const std::string& dir) {
+    if (!dir.empty()) created_ = core::make_output_directory(dir, "--out");
+  }
+  ~OutDirectory() {
+    std::error_code ec;
+    if (!kept_)
+      for (const auto& p : created_) std::filesystem::remove(p, ec);  // only if empty
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  std::vector<std::string> created_;  // innermost first
+  bool kept_ = false;
+};
+
 void run_scenario_file(const RunArgs& a) {
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   core::set_worker_threads(a.threads);
   if (!a.samples.empty() && !(a.sample_dt > 0))
-    throw core::InputError("", "--sample-dt",
+    throw core::InputError(core::kCommandLine, "--sample-dt",
                            "expected a positive sampling interval in seconds with --samples");
   if (a.samples.empty() && a.sample_dt > 0)
-    throw core::InputError("", "--samples", "expected a CSV file name with --sample-dt");
+    throw core::InputError(core::kCommandLine, "--samples",
+                           "expected a CSV file name with --sample-dt");
   if (!a.samples.empty()) {
     if (const char* problem = events::off_grid(a.sample_dt))
-      throw core::InputError("", "--sample-dt", problem);
+      throw core::InputError(core::kCommandLine, "--sample-dt", problem);
     const double rows = static_cast<double>(sc.simulation->horizon) /
                         static_cast<double>(events::from_seconds(a.sample_dt));
     if (rows > experiments::kMaxSampleRows)
@@ -48,8 +68,15 @@ void run_scenario_file(const RunArgs& a) {
                         : a.propagation == "sparse"  ? core::PropagationMethod::sparse
                         : a.propagation == "cascade" ? core::PropagationMethod::cascade
                                                      : core::PropagationMethod::automatic;
-  std::optional<experiments::AtomicFile> trace, samples, residuals;
-  if (!a.trace.empty()) options.trace = &trace.emplace(a.trace).stream();
+  const std::string summary_path =
+      a.out_dir.empty() ? "" : (std::filesystem::path(a.out_dir) / "summary.json").string();
+  std::vector<std::pair<std::string, std::string>> files{{a.scenario, "the scenario"}};
+  for (const auto& [path, option] : {std::pair{a.trace, "--trace"},
+                                     {a.samples, "--samples"},
+                                     {a.residuals, "--residuals"},
+                                     {summary_path, "--out"}})
+    if (!path.empty()) files.emplace_back(path, option);
+  core::refuse_same_file(files);
   if (!a.residuals.empty()) {
     if (!sc.detector.observers())
       throw core::InputError(a.scenario, "detector.kind",
@@ -57,15 +84,21 @@ void run_scenario_file(const RunArgs& a) {
     for (int i : a.residual_agents)
       if (i < 0 || i >= sc.simulation->agents())
         throw core::InputError(
-            "", "--residual-agents",
+            core::kCommandLine, "--residual-agents",
             "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
-    options.residuals = &residuals.emplace(a.residuals).stream();
+  }
+  // Every output is opened before the run: a path that cannot be written stops us now.
+  OutDirectory out_dir(a.out_dir);
+  std::optional<core::OutputFile> trace, samples, residuals, summary_file;
+  if (!a.out_dir.empty()) summary_file.emplace(summary_path, "--out");
+  if (!a.trace.empty()) options.trace = &trace.emplace(a.trace, "--trace").stream();
+  if (!a.residuals.empty()) {
+    options.residuals = &residuals.emplace(a.residuals, "--residuals").stream();
     options.residual_agents = a.residual_agents;
   }
   if (!a.samples.empty()) {
-    options.samples = &samples.emplace(a.samples).stream();
+    options.samples = &samples.emplace(a.samples, "--samples").stream();
     options.sample_dt = events::from_seconds(a.sample_dt);
-    if (options.sample_dt <= 0) throw core::InputError("", "--sample-dt", "expected at least 1 ns");
   }
   spdlog::info("running {} ({} agents, horizon {} s)", sc.name, sc.simulation->agents(),
                events::to_seconds(sc.simulation->horizon));
@@ -74,11 +107,11 @@ void run_scenario_file(const RunArgs& a) {
   if (samples) samples->commit();
   if (residuals) residuals->commit();
   const std::string text = summary.dump(2) + "\n";
-  if (!a.out_dir.empty()) {
-    std::filesystem::create_directories(a.out_dir);
-    experiments::write_file_atomically((std::filesystem::path(a.out_dir) / "summary.json").string(),
-                                       text);
+  if (summary_file) {
+    summary_file->stream() << text;
+    summary_file->commit();
   }
+  out_dir.keep();
   std::cout << text;
   spdlog::info("done in {:.3f} s, {} events", summary["wall_time_s"].get<double>(),
                summary["events"]["total"].get<long>());
@@ -95,11 +128,14 @@ void add_run_command(CLI::App& app) {
       "Exit status: 0 done, 1 the run failed numerically, 2 bad input (one line on stderr).");
   cmd->add_option("scenario", args->scenario, "Scenario JSON file (format: docs/scenario.md)")
       ->required();
-  cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)");
+  cmd->add_option("--out", args->out_dir, "Also write DIR/summary.json (created if missing)")
+      ->check(kOutputName);
   cmd->add_option("--trace", args->trace,
-                  "Write one JSON line per applied event to FILE (docs/outputs.md, Trace)");
+                  "Write one JSON line per applied event to FILE (docs/outputs.md, Trace)")
+      ->check(kOutputName);
   cmd->add_option("--samples", args->samples,
-                  "Write the state every --sample-dt seconds to FILE.csv");
+                  "Write the state every --sample-dt seconds to FILE.csv")
+      ->check(kOutputName);
   cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");
   cmd->add_option(
          "--threads", args->threads,
@@ -107,7 +143,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_option("--residuals", args->residuals,
-                  "Write every residual test to FILE.csv: t,detector,neighbour,residual,threshold");
+                  "Write every residual test to FILE.csv: t,detector,neighbour,residual,threshold")
+      ->check(kOutputName);
   cmd->add_option("--residual-agents", args->residual_agents,
                   "Only these detectors' residuals (comma-separated ids; default all)")
       ->delimiter(',');

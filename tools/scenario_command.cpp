@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
-#include "experiments/run/atomic_file.hpp"
+#include "core/output_file.hpp"
 #include "experiments/scenario/scale_scenario.hpp"
 #include "tools/commands.hpp"
 
@@ -42,15 +42,17 @@ void add_scenario_commands(CLI::App& app) {
   gen->add_option("--kind", o->kind, "Mode graphs: geometric or attachment")
       ->check(CLI::IsMember({"geometric", "attachment"}))
       ->capture_default_str();
-  gen->add_option("-o,--output", *out, "Scenario file to write")->required();
+  gen->add_option("-o,--output", *out, "Scenario file to write")->required()->check(kOutputName);
   gen->callback([o, out] {
+    core::OutputFile file(*out, "--output");  // checked before the generation
     nlohmann::ordered_json sc;
     try {
       sc = experiments::scale_scenario(*o);
     } catch (const std::invalid_argument& e) {
-      throw core::InputError("", "rescue scenario generate", e.what());
+      throw core::InputError(core::kCommandLine, "rescue scenario generate", e.what());
     }
-    experiments::write_file_atomically(*out, sc.dump(1) + "\n");
+    file.stream() << sc.dump(1) << "\n";
+    file.commit();
   });
 }
 

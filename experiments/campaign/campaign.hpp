@@ -57,6 +57,12 @@ struct Randomization {
   Distribution distribution;
 };
 
+// A file that a campaign's scenarios name (a graph file, a samples CSV) and the
+// sha256 of its bytes: part of the campaign's identity for --resume.
+struct InputFile {
+  std::string path, sha256;
+};
+
 struct Campaign {
   std::string name;
   std::string file;    // the campaign file, as given
@@ -71,6 +77,7 @@ struct Campaign {
   std::vector<Randomization> randomize;
   std::optional<Placement> placement;
   std::optional<CheckOptions> checks;  // theorem checks on every run (absent: none)
+  std::vector<InputFile> inputs;       // filled from validate_campaign before a run
 
   std::size_t points() const;  // product of the sweep axes' sizes (1 without a sweep)
   std::size_t runs() const { return points() * static_cast<std::size_t>(repetitions); }

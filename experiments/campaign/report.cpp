@@ -5,9 +5,9 @@
 #include <iterator>
 #include <optional>
 
+#include "core/output_file.hpp"
 #include "experiments/campaign/checks.hpp"
 #include "experiments/campaign/stats.hpp"
-#include "experiments/run/atomic_file.hpp"
 
 namespace rescue::experiments {
 namespace {
@@ -197,7 +197,7 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
 ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRecord>& records) {
   ordered_json j;
   j["campaign"] = info.name;
-  j["file"] = info.file;
+  j["file"] = core::utf8_path(info.file);
   j["campaign_sha256"] = info.sha256;
   j["runs"] = info.runs;
   j["finished"] = records.size();
@@ -244,9 +244,10 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
 
 void write_campaign_outputs(const std::filesystem::path& dir, const ResultsStore& store) {
   const auto records = store.records();
-  write_file_atomically((dir / "results.csv").string(), results_csv(store.info(), records));
-  write_file_atomically((dir / "summary.json").string(),
-                        campaign_summary(store.info(), records).dump(2) + "\n");
+  core::write_output_file((dir / "results.csv").string(), "--out",
+                          results_csv(store.info(), records));
+  core::write_output_file((dir / "summary.json").string(), "--out",
+                          campaign_summary(store.info(), records).dump(2) + "\n");
 }
 
 }  // namespace rescue::experiments

@@ -1,8 +1,12 @@
 #include "experiments/campaign/resolve.hpp"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "graph/io.hpp"
 
 namespace rescue::experiments {
 namespace {
@@ -103,10 +107,14 @@ Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
   }
 }
 
-void validate_campaign(const Campaign& c) {
+std::vector<InputFile> validate_campaign(const Campaign& c) {
+  std::vector<InputFile> inputs;
   for (std::size_t point = 0; point < c.points(); ++point) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
+    for (const auto& path : scenario.input_files)
+      if (std::none_of(inputs.begin(), inputs.end(), [&](const auto& f) { return f.path == path; }))
+        inputs.push_back({path, sha256_hex(read_text_file(path, graph::kMaxGraphFileBytes))});
     const double horizon = events::to_seconds(scenario.simulation->horizon);
     if (c.checks && c.checks->window && *c.checks->window > horizon)
       throw core::InputError(c.file, "checks.window",
@@ -114,6 +122,7 @@ void validate_campaign(const Campaign& c) {
                                  describe(r) + " has horizon " + ordered_json(horizon).dump() +
                                  " s");
   }
+  return inputs;
 }
 
 }  // namespace rescue::experiments

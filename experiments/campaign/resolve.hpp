@@ -29,7 +29,8 @@ ResolvedRun resolve_run(const Campaign& campaign, std::size_t run);
 Scenario parse_resolved(const Campaign& campaign, const ResolvedRun& run);
 
 // Resolves and validates repetition 0 of every sweep point, so that a bad point fails
-// before any run. Throws core::InputError.
-void validate_campaign(const Campaign& campaign);
+// before any run, and returns every file the points' scenarios name, hashed (in order
+// of first appearance). Throws core::InputError.
+std::vector<InputFile> validate_campaign(const Campaign& campaign);
 
 }  // namespace rescue::experiments

@@ -4,11 +4,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <map>
 
 #include "core/input_error.hpp"
+#include "core/output_file.hpp"
 #include "experiments/campaign/sqlite_db.hpp"
 
 namespace rescue::experiments {
@@ -32,7 +34,10 @@ class DirectoryLock {
   explicit DirectoryLock(const std::filesystem::path& dir) {
     const std::string path = (dir / "results.lock").string();
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+    if (fd_ < 0)
+      throw core::InputError(
+          dir.string(), "--out",
+          "cannot write in the directory (" + path + ": " + std::strerror(errno) + ")");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
       throw core::InputError((dir / "results.sqlite").string(), "",
@@ -64,6 +69,52 @@ void write_meta(sqlite::Database& db, const CampaignInfo& info) {
   put("repetitions", std::to_string(info.repetitions));
   put("sweep", ordered_json(info.sweep).dump());
   if (!info.checks.empty()) put("checks", ordered_json(info.checks).dump());
+  ordered_json inputs = ordered_json::array();
+  for (const auto& f : info.inputs)
+    inputs.push_back({{"path", core::utf8_path(f.path)}, {"sha256", f.sha256}});
+  put("inputs", inputs.dump());
+}
+
+// --resume continues only the same campaign on the same inputs: a changed input
+// file is named, then any other difference in the campaign or scenario text.
+void refuse_other_campaign(const std::string& store, const CampaignInfo& stored,
+                           const CampaignInfo& now, bool stored_has_inputs) {
+  if (!stored_has_inputs && !now.inputs.empty())
+    throw core::InputError(store, "meta.inputs",
+                           "was written by an older rescue-sim that did not record the files "
+                           "the scenarios name (" +
+                               now.inputs.front().path +
+                               ", ...), so --resume cannot tell whether they changed: choose "
+                               "another --out directory");
+  for (const auto& f : now.inputs) {
+    const auto was =
+        std::find_if(stored.inputs.begin(), stored.inputs.end(),
+                     [&](const InputFile& s) { return s.path == core::utf8_path(f.path); });
+    if (was == stored.inputs.end())
+      throw core::InputError(f.path, "",
+                             "is named by the campaign now but was not when " + store +
+                                 " was started; --resume continues only the same campaign: "
+                                 "choose another --out directory");
+    if (was->sha256 != f.sha256)
+      throw core::InputError(f.path, "",
+                             "changed since the campaign in " + store + " started (sha256 " +
+                                 was->sha256.substr(0, 12) + "... then, " + f.sha256.substr(0, 12) +
+                                 "... now); --resume would mix results of both versions: "
+                                 "restore the file or choose another --out directory");
+  }
+  if (stored.sha256 != now.sha256 || stored.inputs.size() != now.inputs.size())
+    throw core::InputError(store, "",
+                           "holds a different campaign (\"" + stored.name + "\" from " +
+                               stored.file +
+                               "; the campaign or its scenario changed); --resume continues "
+                               "only the same campaign: choose another --out directory");
+}
+
+bool has_meta_key(sqlite::Database& db, const std::string& key) {
+  sqlite::Statement s(db, "SELECT COUNT(*) FROM meta WHERE key = ?");
+  s.bind(1, key);
+  s.step();
+  return s.integer(0) > 0;
 }
 
 // A file that is not an SQLite database (or one damaged past reading) fails at its first
@@ -101,6 +152,9 @@ CampaignInfo read_meta(sqlite::Database& db) {
     info.sweep = ordered_json::parse(meta.at("sweep")).get<std::vector<std::string>>();
     if (meta.count("checks"))
       info.checks = ordered_json::parse(meta.at("checks")).get<std::vector<std::string>>();
+    if (meta.count("inputs"))
+      for (const auto& f : ordered_json::parse(meta.at("inputs")))
+        info.inputs.push_back({f.at("path").get<std::string>(), f.at("sha256").get<std::string>()});
   } catch (const std::exception& e) {
     throw core::InputError(db.path(), "meta",
                            std::string("damaged campaign metadata: ") + e.what());
@@ -138,7 +192,8 @@ CampaignInfo describe_campaign(const Campaign& c) {
           c.points(),
           c.repetitions,
           c.sweep_paths(),
-          c.checks ? check_labels(c.checks->dynamics) : std::vector<std::string>{}};
+          c.checks ? check_labels(c.checks->dynamics) : std::vector<std::string>{},
+          c.inputs};
 }
 
 ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -162,12 +217,7 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
   db.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
   if (existed && db.has_table("meta")) {
     impl->info = read_meta(db);
-    if (impl->info.sha256 != info.sha256)
-      throw core::InputError(path, "",
-                             "holds a different campaign (\"" + impl->info.name + "\" from " +
-                                 impl->info.file +
-                                 "; the campaign or its scenario changed); --resume continues "
-                                 "only the same campaign: choose another --out directory");
+    refuse_other_campaign(path, impl->info, info, has_meta_key(db, "inputs"));
     return ResultsStore(std::move(impl));
   }
   db.exec("BEGIN IMMEDIATE");

@@ -24,6 +24,9 @@ struct CampaignInfo {
   // Labels of the theorem checks every run records, in report order; empty when the
   // campaign runs none (meta key "checks", absent from stores of such campaigns).
   std::vector<std::string> checks;
+  // The files its scenarios name, with their sha256 (meta key "inputs"): --resume
+  // refuses a store whose inputs changed, naming the file.
+  std::vector<InputFile> inputs;
 };
 
 CampaignInfo describe_campaign(const Campaign& campaign);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/output_file.hpp"
 #include "experiments/campaign/checks.hpp"
 #include "experiments/campaign/cluster.hpp"
 #include "experiments/campaign/progress.hpp"
@@ -18,7 +19,6 @@
 #include "experiments/campaign/resolve.hpp"
 #include "experiments/campaign/results_store.hpp"
 #include "experiments/campaign/run_pool.hpp"
-#include "experiments/run/atomic_file.hpp"
 #include "experiments/run/run.hpp"
 
 namespace rescue::experiments {
@@ -86,8 +86,9 @@ class Collector {
     std::size_t failed = 0;
     for (const auto& r : batch) {
       if (!r.trace.empty())
-        write_file_atomically(
-            (out_ / "traces" / ("run-" + std::to_string(r.run) + ".jsonl")).string(), r.trace);
+        core::write_output_file(
+            (out_ / "traces" / ("run-" + std::to_string(r.run) + ".jsonl")).string(), "--traces",
+            r.trace);
       failed += !r.metrics;
     }
     store_.insert(batch);
@@ -188,7 +189,7 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
   std::exception_ptr error;
   try {
     campaign.emplace(load_campaign(options.campaign_file));
-    validate_campaign(*campaign);
+    campaign->inputs = validate_campaign(*campaign);
   } catch (...) {
     error = std::current_exception();
   }
@@ -198,8 +199,9 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
   std::string missing_bytes;
   if (root) {
     try {
-      std::filesystem::create_directories(options.out_dir);
-      if (options.traces) std::filesystem::create_directories(options.out_dir / "traces");
+      core::make_output_directory(options.out_dir.string(), "--out");
+      if (options.traces)
+        core::make_output_directory((options.out_dir / "traces").string(), "--traces");
       store.emplace(ResultsStore::open_for_writing(options.out_dir, describe_campaign(*campaign),
                                                    options.resume));
       missing_bytes = encode(store->missing_runs());

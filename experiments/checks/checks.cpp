@@ -51,14 +51,14 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   const double horizon = events::to_seconds(spec.horizon);
   const double window = opt.window.value_or(default_window(sc));
   if (!(window > 0) || window > horizon)
-    throw core::InputError("", "--window",
+    throw core::InputError(core::kCommandLine, "--window",
                            "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
   if (!(opt.delta > 0) || opt.delta > 1)
-    throw core::InputError("", "--delta", "expected a weight in (0, 1]");
-  if (opt.F && *opt.F < 0) throw core::InputError("", "--F", "expected F >= 0");
-  if (opt.beta && !(*opt.beta >= 1)) throw core::InputError("", "--beta", "expected beta >= 1");
+    throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
+  if (opt.F && *opt.F < 0) throw core::InputError(core::kCommandLine, "--F", "expected F >= 0");
+  if (opt.beta && !(*opt.beta >= 1)) throw core::InputError(core::kCommandLine, "--beta", "expected beta >= 1");
   if (opt.lambda_x && !(*opt.lambda_x >= 0))
-    throw core::InputError("", "--lambda-x", "expected lambda_x >= 0");
+    throw core::InputError(core::kCommandLine, "--lambda-x", "expected lambda_x >= 0");
 
   checks::Input in(sc);
   in.window = window, in.delta = opt.delta, in.horizon = horizon, in.time_limit = opt.time_limit;

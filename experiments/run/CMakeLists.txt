@@ -1,6 +1,6 @@
 # rescue_run: one run of a Scenario. The single assembly of a scenario into a ready
 # simulator with its participants (assembly), the run and its summary (run), its
-# outputs (trace, samples, residuals; files that appear whole: atomic_file), the applied
+# outputs (trace, samples, residuals), the applied
 # switching signal (switching) and the JSON users read of graph metrics (graph_json).
 # May use: scenario/ and everything below experiments/.
 set(git_version_cpp ${CMAKE_CURRENT_BINARY_DIR}/git_version.cpp)
@@ -14,7 +14,6 @@ add_library(rescue_run
   run.cpp
   trace.cpp
   switching.cpp
-  atomic_file.cpp
   graph_json.cpp
   ${git_version_cpp}
 )

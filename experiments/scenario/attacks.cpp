@@ -27,8 +27,7 @@ double param(const JsonReader& r, const char* key, double fallback = NAN) {
 // grid (events::off_grid) and strictly increasing there, values within kMaxMagnitude.
 // The same strictness as the JSON reader: anything else is refused with its line.
 core::Samples read_samples_file(const std::string& name, const std::filesystem::path& base_dir) {
-  const std::filesystem::path path =
-      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  const std::filesystem::path path = input_path(name, base_dir);
   return parse_samples_csv(read_text_file(path.string(), kMaxSampleFileBytes), path.string());
 }
 

@@ -143,8 +143,7 @@ core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem:
         core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
         links_before);
   const std::string name = r.at("file").string();
-  const auto path =
-      std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : base_dir / name;
+  const auto path = input_path(name, base_dir);
   graph::Graph g;
   try {
     g = graph::read_graph_file(path.string());

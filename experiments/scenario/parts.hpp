@@ -12,6 +12,9 @@ events::Time read_time(const JsonReader& r, double horizon, bool allow_horizon =
 // `seconds` (read at r) as nanoseconds, refused at r unless it is on the grid
 // (events::off_grid: the one rule for every time).
 events::Time grid_time(const JsonReader& r, double seconds);
+// A file named inside a scenario (a mode's graph file, an attack's samples): an
+// absolute path as given, a relative one against the scenario's folder.
+std::filesystem::path input_path(const std::string& name, const std::filesystem::path& base_dir);
 core::Edge read_edge(const JsonReader& r, int agents);
 core::EdgeList read_edge_list(const JsonReader& r, int agents);
 

@@ -29,6 +29,9 @@ struct Scenario {
   nlohmann::json source;  // as parsed
   std::shared_ptr<const events::SimulationSpec> simulation;
   detectors::DetectorSpec detector;
+  // The files it names (graph files of modes, samples of attacks), as opened, in
+  // order of appearance: a campaign's identity covers their contents.
+  std::vector<std::string> input_files;
 
   std::vector<int> adversaries() const;  // ascending agent ids with an attack
 };

@@ -139,6 +139,100 @@ TEST_F(GraphFiles, BadGraphmlAndDot) {
             (core::EdgeList{{0, 2}, {1, 2}}));  // integer ids keep their value
 }
 
+TEST_F(GraphFiles, DotKeepsItsIds) {
+  // Numeric ids are the vertex numbers, not positions in a sorted list ("10" after "9").
+  std::string ring = "graph G {";
+  for (int v = 0; v < 11; ++v)
+    ring += " " + std::to_string(v) + " -- " + std::to_string((v + 1) % 11) + ";";
+  {
+    const Graph g = read_graph_file(file("ring.dot", ring + " }")), c = cycle(11);
+    EXPECT_EQ(g.nodes, c.nodes);
+    EXPECT_EQ(g.edges, c.edges);
+  }
+  // Names: declaration order, whatever their alphabetical order.
+  const Graph named = read_graph_file(
+      file("named.dot",
+           "graph G { node [shape=box]; zeta; alpha [label=\"a\"]; "
+           "subgraph s { rank = same; mid } zeta -- mid [color=red]; alpha -- mid; }"));
+  EXPECT_EQ(named.nodes, 3);
+  EXPECT_EQ(named.edges, (core::EdgeList{{0, 2}, {1, 2}}));  // zeta 0, alpha 1, mid 2
+  const Graph quoted = read_graph_file(
+      file("quoted.dot", "graph \"g\" { /* b -- a */ \"b x\" -- \"a\" // c\n\"c\" + \"d\" -- a }"));
+  EXPECT_EQ(quoted.nodes, 3);
+  EXPECT_EQ(quoted.edges, (core::EdgeList{{0, 1}, {1, 2}}));  // "b x" 0, a 1, cd 2
+  EXPECT_EQ(read_graph_file(file("w1.dot", "graph G { 0 -- 1 [weight=1]; }")).edges.size(), 1u);
+}
+
+TEST_F(GraphFiles, DotRefusesWhatItCannotKeep) {
+  expect_error(file("gap.dot", "graph G { 1 -- 2; 2 -- 3; }"), "node \"3\"");
+  expect_error(file("gap2.dot", "graph G { 1 -- 2; 2 -- 3; }"), "exactly 0..2");
+  expect_error(file("mix.dot", "graph G { 0 -- a; }"), "mix numbers and names");
+  expect_error(file("twice.dot", "graph G { 0 -- 1; n0; }"), "given twice");
+  expect_error(file("w0.dot", "graph G { 0 -- 1 [weight=0]; }"), "edge 0 (0 -- 1)");
+  expect_error(file("w2.dot", "graph G { edge [weight=2.5]; 0 -- 1; }"), "weight \"2.5\"");
+}
+
+TEST_F(GraphFiles, GraphmlKeepsItsIds) {
+  const std::string head =
+      "<?xml version=\"1.0\"?><graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\">"
+      "<key id=\"w\" for=\"edge\" attr.name=\"weight\" attr.type=\"double\"/>"
+      "<graph edgedefault=\"undirected\">";
+  const std::string tail = "</graph></graphml>";
+  // Numeric ids in any document order.
+  EXPECT_EQ(
+      read_graph_file(file("num.graphml", head +
+                                              "<node id=\"n2\"/><node id=\"n0\"/><node id=\"n1\"/>"
+                                              "<edge source=\"n0\" target=\"n2\"/>" +
+                                              tail))
+          .edges,
+      (core::EdgeList{{0, 2}}));
+  EXPECT_EQ(
+      read_graph_file(file("named.graphml",
+                           head +
+                               "<node id=\"b\"/><node id=\"a\"/><node id=\"c\"/>"
+                               "<edge source=\"a\" target=\"c\"><data key=\"w\">1</data></edge>" +
+                               tail))
+          .edges,
+      (core::EdgeList{{1, 2}}));  // b 0, a 1, c 2
+}
+
+TEST_F(GraphFiles, GraphmlRefusesWhatItCannotKeep) {
+  const std::string head =
+      "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"/><graph "
+      "edgedefault=\"undirected\">";
+  const std::string nodes = "<node id=\"0\"/><node id=\"1\"/>";
+  const std::string tail = "</graph></graphml>";
+  expect_error(
+      file("undeclared.graphml", head + nodes + "<edge source=\"0\" target=\"7\"/>" + tail),
+      "\"7\", which is not declared");
+  expect_error(
+      file("hyper.graphml",
+           head + nodes + "<hyperedge><endpoint node=\"0\"/><endpoint node=\"1\"/></hyperedge>" +
+               tail),
+      "graphml/graph/hyperedge[0]");
+  expect_error(
+      file("w0.graphml",
+           head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"w\">0</data></edge>" + tail),
+      "edge 0 (0 -- 1)");
+  expect_error(
+      file("wdefault.graphml",
+           "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"><default>0</default></key>"
+           "<graph edgedefault=\"undirected\">" +
+               nodes + "<edge source=\"0\" target=\"1\"/>" + tail),
+      "weight \"0\"");
+  expect_error(file("gap.graphml", head + "<node id=\"n1\"/><node id=\"n2\"/>" + tail),
+               "node \"n2\"");
+  expect_error(file("twice.graphml", head + "<node id=\"a\"/><node id=\"a\"/>" + tail),
+               "declared twice");
+  expect_error(file("dir.graphml",
+                    head + nodes + "<edge source=\"0\" target=\"1\" directed=\"true\"/>" + tail),
+               "directed edge");
+  expect_error(file("nested.graphml", head + "<node id=\"a\"><graph/></node>" + tail),
+               "nested graph");
+  expect_error(file("digraph.graphml", "<graphml><graph edgedefault=\"directed\">" + nodes + tail),
+               "directed");
+}
+
 TEST_F(GraphFiles, MissingUnknownAndOversized) {
   expect_error((dir_ / "none.json").string(), "no such file");
   expect_error(file("x.txt", "0 1"), "extension");
