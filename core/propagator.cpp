@@ -70,7 +70,7 @@ class DensePropagator final : public Propagator {
     const int states = model.dim();
     if (states > kMaxDenseStates)
       throw InputError(
-          "", "--propagation dense",
+          kCommandLine, "--propagation dense",
           "the joint system has " + std::to_string(states) +
               " states, more than the dense method's limit of " + std::to_string(kMaxDenseStates) +
               " (its exponential alone would take " +

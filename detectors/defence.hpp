@@ -27,6 +27,13 @@ class Defence : public events::Participant {
   virtual const std::vector<Isolation>& isolations() const = 0;
 };
 
+// The states of the observers the defence runs while the network is `graph`: two per
+// node of each cooperative agent's local model (0 without observers). Removing links
+// never enlarges a local model, so a mode's graph bounds every configuration of that
+// mode (DoS windows and isolations only cut links).
+long long observer_states(const DetectorSpec& detector, const events::SimulationSpec& spec,
+                          const core::EdgeList& graph);
+
 // The defence a detector spec asks for; null for kind "none".
 std::unique_ptr<Defence> make_defence(const DetectorSpec& detector,
                                       const events::SimulationSpec& spec);

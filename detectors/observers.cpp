@@ -266,4 +266,18 @@ void ObserverDefence::isolate(events::Context& c, int detector, int suspect) {
   c.record({.time = c.now(), .type = "isolation", .agents = {detector, suspect}, .links = {link}});
 }
 
+long long observer_states(const DetectorSpec& detector, const events::SimulationSpec& spec,
+                          const core::EdgeList& graph) {
+  if (!detector.observers()) return 0;
+  const auto adjacency = core::adjacency(spec.agents(), graph);
+  long long states = 0;
+  for (int i = 0; i < spec.agents(); ++i) {
+    if (spec.malicious(i)) continue;
+    const LocalModel m = detector.kind == DetectorSpec::Kind::two_hop ? two_hop_model(i, adjacency)
+                                                                      : one_hop_model(i, adjacency);
+    states += 2 * static_cast<long long>(m.nodes.size());
+  }
+  return states;
+}
+
 }  // namespace rescue::detectors

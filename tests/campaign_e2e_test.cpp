@@ -492,10 +492,9 @@ TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
             "g4.json", "{\"nodes\": 4, \"edges\": [[0, 1], [1, 2], [2, 3], [0, 3]]}"},
         {"attack.csv", "time,value\n0,0\n0.5,3\n"}}) {
     SCOPED_TRACE(file);
-    const std::string original = [&] {
-      std::ifstream in(dir / file);
-      return std::string(std::istreambuf_iterator<char>(in), {});
-    }();
+    std::ifstream in(dir / file);
+    const std::string original(std::istreambuf_iterator<char>(in), {});
+    in.close();
     std::ofstream(dir / file) << edit;
     const auto r = run_rescue(run + " --resume");
     EXPECT_EQ(r.status, 2);

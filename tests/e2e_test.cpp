@@ -145,3 +145,23 @@ TEST(Cli, SampleIntervalsOffTheGridOrTooFineAreRefusedBeforeTheRun) {
     EXPECT_FALSE(std::filesystem::exists(samples)) << dt;
   }
 }
+
+// --propagation dense on a team whose observers alone pass the dense limit is refused
+// from the scenario's modes before the run (it used to be refused seconds into the run,
+// at the first configuration that large).
+TEST(Cli, DenseBeyondItsLimitIsRefusedFromTheModesBeforeTheRun) {
+  const auto dir = scratch("dense_limit");
+  const auto scenario = (dir / "s.json").string();
+  ASSERT_EQ(run_rescue("scenario generate --agents 200 --horizon 2 -o " + scenario).status, 0);
+  const auto trace = dir / "t.jsonl";
+  const auto r = run_rescue("run " + scenario + " --propagation dense --trace " + trace.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("command line: --propagation dense: mode 0 of " + scenario +
+                       " makes a joint system of"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(trace));
+  const auto fine = run_rescue("run " + scenario + " --propagation sparse");
+  EXPECT_EQ(fine.status, 0) << fine.err;
+}

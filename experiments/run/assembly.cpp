@@ -17,6 +17,30 @@ void translating_input_errors(const std::string& file, F&& f) {
   }
 }
 
+// --propagation dense forms the joint matrix of every configuration: a scenario whose
+// largest mode would pass core::kMaxDenseStates (agents' states and their observers')
+// is refused here, before the run. Attack signals' few states and proximity graphs,
+// which form during the run, are left to the propagator's own check.
+void refuse_dense_beyond_limit(const Scenario& scenario, const events::SimulationSpec& spec,
+                               const AssemblyOptions& options) {
+  if (options.propagation != core::PropagationMethod::dense) return;
+  const long long agents = (spec.protocol.sampled ? 3 : 2) * static_cast<long long>(spec.agents());
+  const auto& modes = spec.topology.modes;
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    const long long states =
+        agents +
+        (options.defence ? detectors::observer_states(scenario.detector, spec, modes[m]) : 0);
+    if (states > core::kMaxDenseStates)
+      throw core::InputError(core::kCommandLine, "--propagation dense",
+                             "mode " + std::to_string(m) + " of " + scenario.file +
+                                 " makes a joint system of " + std::to_string(states) +
+                                 " states (agents and observers), more than the dense "
+                                 "method's limit of " +
+                                 std::to_string(core::kMaxDenseStates) +
+                                 "; use --propagation auto, sparse or cascade");
+  }
+}
+
 }  // namespace
 
 detectors::ObserverDefence* Assembly::observers() const {
@@ -37,6 +61,7 @@ Assembly assemble(const Scenario& scenario, const AssemblyOptions& options) {
     spec->attacks.clear();
     a.spec_ = std::move(spec);
   }
+  refuse_dense_beyond_limit(scenario, *a.spec_, options);
   translating_input_errors(a.file_, [&] {
     a.simulator_ =
         std::make_unique<events::Simulator>(a.spec_, core::make_propagator(options.propagation));
