@@ -34,8 +34,13 @@ int main(int argc, char** argv) {
   rescue::tools::add_check_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a status passed on (plot script, MPI peer)
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line like every other bad input (CLI11 would add a second, "Run with --help").
+    std::fprintf(stderr, "rescue: command line: %s (see --help)\n", e.what());
+    return 2;
   } catch (const rescue::core::InputError& e) {
     std::fprintf(stderr, "rescue: %s\n", e.what());
     return 2;
