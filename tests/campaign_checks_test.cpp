@@ -218,13 +218,14 @@ TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
   std::vector<std::string> row(6);
   for (auto& line : row) std::getline(lines, line);
   EXPECT_EQ(row[0],
-            "run,point,repetition,seed,adversaries,detected_pairs,true_pairs,false_alarms,"
+            "run,point,repetition,seed,adversaries,detected_pairs,early_detections,true_pairs,"
+            "pre_attack_links,false_alarms,"
             "cooperative_links,missed,isolated_all,first_detection_time,mean_time_to_detection,"
             "cooperative_consensus_error,fingerprint,check:a,check:b,error,wall_time_s");
-  EXPECT_EQ(row[1], "0,0,0,0,1,0,0,0,0,0,0,,,0,ab,holds,not_applicable,,0");
-  EXPECT_EQ(row[3], "2,0,2,0,1,0,0,0,0,0,0,,,0,ab,violated,not_applicable,,0");
-  EXPECT_EQ(row[4], "3,0,3,0,1,0,0,0,0,0,0,,,0,ab,,,,0");
-  EXPECT_EQ(row[5], "4,0,4,0,,,,,,,,,,,,,,boom,0");
+  EXPECT_EQ(row[1], "0,0,0,0,1,0,0,0,0,0,0,0,0,,,0,ab,holds,not_applicable,,0");
+  EXPECT_EQ(row[3], "2,0,2,0,1,0,0,0,0,0,0,0,0,,,0,ab,violated,not_applicable,,0");
+  EXPECT_EQ(row[4], "3,0,3,0,1,0,0,0,0,0,0,0,0,,,0,ab,,,,0");
+  EXPECT_EQ(row[5], "4,0,4,0,,,,,,,,,,,,,,,,boom,0");
 
   const auto m = campaign_summary(info, records)["points"][0]["metrics"];
   const auto& a = m["check:a"];
@@ -249,7 +250,8 @@ TEST(CampaignChecksReport, NoCheckColumnsOrRatesWithoutChecks) {
   records[0].metrics = metrics_with(kOutcomes);  // even if a record held some
   const std::string csv = results_csv(info, records);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,point,repetition,seed,adversaries,detected_pairs,true_pairs,false_alarms,"
+            "run,point,repetition,seed,adversaries,detected_pairs,early_detections,true_pairs,"
+            "pre_attack_links,false_alarms,"
             "cooperative_links,missed,isolated_all,first_detection_time,mean_time_to_detection,"
             "cooperative_consensus_error,fingerprint,error,wall_time_s");
   const auto summary = campaign_summary(info, records);

@@ -460,6 +460,21 @@ TEST(CampaignCli, RocFigureOfANoisyThresholdSweep) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "roc.png"), 1000u);
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "roc.pdf"), 1000u);
+  // Times to detection run from each attack's start: never negative.
+  const auto rows = csv_rows(dir / "out" / "results.csv");
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "mean_time_to_detection");
+  ASSERT_NE(column, rows[0].end());
+  const auto k = static_cast<std::size_t>(column - rows[0].begin());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r].at(k).empty()) continue;
+    EXPECT_GE(std::stod(rows[r].at(k)), 0.0) << "run " << rows[r][0];
+  }
+  // An ROC needs a threshold on its x axis.
+  const auto off =
+      run_rescue("campaign plot " + (dir / "out").string() + " --x agents.count --roc");
+  EXPECT_EQ(off.status, 2);
+  EXPECT_NE(off.err.find("--x: --roc needs a swept threshold parameter"), std::string::npos)
+      << off.err;
 }
 
 // A campaign's identity covers the files its scenarios name: edit a mode's graph file

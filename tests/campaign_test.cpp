@@ -320,23 +320,47 @@ TEST(CampaignStats, WilsonAndStudentTMatchReferenceValues) {
   EXPECT_EQ(one.ci95.hi, 7.0);
 }
 
+// A detection of an adversary before its attack starts is an early detection, not a
+// detected pair: times to detection are measured from the start and never negative.
+// Exact Poisson limits (Garwood 1936), as tabulated e.g. by Ulm (1990): x = 0 gives
+// [0, 3.689], x = 5 gives [1.623, 11.668]; per run, divided by the runs.
+TEST(CampaignStats, PoissonIntervalOfACountNeverGoesBelowZero) {
+  const Interval zero = poisson95(0, 1);
+  EXPECT_EQ(zero.lo, 0.0);
+  EXPECT_NEAR(zero.hi, 3.6889, 1e-4);
+  const Interval five = poisson95(5, 1);
+  EXPECT_NEAR(five.lo, 1.6235, 1e-4);
+  EXPECT_NEAR(five.hi, 11.6683, 1e-4);
+  const Interval per_run = poisson95(5, 10);
+  EXPECT_NEAR(per_run.lo, 0.16235, 1e-5);
+  EXPECT_NEAR(per_run.hi, 1.16683, 1e-5);
+  // Where a Student t interval of the same counts would go below zero.
+  const MeanEstimate t = student_t95({0, 0, 0, 0, 5});
+  EXPECT_LT(t.ci95.lo, 0.0);
+  EXPECT_GE(poisson95(5, 5).lo, 0.0);
+}
+
 TEST(CampaignMetrics, CountDetectedPairsAndTimeFromAttackStart) {
   const auto c = campaign_with("metrics", {{"set", {{"attacks[0].start", 1.0}}}});
   const Scenario sc = parse_resolved(c, resolve_run(c, 0));
   ordered_json summary = {
       {"adversaries", {4, 5}},
       {"detections",
-       {{{"time", 3.0}, {"crossing_time", 2.9}, {"detector", 0}, {"suspect", 4}},
+       {{{"time", 0.5}, {"crossing_time", 0.4}, {"detector", 3}, {"suspect", 4}},
+        {{"time", 3.0}, {"crossing_time", 2.9}, {"detector", 0}, {"suspect", 4}},
         {{"time", 3.5}, {"crossing_time", 3.4}, {"detector", 1}, {"suspect", 2}},
         {{"time", 4.0}, {"crossing_time", 3.9}, {"detector", 1}, {"suspect", 5}}}},
       {"false_alarms", 1},
       {"missed", {5}},
       {"adversary_links", 9},
+      {"adversary_links_each", {5, 4}},
       {"cooperative_links", 8},
       {"cooperative_consensus_error", 0.25},
       {"fingerprint", "ab"}};
   const RunMetrics m = run_metrics(summary, sc);
   EXPECT_EQ(m.detected_pairs, 2);
+  EXPECT_EQ(m.early_detections, 1);  // agent 4 at 0.5 s, its attack starting at 1 s
+  EXPECT_EQ(m.pre_attack_links, 5);  // agent 4's links; agent 5 attacks from t = 0
   EXPECT_EQ(m.true_pairs, 9);
   EXPECT_EQ(m.false_alarms, 1);
   EXPECT_EQ(m.missed, 1);
@@ -350,7 +374,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
   CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}, {}};
   RunRecord ok, failed;
   ok.values = {{"network.dos", {{"windows", {{1, 2}}}}}};
-  ok.metrics = RunMetrics{{4}, 3, 4, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff", std::nullopt};
+  ok.metrics = RunMetrics{{4}, 3, 0, 4, 2, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff", std::nullopt};
   ok.wall_time_s = 0.5;
   failed.run = failed.point = 1;
   failed.seed = 18446744073709551615ull;
@@ -363,13 +387,20 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
   std::getline(lines, row0);
   std::getline(lines, row1);
   EXPECT_EQ(header.substr(0, 38), "run,point,repetition,seed,network.dos,");
-  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,4,0,5,0,1,1.5,2,0.1,ff,,0.5)");
-  EXPECT_EQ(row1, R"(1,1,0,18446744073709551615,"""a \""b\""""",,,,,,,,,,,,"boom, with comma",0)");
+  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,0,4,2,0,5,0,1,1.5,2,0.1,ff,,0.5)");
+  EXPECT_EQ(row1,
+            R"(1,1,0,18446744073709551615,"""a \""b\""""",,,,,,,,,,,,,,"boom, with comma",0)");
   const auto summary = campaign_summary(info, {ok, failed});
   ASSERT_EQ(summary["points"].size(), 2u);
   EXPECT_EQ(summary["points"][0]["metrics"]["detection_rate"]["mean"], 0.75);
   EXPECT_EQ(summary["points"][0]["metrics"]["detection_rate"]["interval"], "wilson");
   EXPECT_EQ(summary["points"][0]["metrics"]["false_alarm_rate"]["trials"], 10.0);
+  // Early detections count as false alarms over every link direction that could raise one:
+  // the 2 x 5 cooperative directions and the 2 links of adversaries that start late.
+  EXPECT_EQ(summary["points"][0]["metrics"]["false_alarm_rate_with_early"]["trials"], 12.0);
+  const auto& alarms = summary["points"][0]["metrics"]["false_alarms"];
+  EXPECT_EQ(alarms["interval"], "poisson");
+  EXPECT_EQ(alarms["ci95"][0], 0.0);
   EXPECT_EQ(summary["points"][1]["failures"], 1);
   EXPECT_TRUE(summary["points"][1]["metrics"]["detection_rate"]["mean"].is_null());
 }
@@ -431,7 +462,7 @@ TEST(RunRecord, SerializesLosslessly) {
   r.seed = 18446744073709551615ull;
   r.values = {{"a.b", {{"c", 1}}}};
   r.metrics =
-      RunMetrics{{1, 2}, 1, 2, 3, 4, 5, false, std::nullopt, 0.1, 1.0 / 3, "f", std::nullopt};
+      RunMetrics{{1, 2}, 1, 6, 2, 7, 3, 4, 5, false, std::nullopt, 0.1, 1.0 / 3, "f", std::nullopt};
   r.error = "";
   r.wall_time_s = 0.125;
   r.scenario = "{\"x\":1}";

@@ -84,6 +84,11 @@ void plot(const PlotArgs& a) {
   if (!a.roc && a.y.empty())
     throw core::InputError(core::kCommandLine, "--y",
                            "expected a metric of summary.json (or --roc)");
+  if (a.roc && a.x.rfind("detector.threshold.", 0) != 0)
+    throw core::InputError(core::kCommandLine, "--x",
+                           "--roc needs a swept threshold parameter (a path under "
+                           "detector.threshold., such as detector.threshold.value), got \"" +
+                               a.x + "\"");
   const char* python = std::getenv("RESCUE_PYTHON") ? std::getenv("RESCUE_PYTHON") : RESCUE_PYTHON;
   std::vector<std::string> args = {python, RESCUE_PLOT_SCRIPT, "campaign", a.dir, "--x", a.x};
   if (!a.y.empty()) args.insert(args.end(), {"--y", a.y});

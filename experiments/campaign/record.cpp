@@ -40,6 +40,10 @@ RunMetrics run_metrics(const ordered_json& summary, const Scenario& scenario) {
     const auto it = start.find(d.at("suspect").get<int>());
     if (it == start.end()) continue;  // a false alarm, counted by the run
     const double t = d.at("time").get<double>();
+    if (t < it->second) {  // it was not attacking yet: not a detection of its attack
+      ++m.early_detections;
+      continue;
+    }
     ++m.detected_pairs;
     first = std::min(first, t);
     delay_sum += t - it->second;
@@ -49,6 +53,10 @@ RunMetrics run_metrics(const ordered_json& summary, const Scenario& scenario) {
     m.mean_time_to_detection = delay_sum / m.detected_pairs;
   }
   m.true_pairs = summary.at("adversary_links").get<int>();
+  const auto links_each = summary.at("adversary_links_each").get<std::vector<int>>();
+  for (std::size_t k = 0; k < m.adversaries.size() && k < links_each.size(); ++k)
+    if (const auto it = start.find(m.adversaries[k]); it != start.end() && it->second > 0)
+      m.pre_attack_links += links_each[k];
   m.cooperative_links = summary.at("cooperative_links").get<int>();
   m.false_alarms = summary.at("false_alarms").get<int>();
   m.missed = static_cast<int>(summary.at("missed").size());
@@ -61,7 +69,9 @@ RunMetrics run_metrics(const ordered_json& summary, const Scenario& scenario) {
 ordered_json metrics_to_json(const RunMetrics& m) {
   ordered_json j = {{"adversaries", m.adversaries},
                     {"detected_pairs", m.detected_pairs},
+                    {"early_detections", m.early_detections},
                     {"true_pairs", m.true_pairs},
+                    {"pre_attack_links", m.pre_attack_links},
                     {"false_alarms", m.false_alarms},
                     {"cooperative_links", m.cooperative_links},
                     {"missed", m.missed},
@@ -78,7 +88,9 @@ RunMetrics metrics_from_json(const ordered_json& j) {
   RunMetrics m;
   m.adversaries = j.at("adversaries").get<std::vector<int>>();
   m.detected_pairs = j.at("detected_pairs").get<int>();
+  m.early_detections = j.at("early_detections").get<int>();
   m.true_pairs = j.at("true_pairs").get<int>();
+  m.pre_attack_links = j.at("pre_attack_links").get<int>();
   m.false_alarms = j.at("false_alarms").get<int>();
   m.cooperative_links = j.at("cooperative_links").get<int>();
   m.missed = j.at("missed").get<int>();

@@ -16,14 +16,17 @@ namespace rescue::experiments {
 
 struct RunMetrics {
   std::vector<int> adversaries;
-  int detected_pairs = 0;     // (cooperative detector, adversary) pairs detected
+  int detected_pairs = 0;     // detections of an adversary once its attack had started
+  int early_detections = 0;   // detections of an adversary before its attack started
   int true_pairs = 0;         // links between an adversary and a cooperative agent that existed
+  int pre_attack_links = 0;   // those of adversaries whose attack starts after t = 0: where an
+                              // early detection could happen
   int false_alarms = 0;       // detections of a cooperative agent
   int cooperative_links = 0;  // links between two cooperative agents that existed
   int missed = 0;             // adversaries still linked to a cooperative agent at the horizon
   bool isolated_all = false;  // no adversary missed
-  std::optional<double> first_detection_time;    // first detection of an adversary, s
-  std::optional<double> mean_time_to_detection;  // over detected pairs: time - attack start, s
+  std::optional<double> first_detection_time;    // first detection of an attacking adversary, s
+  std::optional<double> mean_time_to_detection;  // over detected pairs: time - attack start >= 0
   double cooperative_consensus_error = 0;
   std::string fingerprint;
   // The theorem checks of the run's scenario, in report order, when the campaign asks for

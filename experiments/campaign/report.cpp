@@ -16,7 +16,9 @@ using nlohmann::ordered_json;
 
 constexpr const char* kMetricColumns[] = {"adversaries",
                                           "detected_pairs",
+                                          "early_detections",
                                           "true_pairs",
+                                          "pre_attack_links",
                                           "false_alarms",
                                           "cooperative_links",
                                           "missed",
@@ -65,7 +67,9 @@ std::string join_ids(const std::vector<int>& ids) {
 std::vector<std::string> metric_fields(const RunMetrics& m) {
   return {join_ids(m.adversaries),
           std::to_string(m.detected_pairs),
+          std::to_string(m.early_detections),
           std::to_string(m.true_pairs),
+          std::to_string(m.pre_attack_links),
           std::to_string(m.false_alarms),
           std::to_string(m.cooperative_links),
           std::to_string(m.missed),
@@ -104,14 +108,36 @@ ordered_json mean(const std::vector<double>& samples) {
   return j;
 }
 
+// The mean count per run with its exact Poisson interval (never below zero).
+ordered_json count(double total, double runs) {
+  ordered_json j = {{"interval", "poisson"}, {"total", total}, {"runs", runs}};
+  if (runs > 0) {
+    const Interval ci = poisson95(total, runs);
+    j["mean"] = total / runs;
+    j["ci95"] = {ci.lo, ci.hi};
+  } else {
+    j["mean"] = nullptr;
+    j["ci95"] = nullptr;
+  }
+  return j;
+}
+
 using Getter = std::function<std::optional<double>(const RunMetrics&)>;
+
+const std::vector<std::pair<const char*, std::function<int(const RunMetrics&)>>>& count_metrics() {
+  static const std::vector<std::pair<const char*, std::function<int(const RunMetrics&)>>> metrics =
+      {
+          {"detected_pairs", [](const RunMetrics& m) { return m.detected_pairs; }},
+          {"early_detections", [](const RunMetrics& m) { return m.early_detections; }},
+          {"true_pairs", [](const RunMetrics& m) { return m.true_pairs; }},
+          {"false_alarms", [](const RunMetrics& m) { return m.false_alarms; }},
+          {"missed", [](const RunMetrics& m) { return m.missed; }},
+      };
+  return metrics;
+}
 
 const std::vector<std::pair<const char*, Getter>>& mean_metrics() {
   static const std::vector<std::pair<const char*, Getter>> metrics = {
-      {"detected_pairs", [](const RunMetrics& m) { return double(m.detected_pairs); }},
-      {"true_pairs", [](const RunMetrics& m) { return double(m.true_pairs); }},
-      {"false_alarms", [](const RunMetrics& m) { return double(m.false_alarms); }},
-      {"missed", [](const RunMetrics& m) { return double(m.missed); }},
       {"first_detection_time", [](const RunMetrics& m) { return m.first_detection_time; }},
       {"mean_time_to_detection", [](const RunMetrics& m) { return m.mean_time_to_detection; }},
       {"cooperative_consensus_error",
@@ -142,9 +168,12 @@ void add_check_rates(ordered_json& j, const std::vector<std::string>& labels,
 
 ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
                            const std::vector<std::string>& checks) {
-  double detected = 0, exposed = 0, alarms = 0, alarm_chances = 0, alarmed_runs = 0, isolated = 0;
+  double detected = 0, early = 0, early_chances = 0, exposed = 0, alarms = 0, alarm_chances = 0,
+         alarmed_runs = 0, isolated = 0;
   for (const RunMetrics* m : runs) {
     detected += m->detected_pairs;
+    early += m->early_detections;
+    early_chances += m->pre_attack_links;
     exposed += m->true_pairs;
     alarms += m->false_alarms;
     alarm_chances += 2.0 * m->cooperative_links;  // each cooperative link, both directions
@@ -155,8 +184,17 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
   ordered_json j;
   j["detection_rate"] = rate(detected, exposed);
   j["false_alarm_rate"] = rate(alarms, alarm_chances);
+  // Early detections counted as false alarms: alarms on agents not attacking at the time,
+  // over the link directions where one could be raised (cooperative links both ways, the
+  // links of adversaries that start after t = 0 from the cooperative side).
+  j["false_alarm_rate_with_early"] = rate(alarms + early, alarm_chances + early_chances);
   j["false_alarm_run_rate"] = rate(alarmed_runs, n);
   j["isolation_rate"] = rate(isolated, n);
+  for (const auto& [name, get] : count_metrics()) {
+    double total = 0;
+    for (const RunMetrics* m : runs) total += get(*m);
+    j[name] = count(total, n);
+  }
   for (const auto& [name, get] : mean_metrics()) {
     std::vector<double> samples;
     for (const RunMetrics* m : runs)
@@ -208,13 +246,17 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
   j["sweep"] = info.sweep;
   j["intervals"] = {
       {"wilson",
-       std::string(
-           "95% Wilson score interval of a proportion: detection_rate = detected_pairs / "
-           "true_pairs and false_alarm_rate = false_alarms / (2 cooperative_links), pooled over "
-           "the point's runs; false_alarm_run_rate and isolation_rate per run") +
+       std::string("95% Wilson score interval of a proportion: detection_rate = detected_pairs / "
+                   "true_pairs, false_alarm_rate = false_alarms / (2 cooperative_links) and "
+                   "false_alarm_rate_with_early = (false_alarms + early_detections) / (2 "
+                   "cooperative_links + pre_attack_links), pooled over the point's runs; "
+                   "false_alarm_run_rate and isolation_rate per run") +
            (info.checks.empty() ? ""
                                 : "; check:LABEL = runs where the theorem check holds / runs "
                                   "where it applies (holds or violated)")},
+      {"poisson",
+       "exact (Garwood) 95% Poisson interval of the mean count per run: detected_pairs, "
+       "early_detections, true_pairs, false_alarms, missed; never below zero"},
       {"student_t",
        "95% Student t interval of a mean over the point's runs that have a value: mean +- "
        "t(0.975, n-1) sd / sqrt(n)"}};

@@ -18,7 +18,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr const char* kFormat = "rescue-campaign-results 1";
+// 2: early_detections, and detections before an attack's start no longer in detected_pairs.
+constexpr const char* kFormat = "rescue-campaign-results 2";
 
 constexpr const char* kSchema = R"(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);

@@ -1,6 +1,7 @@
 #include "experiments/campaign/stats.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 
@@ -31,6 +32,13 @@ MeanEstimate student_t95(const std::vector<double>& x) {
   const double half = boost::math::quantile(t, 0.975) * e.sd / std::sqrt(static_cast<double>(e.n));
   e.ci95 = {e.mean - half, e.mean + half};
   return e;
+}
+
+Interval poisson95(double total, double runs) {
+  const double lo =
+      total > 0 ? boost::math::quantile(boost::math::chi_squared(2 * total), 0.025) / 2 : 0.0;
+  const double hi = boost::math::quantile(boost::math::chi_squared(2 * total + 2), 0.975) / 2;
+  return {lo / runs, hi / runs};
 }
 
 }  // namespace rescue::experiments

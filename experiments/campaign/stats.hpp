@@ -1,6 +1,6 @@
 #pragma once
 // 95% intervals for campaign summaries: Wilson score intervals for proportions,
-// Student t intervals for means.
+// exact Poisson intervals for the mean of a count, Student t intervals for means.
 #include <cstddef>
 #include <vector>
 
@@ -20,5 +20,10 @@ struct MeanEstimate {
 };
 
 MeanEstimate student_t95(const std::vector<double>& samples);  // samples non-empty
+
+// The mean count per run of `total` events over `runs` runs (runs > 0), with the exact
+// (Garwood 1936) Poisson interval: [chi2(0.025; 2 total) / 2, chi2(0.975; 2 total + 2) / 2]
+// / runs. Never below zero; its lower bound is 0 when total is 0.
+Interval poisson95(double total, double runs);
 
 }  // namespace rescue::experiments

@@ -61,10 +61,15 @@ ordered_json outcome(const Scenario& sc, const events::Context& c,
   ordered_json missed = ordered_json::array();
   const auto& cut = c.network().isolated();
   int adversary_links = 0, cooperative_links = 0;
+  const std::vector<int> adversaries = sc.adversaries();
+  std::vector<int> links_of(adversaries.size(), 0);  // per adversary, in "adversaries" order
   for (const auto& e : c.network().ever_base()) {
     const int bad = spec.malicious(e.i) + spec.malicious(e.j);
     adversary_links += bad == 1;
     cooperative_links += bad == 0;
+    if (bad != 1) continue;
+    const int a = spec.malicious(e.i) ? e.i : e.j;
+    ++links_of[std::lower_bound(adversaries.begin(), adversaries.end(), a) - adversaries.begin()];
   }
   for (int a : sc.adversaries()) {
     bool exposed = false;
@@ -86,6 +91,7 @@ ordered_json outcome(const Scenario& sc, const events::Context& c,
   j["false_alarms"] = false_alarms;
   j["missed"] = missed;
   j["adversary_links"] = adversary_links;
+  j["adversary_links_each"] = links_of;
   j["cooperative_links"] = cooperative_links;
   j["cooperative_consensus_error"] = hi >= lo ? hi - lo : 0.0;
   return j;

@@ -101,23 +101,27 @@ def _detection_times(campaign_dir, x):
 
 def roc_figure(campaign_dir, x, stem):
     summary = read_summary(campaign_dir)
-    _check(summary, x, ["detection_rate", "false_alarm_rate"])
+    # Alarms on agents behaving cooperatively at the time: detections of a cooperative agent
+    # and detections of an adversary before its attack started (summary stores of format 2).
+    alarm = "false_alarm_rate_with_early"
+    _check(summary, x, ["detection_rate", alarm])
     groups, numeric = _groups(summary, x)
     fig, (roc, ttd) = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, points in groups:
         pts = [p for p in points
                if p["metrics"]["detection_rate"]["mean"] is not None
-               and p["metrics"]["false_alarm_rate"]["mean"] is not None]
+               and p["metrics"][alarm]["mean"] is not None]
         if not pts:
             continue
-        fa = [p["metrics"]["false_alarm_rate"] for p in pts]
+        fa = [p["metrics"][alarm] for p in pts]
         dr = [p["metrics"]["detection_rate"] for p in pts]
         xs, ys = [m["mean"] for m in fa], [m["mean"] for m in dr]
         roc.errorbar(xs, ys, xerr=_errors(fa), yerr=_errors(dr), marker="o", ms=4, capsize=2, lw=1.0, label=label or None)
         for xv, yv, p in zip(xs, ys, pts):
             roc.annotate(_label(p["values"][x]), (xv, yv), fontsize=6, xytext=(3, -8), textcoords="offset points")
-    roc.set_xlabel("false-alarm rate (false alarms / cooperative link directions)")
-    roc.set_ylabel("detection rate (detected / existing attacker links)")
+    roc.set_xlabel("false-alarm rate (alarms on agents not attacking at the time,\n"
+                   "early detections of adversaries included, / link directions)")
+    roc.set_ylabel("detection rate (detected after the attack's start\n/ existing attacker links)")
     roc.set_xlim(left=-0.02)
     roc.set_ylim(-0.02, 1.02)
     roc.set_title(f"ROC over {x} (95% Wilson intervals)", fontsize=9)
@@ -133,7 +137,7 @@ def roc_figure(campaign_dir, x, stem):
     if shown:
         ttd.boxplot([d for _, d in shown], labels=[_label(v) for v, _ in shown], showmeans=True)
     ttd.set_xlabel(x)
-    ttd.set_ylabel("time to detection (s)\n(per run: mean over detected attacker links)")
+    ttd.set_ylabel("time to detection (s) from the attack's start\n(per run: mean over detected attacker links)")
     ttd.set_title("time-to-detection distribution", fontsize=9)
     ttd.grid(alpha=0.3)
     fig.suptitle(f"{summary['campaign']}: {summary['finished']} runs", fontsize=10)
