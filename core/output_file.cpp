@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
@@ -20,38 +21,60 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Temporaries a signal handler may remove: fixed storage, no allocation, so the
-// handler only reads flags and calls unlink(2) (async-signal-safe).
+// What a signal handler removes: temporaries (unlink) and directories a run created
+// (rmdir, so only if empty). Fixed storage, no allocation: the handler only reads flags
+// and calls async-signal-safe functions.
 constexpr int kSlots = 64;
 constexpr std::size_t kMaxPath = 4096;
-std::array<std::array<char, kMaxPath>, kSlots> temp_paths;
-std::array<std::atomic<int>, kSlots> slot_state;  // 0 free, 1 being written, 2 registered
+std::array<std::array<char, kMaxPath>, kSlots> slot_paths;
+// 0 free, 1 being written, 2 a temporary file, 3 a directory to remove if empty.
+std::array<std::atomic<int>, kSlots> slot_state;
+std::atomic<unsigned> temp_counter{0};
 
-int register_temporary(const std::string& path) {
+int register_slot(const std::string& path, int kind) {
   if (path.size() >= kMaxPath) return -1;
   for (int k = 0; k < kSlots; ++k) {
     int expected = 0;
     if (!slot_state[k].compare_exchange_strong(expected, 1)) continue;
-    std::memcpy(temp_paths[k].data(), path.c_str(), path.size() + 1);
-    slot_state[k].store(2);
+    std::memcpy(slot_paths[k].data(), path.c_str(), path.size() + 1);
+    slot_state[k].store(kind);
     return k;
   }
   return -1;
 }
 
-void unregister_temporary(int slot) {
+void unregister_slot(int slot) {
   if (slot >= 0) slot_state[slot].store(0);
 }
 
 extern "C" void remove_temporaries_and_die(int signal) {
   for (int k = 0; k < kSlots; ++k)
-    if (slot_state[k].load() == 2) ::unlink(temp_paths[k].data());
+    if (slot_state[k].load() == 2) ::unlink(slot_paths[k].data());
+  for (int k = 0; k < kSlots; ++k)  // directories in registration order: innermost first
+    if (slot_state[k].load() == 3) ::rmdir(slot_paths[k].data());
   ::signal(signal, SIG_DFL);
   ::raise(signal);
 }
 
 std::string why(int error) {
   return std::strerror(error);
+}
+
+// Where a symbolic link leads, to write there rather than replace the link; nullopt for a
+// link through /proc (/dev/stdout -> /proc/self/fd/1): such a target is written in place,
+// since renaming onto the file behind a descriptor would cut the descriptor off.
+std::optional<fs::path> link_target(const fs::path& link) {
+  fs::path p = link;
+  for (int hop = 0; hop < 40; ++hop) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) return p;
+    fs::path next = fs::read_symlink(p, ec);
+    if (ec) return p;
+    if (next.is_relative()) next = p.parent_path() / next;
+    if (next.lexically_normal().string().rfind("/proc/", 0) == 0) return std::nullopt;
+    p = next;
+  }
+  return p;  // a loop: stat fails on it below
 }
 
 }  // namespace
@@ -61,10 +84,11 @@ OutputFile::OutputFile(std::string path, std::string option)
   if (path_.empty() || path_.back() == '/')
     throw InputError(kCommandLine, option_, "expected a file name, got \"" + path_ + "\"");
   struct stat st {};
+  std::optional<fs::path> resolved = link_target(path_);
   const bool exists = ::stat(path_.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode))
     throw InputError(path_, option_, "is a directory (expected a file name)");
-  if (exists && (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode))) {
+  if (exists && (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode) || !resolved)) {
     // O_NONBLOCK: a FIFO without a reader fails with ENXIO instead of blocking forever.
     const int probe = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (probe < 0)
@@ -76,21 +100,30 @@ OutputFile::OutputFile(std::string path, std::string option)
     if (!out_) throw InputError(path_, option_, "cannot open for writing");
     return;
   }
+  if (!resolved) throw InputError(path_, option_, "a link through /proc to nothing that exists");
   if (exists && !S_ISREG(st.st_mode))
     throw InputError(path_, option_, "is neither a regular file, a FIFO nor a character device");
-  const fs::path target(path_);
+  target_ = resolved->string();  // the link's target, never the link itself
+  const fs::path target(target_);
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   struct stat dst {};
   if (::stat(dir.c_str(), &dst) != 0 || !S_ISDIR(dst.st_mode))
     throw InputError(path_, option_, "directory " + dir.string() + " does not exist");
-  std::string hidden(".");  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + string
-  hidden.append(target.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  // In a sticky directory (/tmp) only the owner of the file or of the directory may
+  // replace the file: the rename at the end would fail after all the work.
+  const uid_t me = ::geteuid();
+  if (exists && (dst.st_mode & S_ISVTX) && me != 0 && st.st_uid != me && dst.st_uid != me)
+    throw InputError(path_, option_,
+                     "cannot be replaced: it belongs to another user in a sticky directory");
+  // A short name of its own: a temporary named after the file could pass NAME_MAX.
+  const std::string hidden = ".rescue-" + std::to_string(::getpid()) + "-" +
+                             std::to_string(temp_counter.fetch_add(1)) + ".tmp";
   temp_ = (dir / hidden).string();
-  slot_ = register_temporary(temp_);
+  slot_ = register_slot(temp_, 2);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     const int error = errno;
-    unregister_temporary(slot_);
+    unregister_slot(slot_);
     throw InputError(path_, option_, "cannot create a file in " + dir.string() + ": " + why(error));
   }
 }
@@ -99,7 +132,7 @@ OutputFile::~OutputFile() {
   if (committed_ || temp_.empty()) return;
   out_.close();
   ::unlink(temp_.c_str());
-  unregister_temporary(slot_);
+  unregister_slot(slot_);
 }
 
 void OutputFile::commit() {
@@ -112,15 +145,15 @@ void OutputFile::commit() {
     return;
   }
   std::error_code ec;
-  if (written) fs::rename(temp_, path_, ec);
+  if (written) fs::rename(temp_, target_, ec);
   if (!written || ec) {
     ::unlink(temp_.c_str());
-    unregister_temporary(slot_);
+    unregister_slot(slot_);
     committed_ = true;
     throw std::runtime_error("cannot write " + path_ + ": " +
                              (written ? ec.message() : std::string("write failed")));
   }
-  unregister_temporary(slot_);
+  unregister_slot(slot_);
   committed_ = true;
 }
 
@@ -144,12 +177,22 @@ std::vector<std::string> make_output_directory(const std::string& dir, const std
   return created;
 }
 
+int remove_on_signal_if_empty(const std::string& dir) {
+  return register_slot(fs::absolute(dir).string(), 3);
+}
+
+void forget_on_signal(int slot) {
+  unregister_slot(slot);
+}
+
 void refuse_same_file(const std::vector<std::pair<std::string, std::string>>& files) {
   for (std::size_t a = 0; a < files.size(); ++a)
     for (std::size_t b = a + 1; b < files.size(); ++b) {
       std::error_code ec1, ec2;
-      const auto pa = fs::weakly_canonical(files[a].first, ec1);
-      const auto pb = fs::weakly_canonical(files[b].first, ec2);
+      // Absolute first: weakly_canonical leaves a relative path whose first part does not
+      // exist yet relative, so "x.csv" and "./x.csv" would not compare equal.
+      const auto pa = fs::weakly_canonical(fs::absolute(files[a].first, ec1), ec1);
+      const auto pb = fs::weakly_canonical(fs::absolute(files[b].first, ec2), ec2);
       std::error_code ec3;
       const bool same =
           (!ec1 && !ec2 && pa == pb) || fs::equivalent(files[a].first, files[b].first, ec3);
@@ -193,7 +236,9 @@ void remove_temporaries_on_signal() {
   struct sigaction action {};
   action.sa_handler = remove_temporaries_and_die;
   sigemptyset(&action.sa_mask);
-  for (const int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGXFSZ, SIGUSR1, SIGUSR2,
+                      SIGVTALRM, SIGPROF})
+    ::sigaction(s, &action, nullptr);
 }
 
 }  // namespace rescue::core

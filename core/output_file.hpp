@@ -3,9 +3,11 @@
 // at all, never left half-written.
 //
 // A regular file (new, or to be replaced) is written under a temporary name beside
-// it, ".NAME.tmp.PID", and renamed into place by commit(). A FIFO or a character
-// device (/dev/null, a pipe into another program) is written in place: a rename
-// would replace the node with a regular file. Everything else is refused.
+// it, ".rescue-PID-K.tmp", and renamed into place by commit(). A symbolic link is
+// followed: its target is written, the link is never replaced. A FIFO or a character
+// device (/dev/null, a pipe into another program), or a link through /proc
+// (/dev/stdout), is written in place: a rename would replace the node with a regular
+// file. Everything else is refused.
 #include <fstream>
 #include <string>
 #include <utility>
@@ -32,7 +34,7 @@ class OutputFile {
   void commit();
 
  private:
-  std::string path_, option_, temp_;  // temp_ empty when written in place
+  std::string path_, option_, target_, temp_;  // temp_ empty when written in place
   std::ofstream out_;
   int slot_ = -1;  // in the signal-time registry of temporaries
   bool committed_ = false;
@@ -56,8 +58,15 @@ void refuse_same_file(const std::vector<std::pair<std::string, std::string>>& fi
 // as the four characters \xNN.
 std::string utf8_path(const std::string& path);
 
-// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every uncommitted
-// temporary output file, then end the process by the same signal.
+// Installs handlers for the terminating signals (SIGINT, SIGTERM, SIGHUP, SIGQUIT,
+// SIGPIPE, SIGALRM, SIGXFSZ, SIGUSR1, SIGUSR2, SIGVTALRM, SIGPROF) that remove every
+// uncommitted temporary output file and the directories registered below, then end the
+// process by the same signal.
 void remove_temporaries_on_signal();
+
+// A directory the work created, removed (if empty) should a signal end the process;
+// returns a slot for forget_on_signal (-1 when the registry is full).
+int remove_on_signal_if_empty(const std::string& dir);
+void forget_on_signal(int slot);
 
 }  // namespace rescue::core

@@ -68,6 +68,12 @@ TEST(OutputPaths, EachRuleIsCheckedBeforeTheRun) {
       {" --trace " + d + "t.jsonl --residuals " + d + "adir/../t.jsonl",
        "--residuals: names the same file as --trace"},
       {" --trace " + kScenario, "--trace: names the same file as the scenario"},
+      // Spellings of one new file: relative against absolute, through "..".
+      {" --trace " + fs::relative(dir / "n.csv").string() + " --samples " + d +
+           "n.csv --sample-dt 0.5",
+       "--samples: names the same file as --trace"},
+      {" --out " + d + "new --trace " + d + "adir/../new/./summary.json",
+       "--out: names the same file as --trace"},
       {" --out " + d + "o --trace " + d + "o/summary.json",
        "--out: names the same file as --trace"},
   };
@@ -148,14 +154,35 @@ TEST(OutputPaths, AFifoIsWrittenInPlaceNeverReplaced) {
   EXPECT_EQ(extra_files(dir, {"trace.fifo", "t.jsonl"}), std::vector<std::string>{});
 }
 
-// SIGTERM and SIGINT in the middle of a run: the process ends by the signal and leaves
-// neither the outputs nor their .tmp.PID temporaries.
+// A symbolic link is followed: its target gets the output, the link stays a link. A link
+// through /proc (what /dev/stdout is) is written in place: renaming onto the file behind
+// the descriptor would cut the descriptor off.
+TEST(OutputPaths, ASymbolicLinkIsFollowedNeverReplaced) {
+  const auto dir = scratch("output_paths_links");
+  fs::create_symlink("target.jsonl", dir / "link.jsonl");
+  ASSERT_EQ(run_rescue("run " + kScenario + " --trace " + (dir / "link.jsonl").string()).status, 0);
+  EXPECT_TRUE(fs::is_symlink(dir / "link.jsonl"));
+  ASSERT_EQ(run_rescue("run " + kScenario + " --trace " + (dir / "plain.jsonl").string()).status,
+            0);
+  EXPECT_EQ(slurp(dir / "target.jsonl"), slurp(dir / "plain.jsonl"));
+
+  fs::create_symlink("/proc/self/fd/1", dir / "stdout");
+  const auto r = run_rescue("run " + kScenario + " --trace " + (dir / "stdout").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "stdout"));
+  EXPECT_EQ(extra_files(dir, {"link.jsonl", "target.jsonl", "plain.jsonl", "stdout"}),
+            std::vector<std::string>{});
+}
+
+// SIGTERM, SIGINT and SIGHUP in the middle of a run: the process ends by the signal and
+// leaves neither the outputs, nor their .rescue-PID-K.tmp temporaries, nor the --out
+// directory it created.
 TEST(OutputPaths, ASignalLeavesNoTemporaryFile) {
   const auto dir = scratch("output_paths_signal");
   auto long_run = read_json(paper("example1.json"));
   long_run["horizon"] = 20000.0;  // seconds of work, so the signal lands mid-run
   { std::ofstream(dir / "long.json") << long_run.dump(); }
-  for (const int sig : {SIGTERM, SIGINT}) {
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
     SCOPED_TRACE(sig);
     const std::string trace = (dir / "t.jsonl").string(), samples = (dir / "s.csv").string();
     const pid_t child = ::fork();
@@ -163,10 +190,13 @@ TEST(OutputPaths, ASignalLeavesNoTemporaryFile) {
     if (child == 0) {
       ::freopen("/dev/null", "w", stdout);
       ::execl(RESCUE_BINARY, RESCUE_BINARY, "run", (dir / "long.json").c_str(), "--trace",
-              trace.c_str(), "--samples", samples.c_str(), "--sample-dt", "0.5", nullptr);
+              trace.c_str(), "--samples", samples.c_str(), "--sample-dt", "0.5", "--out",
+              (dir / "new" / "out").c_str(), nullptr);
       ::_exit(127);
     }
-    const std::string temp = (dir / ".t.jsonl.tmp.").string() + std::to_string(child);
+    // The first temporary the run opens (DIR/summary.json's), in the --out directory.
+    const std::string temp =
+        (dir / "new" / "out" / ".rescue-").string() + std::to_string(child) + "-0.tmp";
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(temp) && std::chrono::steady_clock::now() < give_up)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));

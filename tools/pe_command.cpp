@@ -34,7 +34,7 @@ void run_pe(const PeArgs& a) {
   for (int i : adversaries)
     if (i < 0 || i >= sc.simulation->agents())
       throw core::InputError(
-          "", "--adversaries",
+          core::kCommandLine, "--adversaries",
           "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
   const auto pieces = experiments::switching_signal(sc, a.isolations);
   std::vector<double> grid;

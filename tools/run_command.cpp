@@ -27,9 +27,12 @@ struct RunArgs {
 class OutDirectory {
  public:
   explicit OutDirectory(const std::string& dir) {
-    if (!dir.empty()) created_ = core::make_output_directory(dir, "--out");
+    if (dir.empty()) return;
+    created_ = core::make_output_directory(dir, "--out");
+    for (const auto& p : created_) slots_.push_back(core::remove_on_signal_if_empty(p));
   }
   ~OutDirectory() {
+    for (int slot : slots_) core::forget_on_signal(slot);
     std::error_code ec;
     if (!kept_)
       for (const auto& p : created_) std::filesystem::remove(p, ec);  // only if empty
@@ -38,6 +41,7 @@ class OutDirectory {
 
  private:
   std::vector<std::string> created_;  // innermost first
+  std::vector<int> slots_;
   bool kept_ = false;
 };
 
@@ -57,7 +61,7 @@ void run_scenario_file(const RunArgs& a) {
                         static_cast<double>(events::from_seconds(a.sample_dt));
     if (rows > experiments::kMaxSampleRows)
       throw core::InputError(
-          "", "--sample-dt",
+          core::kCommandLine, "--sample-dt",
           "would write " + std::to_string(static_cast<long long>(rows)) +
               " sample rows over the horizon, more than the limit of " +
               std::to_string(static_cast<long long>(experiments::kMaxSampleRows)) +

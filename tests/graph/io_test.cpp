@@ -78,7 +78,7 @@ TEST_F(GraphFiles, RoundTripEveryFormat) {
   EXPECT_EQ(read_graph_file((dir_ / "e.json").string()).nodes, 3);
   // no temporary files left behind
   for (const auto& entry : fs::directory_iterator(dir_))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos);
+    EXPECT_NE(entry.path().filename().string().rfind(".rescue-", 0), 0u) << entry.path();
 }
 
 TEST_F(GraphFiles, NpyDtypes) {
