@@ -119,4 +119,13 @@ std::vector<std::string> dot_node_order(const std::string& text) {
   return order;
 }
 
+int dot_nesting_depth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  for (const Token& t : tokens(text)) {
+    if (is(t, "{") || is(t, "[")) deepest = std::max(deepest, ++depth);
+    if (is(t, "}") || is(t, "]")) --depth;
+  }
+  return deepest;
+}
+
 }  // namespace rescue::graph::detail

@@ -1,6 +1,8 @@
 // The DOT reader: Boost.Graph's DOT parser for the syntax, our rules for the ids.
+#include <algorithm>
 #include <boost/graph/graphviz.hpp>
 #include <map>
+#include <set>
 
 #include "core/input_error.hpp"
 #include "graph/dot_order.hpp"
@@ -13,7 +15,13 @@ namespace dot = boost::read_graphviz_detail;
 
 namespace {
 
+constexpr int kMaxNesting = 256;  // subgraphs and attribute lists within one another
+
 dot::parser_result parse_with_boost(const std::string& text, const std::string& name) {
+  if (const int depth = detail::dot_nesting_depth(text); depth > kMaxNesting)
+    throw InputError(name, "",
+                     "subgraphs nested " + std::to_string(depth) + " deep (limit " +
+                         std::to_string(kMaxNesting) + ")");
   dot::parser_result r;
   try {
     dot::parse_graphviz_from_string(text, r, /*want_directed=*/false);
@@ -48,13 +56,17 @@ Graph parse_dot(const std::string& text, const std::string& name) {
   const auto vertex = detail::number_nodes(declared_nodes(r, text, name), name);
   Graph g{static_cast<int>(vertex.size()), {}};
   std::vector<std::string> where;
+  std::set<std::pair<int, int>> merged;  // a strict graph merges repeated edges
   for (std::size_t k = 0; k < r.edges.size(); ++k) {
     const auto& e = r.edges[k];
+    const int a = vertex.at(e.source.name), b = vertex.at(e.target.name);
+    if (r.graph_is_strict && a != b && !merged.emplace(std::min(a, b), std::max(a, b)).second)
+      continue;
     const std::string at =
         "edge " + std::to_string(k) + " (" + e.source.name + " -- " + e.target.name + ")";
     if (const auto w = e.props.find("weight"); w != e.props.end())
       detail::check_unit_weight(w->second, name, at);
-    add_checked_edge(g, vertex.at(e.source.name), vertex.at(e.target.name), name, at);
+    add_checked_edge(g, a, b, name, at);
     where.push_back(at);
   }
   finish_edges(g, name, where);

@@ -1,6 +1,8 @@
 #include "graph/io_rules.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 
 #include "core/input_error.hpp"
@@ -12,10 +14,11 @@ namespace {
 std::optional<long long> numeric_id(const std::string& id) {
   std::string digits = id;
   if (!digits.empty() && digits[0] == 'n') digits.erase(0, 1);
-  if (digits.empty() || digits.size() > 12) return std::nullopt;
-  if (digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
   if (digits.size() > 1 && digits[0] == '0') return std::nullopt;
-  return std::stoll(digits);
+  // A decimal of any length is a number: one too large to hold is out of range.
+  return digits.size() > 12 ? std::numeric_limits<long long>::max() : std::stoll(digits);
 }
 
 std::string quoted(const std::string& id) {
@@ -31,11 +34,15 @@ std::map<std::string, int> number_nodes(const std::vector<std::string>& declared
   std::size_t numeric = 0;
   for (const auto& id : declared) numeric += numeric_id(id).has_value();
   if (numeric != 0 && numeric != declared.size()) {
-    for (const auto& id : declared)
-      if (numeric_id(id).has_value() != numeric_id(declared.front()).has_value())
-        throw core::InputError(file, quoted(id),
-                               "node ids mix numbers and names (expected all numeric ids "
-                               "0..N-1, or all names, numbered in declaration order)");
+    const auto first = [&](bool is_number) {
+      return *std::find_if(declared.begin(), declared.end(), [&](const std::string& id) {
+        return numeric_id(id).has_value() == is_number;
+      });
+    };
+    throw core::InputError(file, quoted(first(false)),
+                           "a name among numeric node ids (such as \"" + first(true) +
+                               "\"): expected all numeric ids 0..N-1, or all names, numbered "
+                               "in declaration order");
   }
   std::vector<std::string> holder(declared.size());
   for (std::size_t k = 0; k < declared.size(); ++k) {
@@ -43,9 +50,8 @@ std::map<std::string, int> number_nodes(const std::vector<std::string>& declared
     const long long v = numeric ? *numeric_id(id) : static_cast<long long>(k);
     if (v >= n)
       throw core::InputError(file, quoted(id),
-                             "numeric node id " + std::to_string(v) + " out of range: the " +
-                                 std::to_string(n) + " nodes must be numbered exactly 0.." +
-                                 std::to_string(n - 1));
+                             "numeric node id " + id + " out of range: the " + std::to_string(n) +
+                                 " nodes must be numbered exactly 0.." + std::to_string(n - 1));
     if (!holder[v].empty())
       throw core::InputError(
           file, quoted(id),
@@ -61,8 +67,9 @@ void check_unit_weight(const std::string& weight, const std::string& file,
                        const std::string& where) {
   char* end = nullptr;
   const double w = std::strtod(weight.c_str(), &end);
+  const bool decimal = weight.find_first_not_of("0123456789+-.eE \t\n\r") == std::string::npos;
   const bool blank_tail = end && std::string(end).find_first_not_of(" \t\n\r") == std::string::npos;
-  if (weight.empty() || end == weight.c_str() || !blank_tail || w != 1.0)
+  if (weight.empty() || !decimal || end == weight.c_str() || !blank_tail || w != 1.0)
     throw core::InputError(file, where,
                            "edge weight \"" + weight +
                                "\" cannot be represented: graphs here are unweighted, so a "

@@ -161,12 +161,22 @@ TEST_F(GraphFiles, DotKeepsItsIds) {
   EXPECT_EQ(quoted.nodes, 3);
   EXPECT_EQ(quoted.edges, (core::EdgeList{{0, 1}, {1, 2}}));  // "b x" 0, a 1, cd 2
   EXPECT_EQ(read_graph_file(file("w1.dot", "graph G { 0 -- 1 [weight=1]; }")).edges.size(), 1u);
+  // A strict graph merges repeated edges, as DOT defines it.
+  EXPECT_EQ(read_graph_file(file("strict.dot", "strict graph { a -- b; b -- a; a -- b }")).edges,
+            (core::EdgeList{{0, 1}}));
 }
 
 TEST_F(GraphFiles, DotRefusesWhatItCannotKeep) {
   expect_error(file("gap.dot", "graph G { 1 -- 2; 2 -- 3; }"), "node \"3\"");
   expect_error(file("gap2.dot", "graph G { 1 -- 2; 2 -- 3; }"), "exactly 0..2");
-  expect_error(file("mix.dot", "graph G { 0 -- a; }"), "mix numbers and names");
+  expect_error(file("mix.dot", "graph G { 0 -- a; }"), "node \"a\": a name among numeric node ids");
+  expect_error(file("huge.dot", "graph G { 0 -- 99999999999999999999; }"),
+               "numeric node id 99999999999999999999 out of range");
+  std::string deep = "graph G { ";
+  for (int k = 0; k < 300; ++k) deep += "subgraph { ";
+  deep += "a -- b";
+  for (int k = 0; k < 300; ++k) deep += " }";
+  expect_error(file("deep.dot", deep + " }"), "subgraphs nested 301 deep (limit 256)");
   expect_error(file("twice.dot", "graph G { 0 -- 1; n0; }"), "given twice");
   expect_error(file("w0.dot", "graph G { 0 -- 1 [weight=0]; }"), "edge 0 (0 -- 1)");
   expect_error(file("w2.dot", "graph G { edge [weight=2.5]; 0 -- 1; }"), "weight \"2.5\"");
@@ -231,6 +241,29 @@ TEST_F(GraphFiles, GraphmlRefusesWhatItCannotKeep) {
                "nested graph");
   expect_error(file("digraph.graphml", "<graphml><graph edgedefault=\"directed\">" + nodes + tail),
                "directed");
+  // Nesting that would change the graph is refused, not dropped.
+  expect_error(
+      file("graph_in_graph.graphml", head + nodes + "<graph><node id=\"2\"/></graph>" + tail),
+      "graphml/graph/graph[0]: a graph inside the graph");
+  expect_error(file("node_in_node.graphml", head + "<node id=\"0\"><node id=\"1\"/></node>" + tail),
+               "graphml/graph/node[0]: <node> here");
+  expect_error(file("graph_in_edge.graphml",
+                    head + nodes + "<edge source=\"0\" target=\"1\"><graph/></edge>" + tail),
+               "graphml/graph/edge[0]: a nested graph");
+  expect_error(
+      file("undeclared_key.graphml",
+           head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"weight\">2</data></edge>" +
+               tail),
+      "<data key=\"weight\"> names no <key>");
+  for (const char* w : {"", "0x1", "inf"})
+    expect_error(file(std::string("w_") + (w[0] ? w : "empty") + ".graphml",
+                      head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"w\">" + w +
+                          "</data></edge>" + tail),
+                 "edge weight");
+  std::string deep = head + nodes;
+  for (int k = 0; k < 300; ++k) deep += "<desc>";
+  for (int k = 0; k < 300; ++k) deep += "</desc>";
+  expect_error(file("deep.graphml", deep + tail), "XML elements nested 302 deep (limit 256)");
 }
 
 TEST_F(GraphFiles, MissingUnknownAndOversized) {
