@@ -501,6 +501,10 @@ TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
   ASSERT_EQ(run_rescue(run).status, 0);
   const auto unchanged = run_rescue(run + " --resume");
   EXPECT_EQ(unchanged.status, 0) << unchanged.err;
+  // The same campaign by another spelling, from another working directory.
+  const auto elsewhere = run_rescue("campaign run campaign.json --out ./out/ --quiet --resume",
+                                    "cd " + dir.string() + " &&");
+  EXPECT_EQ(elsewhere.status, 0) << elsewhere.err;
 
   for (const auto& [file, edit] :
        {std::pair<std::string, std::string>{
@@ -520,4 +524,66 @@ TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
     const auto restored = run_rescue(run + " --resume");
     EXPECT_EQ(restored.status, 0) << restored.err;
   }
+}
+
+// Files that only draws name (randomize over mode files) are in the identity too: a run
+// after the first repetition may use them.
+TEST(CampaignCli, ResumeCoversFilesThatOnlyDrawsName) {
+  const auto dir = scratch("campaign_drawn_inputs");
+  namespace fs = std::filesystem;
+  for (const char* f : {"g4.json", "attack.csv"})
+    fs::copy_file(source_dir() + "/fuzz/data/" + f, dir / f);
+  std::ofstream(dir / "g4b.json") << "{\"nodes\": 4, \"edges\": [[0, 1], [1, 2], [2, 3]]}";
+  json sc = read_json(source_dir() + "/fuzz/seeds/scenario/files_and_generators.json");
+  sc["network"]["modes"] =
+      json::array({json{{"file", "g4.json"}}, json{{"generate", {{"kind", "complete"}}}}});
+  sc["network"]["schedule"]["switches"] =
+      json::array({json{{"time", 0.0}, {"mode", 0}}, json{{"time", 1.0}, {"mode", 1}}});
+  std::ofstream(dir / "scenario.json") << sc.dump();
+  std::ofstream(dir / "campaign.json")
+      << json{{"name", "drawn"},
+              {"scenario", "scenario.json"},
+              {"repetitions", 6},
+              {"seed", 3},
+              {"randomize", {{"network.modes[0].file", {{"choice", {"g4.json", "g4b.json"}}}}}}}
+             .dump();
+  const std::string run = "campaign run " + (dir / "campaign.json").string() + " --out " +
+                          (dir / "out").string() + " --quiet";
+  ASSERT_EQ(run_rescue(run).status, 0);
+  for (const char* file : {"g4.json", "g4b.json"}) {
+    SCOPED_TRACE(file);
+    std::ifstream in(dir / file);
+    const std::string original(std::istreambuf_iterator<char>(in), {});
+    in.close();
+    std::ofstream(dir / file) << "{\"nodes\": 4, \"edges\": [[0, 1], [1, 2], [2, 3], [0, 3]]}";
+    const auto r = run_rescue(run + " --resume");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find((dir / file).string() + ": changed since the campaign"), std::string::npos)
+        << r.err;
+    std::ofstream(dir / file) << original;
+  }
+}
+
+// A campaign's outputs are checked before its first run, and never overwrite its inputs.
+TEST(CampaignCli, OutputsAreCheckedBeforeAnyRunAndSpareTheInputs) {
+  const auto dir = scratch("campaign_outputs");
+  namespace fs = std::filesystem;
+  fs::copy_file(source_dir() + "/docs/examples/first.json", dir / "summary.json");
+  json c = read_json(source_dir() + "/docs/examples/first_campaign.json");
+  c["scenario"] = "summary.json";
+  std::ofstream(dir / "c.json") << c.dump();
+  const auto over = run_rescue("campaign run " + (dir / "c.json").string() + " --out " +
+                               dir.string() + " --quiet");
+  EXPECT_EQ(over.status, 2);
+  EXPECT_NE(over.err.find("--out: names the same file as the base scenario"), std::string::npos)
+      << over.err;
+  fs::create_directories(dir / "o" / "results.csv");
+  const auto blocked = run_rescue("campaign run " + (dir / "c.json").string() + " --out " +
+                                  (dir / "o").string() + " --quiet");
+  EXPECT_EQ(blocked.status, 2);
+  EXPECT_NE(blocked.err.find("results.csv: --out: is a directory"), std::string::npos)
+      << blocked.err;
+  EXPECT_FALSE(fs::exists(dir / "o" / "results.sqlite")) << "runs were stored before the refusal";
+  EXPECT_EQ(read_json((dir / "summary.json").string())["name"],
+            read_json(source_dir() + "/docs/examples/first.json")["name"]);
 }

@@ -284,12 +284,16 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
   return j;
 }
 
-void write_campaign_outputs(const std::filesystem::path& dir, const ResultsStore& store) {
+CampaignOutputs::CampaignOutputs(const std::filesystem::path& dir)
+    : results((dir / "results.csv").string(), "--out"),
+      summary((dir / "summary.json").string(), "--out") {}
+
+void write_campaign_outputs(CampaignOutputs& outputs, const ResultsStore& store) {
   const auto records = store.records();
-  core::write_output_file((dir / "results.csv").string(), "--out",
-                          results_csv(store.info(), records));
-  core::write_output_file((dir / "summary.json").string(), "--out",
-                          campaign_summary(store.info(), records).dump(2) + "\n");
+  outputs.results.stream() << results_csv(store.info(), records);
+  outputs.results.commit();
+  outputs.summary.stream() << campaign_summary(store.info(), records).dump(2) << "\n";
+  outputs.summary.commit();
 }
 
 }  // namespace rescue::experiments

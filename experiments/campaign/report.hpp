@@ -6,6 +6,8 @@
 // column, wall_time_s.
 #include <nlohmann/json.hpp>
 
+#include "core/output_file.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,7 +20,12 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
 nlohmann::ordered_json campaign_summary(const CampaignInfo& info,
                                         const std::vector<RunRecord>& records);
 
-// Writes DIR/results.csv and DIR/summary.json atomically from the store.
-void write_campaign_outputs(const std::filesystem::path& dir, const ResultsStore& store);
+// DIR/results.csv and DIR/summary.json, opened (so checked) before the first run and
+// written from the store at the end.
+struct CampaignOutputs {
+  explicit CampaignOutputs(const std::filesystem::path& dir);
+  core::OutputFile results, summary;
+};
+void write_campaign_outputs(CampaignOutputs& outputs, const ResultsStore& store);
 
 }  // namespace rescue::experiments

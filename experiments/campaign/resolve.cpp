@@ -109,12 +109,20 @@ Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
 
 std::vector<InputFile> validate_campaign(const Campaign& c) {
   std::vector<InputFile> inputs;
+  const auto add = [&](const std::vector<std::string>& paths) {
+    for (const auto& path : paths)
+      if (std::none_of(inputs.begin(), inputs.end(), [&](const auto& f) { return f.path == path; }))
+        inputs.push_back({path, sha256_hex(read_text_file(path, graph::kMaxGraphFileBytes))});
+  };
+  // Draws ("randomize") may name other files in later repetitions: every run is resolved
+  // (its JSON only; the files are read once each) so that the identity covers them all.
+  if (!c.randomize.empty())
+    for (std::size_t run = 0; run < c.runs(); ++run)
+      add(input_files_of(nlohmann::json(resolve_run(c, run).scenario), c.scenario_dir));
   for (std::size_t point = 0; point < c.points(); ++point) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
-    for (const auto& path : scenario.input_files)
-      if (std::none_of(inputs.begin(), inputs.end(), [&](const auto& f) { return f.path == path; }))
-        inputs.push_back({path, sha256_hex(read_text_file(path, graph::kMaxGraphFileBytes))});
+    add(scenario.input_files);
     const double horizon = events::to_seconds(scenario.simulation->horizon);
     if (c.checks && c.checks->window && *c.checks->window > horizon)
       throw core::InputError(c.file, "checks.window",

@@ -179,6 +179,19 @@ RunRecord execute_run(const Campaign& c, std::size_t run, bool trace) {
   return record;
 }
 
+// The campaign's own files (the campaign, its base scenario, the files its scenarios
+// name) must not be among its outputs.
+void refuse_outputs_over_inputs(const Campaign& c, const std::filesystem::path& out) {
+  std::vector<std::pair<std::string, std::string>> files{{c.file, "the campaign file"}};
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(c.scenario_file, ec))
+    files.emplace_back(c.scenario_file, "the base scenario");
+  for (const auto& f : c.inputs) files.emplace_back(f.path, "a file the scenarios name");
+  for (const char* name : {"results.csv", "summary.json", "results.sqlite", "results.lock"})
+    files.emplace_back((out / name).string(), "--out");
+  core::refuse_same_file(files);
+}
+
 CampaignRunReport run_campaign(const CampaignRunOptions& options) {
   const auto start = Clock::now();
   keep_freed_memory();
@@ -196,12 +209,15 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
   agree(*cluster, error);
 
   std::optional<ResultsStore> store;
+  std::optional<CampaignOutputs> outputs;
   std::string missing_bytes;
   if (root) {
     try {
+      refuse_outputs_over_inputs(*campaign, options.out_dir);
       core::make_output_directory(options.out_dir.string(), "--out");
       if (options.traces)
         core::make_output_directory((options.out_dir / "traces").string(), "--traces");
+      outputs.emplace(options.out_dir);  // checked now, written at the end
       store.emplace(ResultsStore::open_for_writing(options.out_dir, describe_campaign(*campaign),
                                                    options.resume));
       missing_bytes = encode(store->missing_runs());
@@ -226,7 +242,7 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
       Progress progress(report.runs, report.skipped, stderr, options.progress);
       Collector collector(*store, options.out_dir, progress, report);
       collect_at_root(pool, *cluster, collector);
-      write_campaign_outputs(options.out_dir, *store);
+      write_campaign_outputs(*outputs, *store);
       progress.finish();
       cluster->release();
     } else {

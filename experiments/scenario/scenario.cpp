@@ -156,9 +156,6 @@ std::filesystem::path input_path(const std::string& name, const std::filesystem:
 }  // namespace detail
 
 namespace {
-// Every string under a "file" key: the scenario format uses the key for files and
-// nothing else (graph files of modes, samples of attacks), and the readers have
-// already checked each one.
 void collect_input_files(const nlohmann::json& j, const std::filesystem::path& base_dir,
                          std::vector<std::string>& out) {
   if (j.is_array())
@@ -166,13 +163,24 @@ void collect_input_files(const nlohmann::json& j, const std::filesystem::path& b
   if (!j.is_object()) return;
   for (const auto& [key, v] : j.items()) {
     if (key == "file" && v.is_string()) {
-      const std::string path = detail::input_path(v.get<std::string>(), base_dir).string();
+      // One spelling per file, whatever the working directory: absolute, normalised.
+      const std::string path =
+          std::filesystem::absolute(detail::input_path(v.get<std::string>(), base_dir))
+              .lexically_normal()
+              .string();
       if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
     }
     collect_input_files(v, base_dir, out);
   }
 }
 }  // namespace
+
+std::vector<std::string> input_files_of(const nlohmann::json& scenario,
+                                        const std::filesystem::path& base_dir) {
+  std::vector<std::string> out;
+  collect_input_files(scenario, base_dir, out);
+  return out;
+}
 
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
                         const std::filesystem::path& base_dir) {
@@ -208,7 +216,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda);
   if (auto d = r.find("detector")) sc.detector = read_detector(*d, horizon, n);
   build_zda(zda, sc.detector.kind, *spec);
-  collect_input_files(j, base_dir, sc.input_files);
+  sc.input_files = input_files_of(j, base_dir);
   if (!spec->attacks.empty()) {
     std::vector<char> attacked(n, 0);
     for (const auto& a : spec->attacks) attacked[a.agent] = 1;

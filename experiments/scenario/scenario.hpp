@@ -29,8 +29,8 @@ struct Scenario {
   nlohmann::json source;  // as parsed
   std::shared_ptr<const events::SimulationSpec> simulation;
   detectors::DetectorSpec detector;
-  // The files it names (graph files of modes, samples of attacks), as opened, in
-  // order of appearance: a campaign's identity covers their contents.
+  // The files it names (graph files of modes, samples of attacks), absolute and
+  // normalised, in order of appearance: a campaign's identity covers their contents.
   std::vector<std::string> input_files;
 
   std::vector<int> adversaries() const;  // ascending agent ids with an attack
@@ -43,6 +43,11 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
                         const std::filesystem::path& base_dir);
 
 std::string sha256_hex(const std::string& bytes);
+
+// Scenario::input_files of a scenario's JSON, without loading it: every string under a
+// "file" key (the format uses the key for files and nothing else).
+std::vector<std::string> input_files_of(const nlohmann::json& scenario,
+                                        const std::filesystem::path& base_dir);
 
 // The text of a samples CSV (docs/scenario.md, "Samples file"); `file` names it in errors.
 core::Samples parse_samples_csv(const std::string& text, const std::string& file);
