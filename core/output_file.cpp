@@ -186,8 +186,13 @@ void forget_on_signal(int slot) {
 }
 
 void refuse_same_file(const std::vector<std::pair<std::string, std::string>>& files) {
+  const auto device = [](const std::string& path) {  // /dev/null may take any number
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+  };
   for (std::size_t a = 0; a < files.size(); ++a)
     for (std::size_t b = a + 1; b < files.size(); ++b) {
+      if (device(files[a].first)) break;
       std::error_code ec1, ec2;
       // Absolute first: weakly_canonical leaves a relative path whose first part does not
       // exist yet relative, so "x.csv" and "./x.csv" would not compare equal.

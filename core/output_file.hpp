@@ -50,7 +50,8 @@ std::vector<std::string> make_output_directory(const std::string& dir, const std
 
 // Refuses (InputError) two entries that name the same file: the same path once
 // symbolic links and "." / ".." are resolved, or the same existing file (hard
-// links). Each entry is {path, what names it} (an option, "the scenario").
+// links). Each entry is {path, what names it} (an option, "the scenario"). A
+// character device (/dev/null) may be named any number of times.
 void refuse_same_file(const std::vector<std::pair<std::string, std::string>>& files);
 
 // `path` as valid UTF-8, for JSON outputs: file names are bytes, JSON text is

@@ -113,13 +113,13 @@ void add_generate(CLI::App& graph) {
         ->required()
         ->check(kOutputName);
     cmd->callback([p, make, name] {
-      graph::require_graph_extension(p->out, "--output");
       core::OutputFile file(p->out, "--output");  // checked before the generation
+      graph::require_graph_extension(p->out, "--output");
       graph::Graph g;
       try {
         g = make(*p);
       } catch (const std::invalid_argument& e) {
-        throw core::InputError(p->out, "graph generate " + name, e.what());
+        throw core::InputError(core::kCommandLine, "graph generate " + name, e.what());
       }
       file.stream() << graph::format_graph_file(p->out, g);
       file.commit();

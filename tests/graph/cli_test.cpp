@@ -123,15 +123,20 @@ TEST_F(Cli, BadGraphFilesExitTwoWithOneLine) {
 
 TEST_F(Cli, FailedGenerateLeavesNoFile) {
   const auto p = (dir_ / "out.json").string();
-  expect_input_error("graph generate gnp -n 5 -p 1.5 -o " + p, p, "p must be in [0, 1]");
-  expect_input_error("graph generate regular -n 5 -k 3 -o " + p, p, "even");
-  expect_input_error("graph generate cycle -n 2 -o " + p, p, "cycle");
+  // Bad parameters are the command line's fault, whatever the output is called.
+  expect_input_error("graph generate gnp -n 5 -p 1.5 -o " + p, "command line: graph generate",
+                     "p must be in [0, 1]");
+  expect_input_error("graph generate regular -n 5 -k 3 -o " + p, "command line: graph generate",
+                     "even");
+  expect_input_error("graph generate cycle -n 2 -o " + p, "command line: graph generate", "cycle");
   // Sizes beyond the generators' limits, refused from the parameters alone (these
   // used to end in std::bad_alloc after seconds of work).
-  expect_input_error("graph generate complete -n 100000 -o " + p, p,
+  expect_input_error("graph generate complete -n 100000 -o " + p, "command line: graph generate",
                      "would generate about 4999950000 edges, more than the limit of 10000000");
-  expect_input_error("graph generate gnp -n 100000 -p 0.5 -o " + p, p, "more than the limit");
-  expect_input_error("graph generate path -n 200000 -o " + p, p, "more than 100000 nodes");
+  expect_input_error("graph generate gnp -n 100000 -p 0.5 -o " + p, "command line: graph generate",
+                     "more than the limit");
+  expect_input_error("graph generate path -n 200000 -o " + p, "command line: graph generate",
+                     "more than 100000 nodes");
   const auto bad_ext = (dir_ / "out.txt").string();
   expect_input_error("graph generate path -n 4 -o " + bad_ext, bad_ext, "extension");
   EXPECT_FALSE(fs::exists(p));
