@@ -477,20 +477,25 @@ TEST(CampaignCli, RocFigureOfANoisyThresholdSweep) {
       << off.err;
 }
 
-// A campaign's identity covers the files its scenarios name: edit a mode's graph file
-// or an attack's samples between two runs and --resume refuses, naming the file,
-// instead of mixing rows of both versions; with the file restored it resumes again.
-TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
-  const auto dir = scratch("campaign_inputs");
-  namespace fs = std::filesystem;
+// DIR/scenario.json naming two files beside it: a mode's graph file (g4.json) and an
+// attack's samples (attack.csv).
+void write_scenario_with_files(const std::filesystem::path& dir) {
   for (const char* f : {"g4.json", "attack.csv"})
-    fs::copy_file(source_dir() + "/fuzz/data/" + f, dir / f);
+    std::filesystem::copy_file(source_dir() + "/fuzz/data/" + f, dir / f);
   json sc = read_json(source_dir() + "/fuzz/seeds/scenario/files_and_generators.json");
   sc["network"]["modes"] =
       json::array({json{{"file", "g4.json"}}, json{{"generate", {{"kind", "complete"}}}}});
   sc["network"]["schedule"]["switches"] =
       json::array({json{{"time", 0.0}, {"mode", 0}}, json{{"time", 1.0}, {"mode", 1}}});
   std::ofstream(dir / "scenario.json") << sc.dump();
+}
+
+// A campaign's identity covers the files its scenarios name: edit a mode's graph file
+// or an attack's samples between two runs and --resume refuses, naming the file,
+// instead of mixing rows of both versions; with the file restored it resumes again.
+TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
+  const auto dir = scratch("campaign_inputs");
+  write_scenario_with_files(dir);
   std::ofstream(dir / "campaign.json") << json{
       {"name", "inputs"},
       {"scenario", "scenario.json"},
@@ -530,16 +535,8 @@ TEST(CampaignCli, ResumeRefusesWhenAReferencedFileChanged) {
 // after the first repetition may use them.
 TEST(CampaignCli, ResumeCoversFilesThatOnlyDrawsName) {
   const auto dir = scratch("campaign_drawn_inputs");
-  namespace fs = std::filesystem;
-  for (const char* f : {"g4.json", "attack.csv"})
-    fs::copy_file(source_dir() + "/fuzz/data/" + f, dir / f);
+  write_scenario_with_files(dir);
   std::ofstream(dir / "g4b.json") << "{\"nodes\": 4, \"edges\": [[0, 1], [1, 2], [2, 3]]}";
-  json sc = read_json(source_dir() + "/fuzz/seeds/scenario/files_and_generators.json");
-  sc["network"]["modes"] =
-      json::array({json{{"file", "g4.json"}}, json{{"generate", {{"kind", "complete"}}}}});
-  sc["network"]["schedule"]["switches"] =
-      json::array({json{{"time", 0.0}, {"mode", 0}}, json{{"time", 1.0}, {"mode", 1}}});
-  std::ofstream(dir / "scenario.json") << sc.dump();
   std::ofstream(dir / "campaign.json")
       << json{{"name", "drawn"},
               {"scenario", "scenario.json"},

@@ -80,17 +80,30 @@ std::vector<std::string> metric_fields(const RunMetrics& m) {
           m.fingerprint};
 }
 
-ordered_json rate(double successes, double trials) {
-  ordered_json j = {{"interval", "wilson"}, {"successes", successes}, {"trials", trials}};
-  if (trials > 0) {
-    const Interval ci = wilson95(successes, trials);
-    j["mean"] = successes / trials;
+// {interval, <part>: part, <whole>: whole, mean: part / whole, ci95}; mean and ci95 are
+// null when whole is 0.
+ordered_json ratio_with_interval(const char* interval, const char* part_key, double part,
+                                 const char* whole_key, double whole,
+                                 Interval (*ci95)(double, double)) {
+  ordered_json j = {{"interval", interval}, {part_key, part}, {whole_key, whole}};
+  if (whole > 0) {
+    const Interval ci = ci95(part, whole);
+    j["mean"] = part / whole;
     j["ci95"] = {ci.lo, ci.hi};
   } else {
     j["mean"] = nullptr;
     j["ci95"] = nullptr;
   }
   return j;
+}
+
+ordered_json rate(double successes, double trials) {
+  return ratio_with_interval("wilson", "successes", successes, "trials", trials, wilson95);
+}
+
+// The mean count per run with its exact Poisson interval (never below zero).
+ordered_json count(double total, double runs) {
+  return ratio_with_interval("poisson", "total", total, "runs", runs, poisson95);
 }
 
 ordered_json mean(const std::vector<double>& samples) {
@@ -105,20 +118,6 @@ ordered_json mean(const std::vector<double>& samples) {
   j["mean"] = e.mean;
   j["sd"] = e.sd;
   j["ci95"] = {e.ci95.lo, e.ci95.hi};
-  return j;
-}
-
-// The mean count per run with its exact Poisson interval (never below zero).
-ordered_json count(double total, double runs) {
-  ordered_json j = {{"interval", "poisson"}, {"total", total}, {"runs", runs}};
-  if (runs > 0) {
-    const Interval ci = poisson95(total, runs);
-    j["mean"] = total / runs;
-    j["ci95"] = {ci.lo, ci.hi};
-  } else {
-    j["mean"] = nullptr;
-    j["ci95"] = nullptr;
-  }
   return j;
 }
 
