@@ -1,7 +1,6 @@
 // The DOT reader: Boost.Graph's DOT parser for the syntax, our rules for the ids.
 #include <algorithm>
 #include <boost/graph/graphviz.hpp>
-#include <map>
 #include <set>
 
 #include "core/input_error.hpp"

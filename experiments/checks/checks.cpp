@@ -56,7 +56,8 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   if (!(opt.delta > 0) || opt.delta > 1)
     throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
   if (opt.F && *opt.F < 0) throw core::InputError(core::kCommandLine, "--F", "expected F >= 0");
-  if (opt.beta && !(*opt.beta >= 1)) throw core::InputError(core::kCommandLine, "--beta", "expected beta >= 1");
+  if (opt.beta && !(*opt.beta >= 1))
+    throw core::InputError(core::kCommandLine, "--beta", "expected beta >= 1");
   if (opt.lambda_x && !(*opt.lambda_x >= 0))
     throw core::InputError(core::kCommandLine, "--lambda-x", "expected lambda_x >= 0");
 

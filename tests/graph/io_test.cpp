@@ -207,63 +207,49 @@ TEST_F(GraphFiles, GraphmlKeepsItsIds) {
 }
 
 TEST_F(GraphFiles, GraphmlRefusesWhatItCannotKeep) {
-  const std::string head =
-      "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"/><graph "
-      "edgedefault=\"undirected\">";
+  const std::string key = "<key id=\"w\" for=\"edge\" attr.name=\"weight\"/>";
+  const std::string graph = "<graph edgedefault=\"undirected\">";
   const std::string nodes = "<node id=\"0\"/><node id=\"1\"/>";
-  const std::string tail = "</graph></graphml>";
-  expect_error(
-      file("undeclared.graphml", head + nodes + "<edge source=\"0\" target=\"7\"/>" + tail),
-      "\"7\", which is not declared");
-  expect_error(
-      file("hyper.graphml",
-           head + nodes + "<hyperedge><endpoint node=\"0\"/><endpoint node=\"1\"/></hyperedge>" +
-               tail),
-      "graphml/graph/hyperedge[0]");
-  expect_error(
-      file("w0.graphml",
-           head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"w\">0</data></edge>" + tail),
-      "edge 0 (0 -- 1)");
-  expect_error(
-      file("wdefault.graphml",
-           "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"><default>0</default></key>"
-           "<graph edgedefault=\"undirected\">" +
-               nodes + "<edge source=\"0\" target=\"1\"/>" + tail),
-      "weight \"0\"");
-  expect_error(file("gap.graphml", head + "<node id=\"n1\"/><node id=\"n2\"/>" + tail),
-               "node \"n2\"");
-  expect_error(file("twice.graphml", head + "<node id=\"a\"/><node id=\"a\"/>" + tail),
-               "declared twice");
-  expect_error(file("dir.graphml",
-                    head + nodes + "<edge source=\"0\" target=\"1\" directed=\"true\"/>" + tail),
-               "directed edge");
-  expect_error(file("nested.graphml", head + "<node id=\"a\"><graph/></node>" + tail),
-               "nested graph");
-  expect_error(file("digraph.graphml", "<graphml><graph edgedefault=\"directed\">" + nodes + tail),
-               "directed");
-  // Nesting that would change the graph is refused, not dropped.
-  expect_error(
-      file("graph_in_graph.graphml", head + nodes + "<graph><node id=\"2\"/></graph>" + tail),
-      "graphml/graph/graph[0]: a graph inside the graph");
-  expect_error(file("node_in_node.graphml", head + "<node id=\"0\"><node id=\"1\"/></node>" + tail),
-               "graphml/graph/node[0]: <node> here");
-  expect_error(file("graph_in_edge.graphml",
-                    head + nodes + "<edge source=\"0\" target=\"1\"><graph/></edge>" + tail),
-               "graphml/graph/edge[0]: a nested graph");
-  expect_error(
-      file("undeclared_key.graphml",
-           head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"weight\">2</data></edge>" +
-               tail),
-      "<data key=\"weight\"> names no <key>");
-  for (const char* w : {"", "0x1", "inf"})
-    expect_error(file(std::string("w_") + (w[0] ? w : "empty") + ".graphml",
-                      head + nodes + "<edge source=\"0\" target=\"1\"><data key=\"w\">" + w +
-                          "</data></edge>" + tail),
-                 "edge weight");
-  std::string deep = head + nodes;
+  const std::string edge = "<edge source=\"0\" target=\"1\"";
+  std::string deep = nodes;  // nested deeper than the parser may recurse
   for (int k = 0; k < 300; ++k) deep += "<desc>";
   for (int k = 0; k < 300; ++k) deep += "</desc>";
-  expect_error(file("deep.graphml", deep + tail), "XML elements nested 302 deep (limit 256)");
+  struct Case {
+    std::string name, keys, body, where;  // the file: <graphml>keys graph body</graph></graphml>
+  };
+  const std::vector<Case> cases = {
+      {"undeclared", key, nodes + "<edge source=\"0\" target=\"7\"/>",
+       "\"7\", which is not declared"},
+      {"hyper", key, nodes + "<hyperedge><endpoint node=\"0\"/><endpoint node=\"1\"/></hyperedge>",
+       "graphml/graph/hyperedge[0]"},
+      {"w0", key, nodes + edge + "><data key=\"w\">0</data></edge>", "edge 0 (0 -- 1)"},
+      {"wdefault", "<key id=\"w\" for=\"edge\" attr.name=\"weight\"><default>0</default></key>",
+       nodes + edge + "/>", "weight \"0\""},
+      {"gap", key, "<node id=\"n1\"/><node id=\"n2\"/>", "node \"n2\""},
+      {"twice", key, "<node id=\"a\"/><node id=\"a\"/>", "declared twice"},
+      {"dir", key, nodes + edge + " directed=\"true\"/>", "directed edge"},
+      {"nested", key, "<node id=\"a\"><graph/></node>", "nested graph"},
+      // Nesting that would change the graph is refused, not dropped.
+      {"graph_in_graph", key, nodes + "<graph><node id=\"2\"/></graph>",
+       "graphml/graph/graph[0]: a graph inside the graph"},
+      {"node_in_node", key, "<node id=\"0\"><node id=\"1\"/></node>",
+       "graphml/graph/node[0]: <node> here"},
+      {"graph_in_edge", key, nodes + edge + "><graph/></edge>",
+       "graphml/graph/edge[0]: a nested graph"},
+      {"undeclared_key", key, nodes + edge + "><data key=\"weight\">2</data></edge>",
+       "<data key=\"weight\"> names no <key>"},
+      {"w_empty", key, nodes + edge + "><data key=\"w\"></data></edge>", "edge weight"},
+      {"w_hex", key, nodes + edge + "><data key=\"w\">0x1</data></edge>", "edge weight"},
+      {"w_inf", key, nodes + edge + "><data key=\"w\">inf</data></edge>", "edge weight"},
+      {"deep", key, deep, "XML elements nested 302 deep (limit 256)"},
+  };
+  for (const auto& c : cases)
+    expect_error(
+        file(c.name + ".graphml", "<graphml>" + c.keys + graph + c.body + "</graph></graphml>"),
+        c.where);
+  expect_error(file("digraph.graphml",
+                    "<graphml><graph edgedefault=\"directed\">" + nodes + "</graph></graphml>"),
+               "directed");
 }
 
 TEST_F(GraphFiles, MissingUnknownAndOversized) {
