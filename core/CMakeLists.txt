@@ -13,6 +13,7 @@ add_library(rescue_core
   crossings.cpp
   output_file.cpp
   zero_dynamics.cpp
+  convergence_bounds.cpp
   linalg.cpp
   linalg_svd.cpp
 )

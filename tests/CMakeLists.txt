@@ -10,7 +10,8 @@ function(rescue_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rescue_test(core_tests core_test.cpp cascade_operator_test.cpp crossings_test.cpp)
+rescue_test(core_tests core_test.cpp cascade_operator_test.cpp crossings_test.cpp
+           convergence_bounds_test.cpp)
 target_link_libraries(core_tests PRIVATE rescue_core)
 
 add_subdirectory(graph)
@@ -65,7 +66,7 @@ target_link_libraries(scale_tests PRIVATE rescue_run)
 rescue_test(zda_tests zda_test.cpp)
 target_link_libraries(zda_tests PRIVATE rescue_checks)
 
-rescue_test(checks_tests checks_test.cpp)
+rescue_test(checks_tests checks_test.cpp checks_evaluators_test.cpp)
 target_link_libraries(checks_tests PRIVATE rescue_checks)
 add_dependencies(checks_tests rescue)
 

@@ -83,8 +83,8 @@ TEST_F(ChecksCampaign, EveryRunsVerdictsAreRunChecksOnItsShownScenario) {
   std::set<std::string> adversaries;
   for (std::size_t run = 0; run < kRuns; ++run) {
     ASSERT_EQ(column(rows, run, "error"), "") << run;
-    EXPECT_EQ(column(rows, run, "check:prop:graph_bounds"), "holds") << run;
-    EXPECT_EQ(column(rows, run, "check:thm:robustness-to-disconection"), "holds") << run;
+    EXPECT_EQ(column(rows, run, "check:prop:graph_bounds"), "consistency") << run;
+    EXPECT_NE(column(rows, run, "check:thm:robustness-to-disconection"), "violated") << run;
     const CheckReport direct = direct_checks(reference(), run, options);
     ASSERT_EQ(direct.checks.size(), 4u);
     for (const auto& c : direct.checks)
@@ -109,9 +109,10 @@ TEST_F(ChecksCampaign, SummaryCountsTheVerdictsOfResultsCsv) {
       const auto& m = p["metrics"][label];
       EXPECT_EQ(m["interval"], "wilson") << label;
       EXPECT_EQ(m["holds"], count["holds"]) << label;
+      EXPECT_EQ(m["consistency"], count["consistency"]) << label;
       EXPECT_EQ(m["violated"], count["violated"]) << label;
       EXPECT_EQ(m["not_applicable"], count["not_applicable"]) << label;
-      EXPECT_EQ(m["trials"], count["holds"] + count["violated"]) << label;
+      EXPECT_EQ(m["trials"], count["holds"] + count["consistency"] + count["violated"]) << label;
     }
   }
   EXPECT_EQ(summary["points"][0]["metrics"]["check:prop:graph_bounds"]["mean"], 1.0);
@@ -227,7 +228,7 @@ TEST(CampaignChecksCli, AnErrorOfTheChecksFailsItsRunOnly) {
       EXPECT_EQ(column(rows, run, "fingerprint"), "");  // a failed run has no metrics
     } else {
       EXPECT_EQ(column(rows, run, "error"), "");
-      EXPECT_EQ(column(rows, run, "check:prop:graph_bounds"), "holds");
+      EXPECT_EQ(column(rows, run, "check:prop:graph_bounds"), "consistency");
     }
   }
   EXPECT_GE(failed, 1);

@@ -63,7 +63,7 @@ TEST(Checks, CompleteGraphNumbersAreTheKnownOnes) {
     o.dynamics = false;
     const auto report = experiments::run_checks(sc, o);
     const auto& gb = find(report, "prop:graph_bounds");
-    EXPECT_EQ(gb.status, experiments::CheckStatus::holds) << gb.reason;
+    EXPECT_EQ(gb.status, experiments::CheckStatus::consistency) << gb.reason;
     for (const auto& g : gb.numbers["graphs"]) {  // the PE graph and mode 0: both K_N
       EXPECT_NEAR(g["lambda2"].get<double>(), n, 1e-9);
       EXPECT_EQ(g["vertex_connectivity"].get<int>(), n - 1);
@@ -91,8 +91,8 @@ TEST(Checks, OneAdversaryOnACompleteGraph) {
   const auto& rd = find(report, "thm:robustness-to-disconection");
   EXPECT_EQ(rd.status, experiments::CheckStatus::holds);
   EXPECT_NEAR(rd.numbers["mu_bar"].get<double>(), 4, 1e-9);
-  EXPECT_EQ(rd.numbers["max_attacker_neighbours"].get<int>(), 1);
-  EXPECT_TRUE(rd.numbers["F_local"].get<bool>());
+  EXPECT_EQ(rd.numbers["F_local_of_A"].get<int>(), 1);
+  EXPECT_TRUE(rd.numbers["F_local_bound_met"].get<bool>());
   EXPECT_TRUE(rd.numbers["pe_connectivity_survives"].get<bool>());
 }
 
@@ -114,68 +114,78 @@ TEST(Checks, PathWithAlternatingHalvesHasKnownMu) {
   EXPECT_EQ(pe["robustness"]["value"].get<int>(), 1);
 }
 
-TEST(Checks, Example1AllChecksHold) {
+TEST(Checks, Example1StatusesWithThePapersConstants) {
+  // gamma = 3 is below gamma_min for N = 8, mu, T = 1: PD_aux is infeasible, so the two
+  // results that need kappa_x are not applicable; the attacked run isolates both attackers.
   const auto sc = experiments::load_scenario(test_support::paper("example1.json"));
   const auto report = experiments::run_checks(sc);
   EXPECT_DOUBLE_EQ(report.window, 1.0);  // one period of the 0.5 s + 0.5 s schedule
-  ASSERT_EQ(report.checks.size(), 6u);
-  for (const auto& c : report.checks)
-    EXPECT_EQ(c.status, experiments::CheckStatus::holds) << c.label << ": " << c.reason;
-  EXPECT_EQ(report.violations(), 0);
-  // 6 cooperative agents x 2 modes local pairs.
+  using S = experiments::CheckStatus;
+  const std::vector<std::pair<std::string, S>> expected = {
+      {"prop:graph_bounds", S::consistency},
+      {"thm:robustness-to-disconection", S::holds},
+      {"lemma:net_level_obs", S::holds},
+      {"prop:observability_local", S::consistency},
+      {"prop:convergence_PE_like", S::not_applicable},
+      {"thm:detectability_local", S::not_applicable},
+      {"alg:rescue", S::holds}};
+  ASSERT_EQ(report.checks.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(report.checks[k].label, expected[k].first);
+    EXPECT_EQ(report.checks[k].status, expected[k].second)
+        << expected[k].first << ": " << report.checks[k].reason;
+  }
+  const auto& conv = find(report, "prop:convergence_PE_like");
+  EXPECT_FALSE(conv.numbers["pd_aux_feasible"].get<bool>());
+  const double gmin = conv.numbers["gamma_min"];
+  EXPECT_GT(gmin, 3.0);
+  ASSERT_EQ(conv.premise_failed.size(), 1u);
+  EXPECT_NE(conv.premise_failed[0].find("gamma_min"), std::string::npos);
   const auto& obs = find(report, "prop:observability_local");
-  EXPECT_EQ(obs.numbers["pairs"].get<int>(), 12);
-  EXPECT_EQ(obs.numbers["observable"].get<int>(), 12);
-  const auto& rd = find(report, "thm:robustness-to-disconection");
-  EXPECT_EQ(rd.numbers["adversaries"], nlohmann::ordered_json::array({4, 5}));
-  EXPECT_FALSE(rd.numbers["F_total"].is_null());
+  EXPECT_EQ(obs.numbers["pairs"].get<int>(), 12);  // 6 cooperative agents x 2 modes
+  const auto& rescue = find(report, "alg:rescue");
+  EXPECT_TRUE(rescue.numbers["not_isolated"].empty());
+  EXPECT_TRUE(rescue.numbers["cooperative_flagged"].empty());
 }
 
-TEST(Checks, OracleBoundHoldsOnAttackFreeExample1) {
-  const auto sc = experiments::load_scenario(test_support::paper("example1_free.json"));
-  const auto report = experiments::run_checks(sc);
+TEST(Checks, AttackFreeExample1AtAGammaAboveGammaMinMeetsBothBounds) {
+  auto j = test_support::read_json(test_support::paper("example1_free.json"));
+  j["control"]["gamma"] = 25.0;
+  const auto report = experiments::run_checks(
+      experiments::parse_scenario(j, test_support::paper("example1_free.json"), "."));
+  const auto& c = find(report, "prop:convergence_PE_like");
+  ASSERT_EQ(c.status, experiments::CheckStatus::holds) << c.reason;
+  EXPECT_TRUE(c.premise_met);
+  for (const auto* key : {"eta", "lambda_chi", "gamma_min", "beta", "lambda_x", "kappa_x",
+                          "kappa_u", "mu", "T", "worst_ratio"})
+    EXPECT_TRUE(c.numbers.contains(key)) << key;
+  EXPECT_LT(c.numbers["lambda_x"].get<double>(), c.numbers["lambda_chi"].get<double>());
+  EXPECT_GT(c.numbers["worst_ratio"].get<double>(), 0.0);
+  EXPECT_LE(c.numbers["worst_ratio"].get<double>(), 1.0);
   const auto& d = find(report, "thm:detectability_local");
   ASSERT_EQ(d.status, experiments::CheckStatus::holds) << d.reason;
   EXPECT_GT(d.numbers["residuals_tested"].get<long long>(), 1000);
-  EXPECT_EQ(d.numbers["above_bound"].get<long long>(), 0);
-  const double worst = d.numbers["worst_ratio"];
-  EXPECT_GT(worst, 0.0);
-  EXPECT_LE(worst, 1.0);
-  EXPECT_GT(d.numbers["min_lambda_e"].get<double>(), 0.0);
-  const auto& c = find(report, "prop:convergence_PE_like");
-  EXPECT_EQ(c.status, experiments::CheckStatus::holds) << c.reason;
-  EXPECT_GT(c.numbers["measured_rate"].get<double>(), c.numbers["lambda_chi"].get<double>());
+  EXPECT_EQ(d.numbers["kappa_x"].get<double>(), c.numbers["kappa_x"].get<double>());
+  EXPECT_EQ(find(report, "alg:rescue").status, experiments::CheckStatus::not_applicable);
 }
 
-TEST(Checks, TightOracleBoundHoldsOnAttackFreeExample1) {
-  // w_I = ||e(t_reset)||: the bound then rests on the forcing term (unmodelled links).
-  const auto sc = experiments::load_scenario(test_support::paper("example1_free.json"));
+TEST(Checks, OverridesAreReportedAndOneOutsidePdAuxFailsThePremise) {
+  auto j = test_support::read_json(test_support::paper("example1_free.json"));
+  j["control"]["gamma"] = 25.0;
+  const auto sc = experiments::parse_scenario(j, "free.json", ".");
   experiments::CheckOptions o;
-  o.tight_reset = true;
-  const auto report = experiments::run_checks(sc, o);
-  const auto& d = find(report, "thm:detectability_local");
-  ASSERT_EQ(d.status, experiments::CheckStatus::holds) << d.reason;
-  EXPECT_GT(d.numbers["worst_ratio"].get<double>(), 0.0);
-}
-
-TEST(Checks, OracleBoundTightensWithItsConstants) {
-  // w_I = ||e(t_reset)|| <= ||[p~_I; v_I]||, and a larger lambda_x with beta = 1 only
-  // shrinks the forcing term: each bound is pointwise below the previous one, so the
-  // worst ratio can only grow (and every variant still holds on Example 1 here).
-  const auto sc = experiments::load_scenario(test_support::paper("example1_free.json"));
-  auto worst = [&](experiments::CheckOptions o) {
-    const auto report = experiments::run_checks(sc, o);
-    return find(report, "thm:detectability_local").numbers["worst_ratio"].get<double>();
-  };
-  experiments::CheckOptions loose, tight, faster;
-  tight.tight_reset = true;
-  faster.tight_reset = true;
-  faster.beta = 1.0;
-  faster.lambda_x = 50.0;
-  const double a = worst(loose), b = worst(tight), c = worst(faster);
-  EXPECT_LT(a, b);
-  EXPECT_LE(b, c);
-  EXPECT_LE(c, 1.0);
+  o.beta = 50.0;
+  const auto with_beta = experiments::run_checks(sc, o);
+  const auto& beta = find(with_beta, "prop:convergence_PE_like");
+  EXPECT_EQ(beta.numbers["overrides"], nlohmann::ordered_json::array({"beta"}));
+  EXPECT_EQ(beta.numbers["beta"].get<double>(), 50.0);
+  EXPECT_EQ(beta.status, experiments::CheckStatus::holds) << beta.reason;
+  o.lambda_x = 1.0;  // far above lambda_chi
+  const auto with_both = experiments::run_checks(sc, o);
+  const auto& out = find(with_both, "prop:convergence_PE_like");
+  EXPECT_EQ(out.status, experiments::CheckStatus::not_applicable);
+  ASSERT_FALSE(out.premise_failed.empty());
+  EXPECT_NE(out.premise_failed.back().find("PD_aux"), std::string::npos);
 }
 
 TEST(Checks, NotApplicableWithoutObservers) {
@@ -184,7 +194,7 @@ TEST(Checks, NotApplicableWithoutObservers) {
   const auto report = experiments::run_checks(parse(j));
   const auto& d = find(report, "thm:detectability_local");
   EXPECT_EQ(d.status, experiments::CheckStatus::not_applicable);
-  EXPECT_FALSE(d.reason.empty());
+  EXPECT_FALSE(d.premise_met);
 }
 
 TEST(Checks, GeneratedSwitchingCorpusHasNoGraphViolations) {
@@ -217,14 +227,13 @@ TEST(Checks, GeneratedSwitchingCorpusHasNoGraphViolations) {
     o.dynamics = false;
     o.time_limit = 5;
     const auto report = experiments::run_checks(parse(j), o);
-    for (const auto* label : {"prop:graph_bounds", "thm:robustness-to-disconection"}) {
-      const auto& c = find(report, label);
-      EXPECT_NE(c.status, experiments::CheckStatus::violated)
-          << "seed " << seed << " " << label << ": " << c.reason;
-      checked += c.status == experiments::CheckStatus::holds;
-    }
+    const auto& gb = find(report, "prop:graph_bounds");
+    EXPECT_EQ(gb.status, experiments::CheckStatus::consistency) << "seed " << seed << gb.reason;
+    const auto& rd = find(report, "thm:robustness-to-disconection");
+    EXPECT_NE(rd.status, experiments::CheckStatus::violated) << "seed " << seed << rd.reason;
+    checked += rd.status == experiments::CheckStatus::holds;
   }
-  EXPECT_GE(checked, 30);  // most of them decide (not_applicable only without 2 cooperative)
+  EXPECT_GE(checked, 5);  // some meet the premise (PE connected, attackers within the bound)
 }
 
 TEST(Checks, CommandPrintsJsonAndExitsZero) {
@@ -256,7 +265,7 @@ TEST(Checks, CommandBadInputExitsTwo) {
   EXPECT_EQ(help.status, 0);
   for (const auto* label :
        {"prop:graph_bounds", "thm:robustness-to-disconection", "prop:convergence_PE_like",
-        "prop:observability_local", "thm:detectability_local", "lemma:net_level_obs", "--window",
-        "--delta", "--beta"})
+        "prop:observability_local", "thm:detectability_local", "lemma:net_level_obs", "alg:rescue",
+        "gamma_min", "consistency", "--window", "--delta", "--beta"})
     EXPECT_NE(help.out.find(label), std::string::npos) << label;
 }

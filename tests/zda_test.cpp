@@ -148,7 +148,9 @@ TEST(Zda, SwitchingExposesTheAttack) {
 
 // lemma:net_level_obs of `rescue check` agrees with both runs above: a stealthy attack
 // exists on the single hidden mode (and went undetected), none survives the switching
-// (and the attack was detected).
+// (and the attack was detected). Neither network meets the lemma's premise (three
+// attackers against a PE graph with kappa <= 2), so both are not_applicable, and the
+// conclusion is reported as what it was anyway.
 TEST(Zda, NetLevelObservabilityVerdictAgreesWithTheRuns) {
   auto verdict = [](const char* name) {
     experiments::CheckOptions o;
@@ -160,11 +162,13 @@ TEST(Zda, NetLevelObservabilityVerdictAgreesWithTheRuns) {
     return experiments::CheckResult{};
   };
   const auto hidden = verdict("hidden.json");
-  EXPECT_EQ(hidden.status, experiments::CheckStatus::violated);
+  EXPECT_EQ(hidden.status, experiments::CheckStatus::not_applicable);
+  EXPECT_EQ(hidden.conclusion, experiments::Conclusion::violated);
   EXPECT_EQ(hidden.numbers["stealthy_attack_exists"], true);
   EXPECT_EQ(hidden.numbers["modes"][0]["unmeasured_adversaries"],
             nlohmann::ordered_json::array({7}));
   const auto switching = verdict("switching.json");
-  EXPECT_EQ(switching.status, experiments::CheckStatus::holds);
+  EXPECT_EQ(switching.status, experiments::CheckStatus::not_applicable);
+  EXPECT_EQ(switching.conclusion, experiments::Conclusion::holds);
   EXPECT_EQ(switching.numbers["common_weakly_unobservable_dim"], 0);
 }

@@ -19,44 +19,43 @@ struct CheckArgs {
 };
 
 const char* kHelp =
-    "Checks the paper's results (by LaTeX label) on a scenario. Each check reports holds,\n"
-    "violated or not_applicable (with the reason) and its numbers. A violation is a finding,\n"
-    "not an error: the exit status is 0 whatever the verdicts (2 for bad input).\n"
+    "Checks the paper's results (by LaTeX label) on a scenario, with the paper's constants\n"
+    "computed from it (nothing fitted to a run). Each check reports its premise (met, or the\n"
+    "parts that failed, with numbers) and its conclusion (holds / violated / not_evaluated);\n"
+    "the status is holds (premise met, conclusion holds), violated (premise met, conclusion\n"
+    "fails: a finding, or a bug), not_applicable (premise not met; the conclusion says\n"
+    "whether it held anyway) or consistency (true of every input: it tests our own\n"
+    "computations). The exit status is 0 whatever the verdicts (2 for bad input).\n"
     "T is --window (default: one period of a periodic schedule, else horizon/10), delta is\n"
     "--delta; mu = inf_t lambda2((1/T) int_t^{t+T} L_sigma), E_T^mu(delta) the PE edge set.\n"
     "\n"
-    "  prop:graph_bounds  ceil(lambda2/2 - 1e-9) <= r <= kappa <= N-1, lambda2 <= kappa unless\n"
-    "      complete, on the UNWEIGHTED PE graph (V, E_T^mu(delta)) with its own lambda2, and\n"
-    "      on every mode graph. r is exact unless --time-limit hits (then certified bounds).\n"
-    "  thm:robustness-to-disconection  mu <= mu_bar + |A| (1e-9 slack), A = the scenario's\n"
-    "      attackers, mu_bar of the signal without A. Also: PE connectivity survives\n"
-    "      (mu_bar > 0), F-total |A| <= F, F-local (each cooperative agent has <= F attacker\n"
-    "      neighbours in E_T^mu(delta)) for --F (default |A|).\n"
-    "  prop:observability_local  (sanity) PBH test of every cooperative agent's local pair\n"
-    "      (A^I, C) in every mode: rank [lambda I - A^I; C] = 2n at each eigenvalue (SVD,\n"
-    "      relative tolerance 1e-9). Holds by construction.\n"
-    "  prop:convergence_PE_like  (sanity) runs the scenario attack-free (attacks removed;\n"
-    "      switching, DoS, packet loss, detector kept); measured rate = -(least-squares slope\n"
-    "      of ln ||chi(t)||), chi = disagreement [p~ - mean; v - mean]; holds iff measured >=\n"
-    "      lambda_chi = eta exp(-2 eta T). eta is OUR choice, not the paper's:\n"
-    "      eta = (gamma - Re sqrt(gamma^2 - 4 alpha mu)) / 2, the slowest decay rate of\n"
-    "      p'' + gamma p' + alpha mu p = 0, with mu of the attack-free signal.\n"
-    "  thm:detectability_local  ORACLE check on the same attack-free run: every tested\n"
-    "      residual |r^{i,j}(t)| <= kappa_e [e^{-lambda_e (t - t_m)} E_m + kappa_x ||chi(0)||\n"
-    "      int_{t_m}^t e^{-lambda_e (t-s)} c(s) e^{-lambda_x s} ds], kappa_e = cond of the\n"
-    "      eigenvectors of the observer matrix A^I - HC, lambda_e = minus its spectral\n"
-    "      abscissa, E_m = w_I = ||[p~_I; v_I]|| at the last reset (or the bound carried over\n"
-    "      an edge-only model change at t_m), c = alpha sigma_max of the plant's links missing\n"
-    "      from the model, ||chi(t)|| <= kappa_x e^{-lambda_x t} ||chi(0)||. Constants:\n"
-    "      --lambda-x (default lambda_chi), --beta = kappa_x (default: the smallest value that\n"
-    "      fits the run). --tight-reset: E_m = ||e(t_reset)|| = ||v_others|| (exact) instead\n"
-    "      of the full local state. not_applicable without observers, with noise, mu = 0,\n"
-    "      or a non-Hurwitz observer matrix.\n"
-    "  lemma:net_level_obs  pencil [lambda I - A_sigma, -B_A; C, 0] of each mode: A_sigma with\n"
-    "      replace-mode rows, B_A the attackers' inputs, C what the cooperative agents measure\n"
-    "      (2-hop, or 1-hop, positions and own velocities). holds iff no attack stays\n"
-    "      invisible across all modes (the common weakly unobservable subspace is {0});\n"
-    "      violated = a stealthy zero-dynamics attack exists (signal kind \"zda\" builds one).";
+    "  prop:graph_bounds  (consistency) ceil(lambda2/2 - 1e-9) <= r <= kappa <= N-1 and\n"
+    "      lambda2 <= kappa unless complete, on the UNWEIGHTED PE graph and every mode graph.\n"
+    "  thm:robustness-to-disconection  premise: mu > 0, A (the attackers) (kappa-1)-total or\n"
+    "      (r-1)-local in the PE graph (--F: a stated F). Conclusion: mu_bar > 0 and\n"
+    "      mu <= mu_bar + |A| (1e-9 slack), mu_bar of the signal without A.\n"
+    "  lemma:net_level_obs  premise: attackers within that bound, fixed modes, continuous\n"
+    "      protocol. Conclusion: no attack stays invisible across all modes (pencil\n"
+    "      [lambda I - A_sigma, -B_A; C, 0]; common weakly unobservable subspace {0}).\n"
+    "  prop:observability_local  (consistency: every position is measured) PBH test of each\n"
+    "      cooperative agent's local pair (A^I, C) in every mode.\n"
+    "  prop:convergence_PE_like  the scenario run attack-free. eta = -(1/(2T)) ln(1 -\n"
+    "      ((alpha/gamma) mu T)/(1 + (alpha/gamma)^2 N^2 T^2)), lambda_chi = eta e^{-2 eta T}.\n"
+    "      Premise: mu > 0, DoS covers less than T of every window T, eq. PD_aux feasible\n"
+    "      (else gamma_min, the least gamma for which it is). Conclusion: eq.\n"
+    "      formation_consensus_expo at every sample, |p~_i - p~_j| <= sqrt(2) kappa_x\n"
+    "      e^{-lambda_x t} ||x(0)||, |v_i| <= kappa_x e^{-lambda_x t} ||x(0)||, with the\n"
+    "      (beta, lambda_x) that makes the bound smallest at the horizon (--beta, --lambda-x\n"
+    "      override them; the report says so).\n"
+    "  thm:detectability_local  the same run: every residual |r^{i,j}| <= eps^{i,j}_sigma of\n"
+    "      eq. res_threshold, kappa_x, lambda_x from above, kappa_e = cond of the observer\n"
+    "      matrix's eigenvectors, lambda_e = minus its spectral abscissa, w_I at a reset\n"
+    "      kappa_x e^{-lambda_x t_k} ||x(0)|| (the reset leaves only unmeasured velocities).\n"
+    "      Premise: the proposition's, observers, no noise, a connected PE graph.\n"
+    "  alg:rescue  the attacked run. Premise: attackers within the bound, lemma:net_level_obs\n"
+    "      holds, Hurwitz observers that isolate. Conclusion: every adversary cut from every\n"
+    "      cooperative neighbour, no cooperative agent flagged, the cooperative agents PE\n"
+    "      connected after the last isolation, their disagreement smaller at the horizon.";
 
 void run_check(CheckArgs& a, const CLI::App& cmd) {
   const auto sc = experiments::load_scenario(a.scenario);
@@ -82,6 +81,9 @@ void run_check(CheckArgs& a, const CLI::App& cmd) {
     }
     std::printf("%-34s %-15s %s\n", c.label.c_str(), experiments::status_name(c.status),
                 nums.c_str());
+    for (const auto& f : c.premise_failed) std::printf("  premise not met: %s\n", f.c_str());
+    if (!c.premise_met)
+      std::printf("  conclusion anyway: %s\n", experiments::conclusion_name(c.conclusion));
     if (c.numbers.contains("graphs"))
       for (const auto& g : c.numbers["graphs"]) {
         const auto& r = g["robustness"];
@@ -115,13 +117,9 @@ void add_check_command(CLI::App& app) {
                   "Seconds per exact r-robustness search (then certified bounds)")
       ->capture_default_str();
   cmd->add_option("--beta", args->beta,
-                  "kappa_x of thm:detectability_local (>= 1; default: fitted to the run)");
+                  "beta of eq. PD_aux (> 0; default: the best pair, see below)");
   cmd->add_option("--lambda-x", args->lambda_x,
-                  "lambda_x of thm:detectability_local (>= 0; default lambda_chi)");
-  cmd->add_flag(
-      "--tight-reset", args->options.tight_reset,
-      "thm:detectability_local: w_I = ||e|| just after the reset (the velocities it zeroes)\n"
-      "instead of the full local state ||[p~_I; v_I]||");
+                  "lambda_x of eq. state_bounds (> 0; default: the best for beta)");
   cmd->add_flag("--graph-only", args->graph_only,
                 "Only the graph checks (no attack-free run; the two dynamic checks are left out)");
   cmd->add_flag("--json", args->json, "Print JSON: {scenario, window, delta, checks, violations}");

@@ -78,7 +78,8 @@ std::vector<CheckOutcome> campaign_checks(const Scenario& scenario, const CheckO
 }
 
 std::optional<CheckStatus> parse_check_status(const std::string& name) {
-  for (auto s : {CheckStatus::holds, CheckStatus::violated, CheckStatus::not_applicable})
+  for (auto s : {CheckStatus::holds, CheckStatus::violated, CheckStatus::not_applicable,
+                 CheckStatus::consistency})
     if (name == status_name(s)) return s;
   return std::nullopt;
 }

@@ -145,20 +145,22 @@ const std::vector<std::pair<const char*, Getter>>& mean_metrics() {
   return metrics;
 }
 
-// Per check: the runs where it holds, is violated, does not apply, and the holds rate over
-// the runs where it applies (Wilson).
+// Per check: the runs where it holds, holds as a consistency check, is violated, does not
+// apply, and the rate of holds (either kind) over the runs where it applies (Wilson).
 void add_check_rates(ordered_json& j, const std::vector<std::string>& labels,
                      const std::vector<const RunMetrics*>& runs) {
   for (const auto& label : labels) {
-    double holds = 0, violated = 0, not_applicable = 0;
+    double holds = 0, consistency = 0, violated = 0, not_applicable = 0;
     for (const RunMetrics* m : runs) {
       const std::string s = check_field(m->checks, label);
       holds += s == "holds";
+      consistency += s == "consistency";
       violated += s == "violated";
       not_applicable += s == "not_applicable";
     }
-    ordered_json r = rate(holds, holds + violated);
+    ordered_json r = rate(holds + consistency, holds + consistency + violated);
     r["holds"] = holds;
+    r["consistency"] = consistency;
     r["violated"] = violated;
     r["not_applicable"] = not_applicable;
     j[check_column(label)] = std::move(r);

@@ -2,6 +2,7 @@
 #include "experiments/checks/checks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/input_error.hpp"
@@ -16,10 +17,42 @@ const char* status_name(CheckStatus s) {
       return "holds";
     case CheckStatus::violated:
       return "violated";
+    case CheckStatus::consistency:
+      return "consistency";
     case CheckStatus::not_applicable:
       break;
   }
   return "not_applicable";
+}
+
+const char* conclusion_name(Conclusion c) {
+  switch (c) {
+    case Conclusion::holds:
+      return "holds";
+    case Conclusion::violated:
+      return "violated";
+    case Conclusion::not_evaluated:
+      break;
+  }
+  return "not_evaluated";
+}
+
+void CheckResult::fail_premise(const std::string& what) {
+  premise_met = false;
+  premise_failed.push_back(what);
+}
+
+CheckStatus decide_status(const CheckResult& c) {
+  if (!c.premise_met) return CheckStatus::not_applicable;
+  switch (c.conclusion) {
+    case Conclusion::violated:
+      return CheckStatus::violated;
+    case Conclusion::holds:
+      return c.consistency ? CheckStatus::consistency : CheckStatus::holds;
+    case Conclusion::not_evaluated:
+      break;
+  }
+  return CheckStatus::not_applicable;
 }
 
 int CheckReport::violations() const {
@@ -32,7 +65,8 @@ std::vector<std::string> check_labels(bool dynamics) {
   std::vector<std::string> labels = {"prop:graph_bounds", "thm:robustness-to-disconection",
                                      "lemma:net_level_obs", "prop:observability_local"};
   if (dynamics)
-    labels.insert(labels.end(), {"prop:convergence_PE_like", "thm:detectability_local"});
+    labels.insert(labels.end(),
+                  {"prop:convergence_PE_like", "thm:detectability_local", "alg:rescue"});
   return labels;
 }
 
@@ -56,15 +90,17 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   if (!(opt.delta > 0) || opt.delta > 1)
     throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
   if (opt.F && *opt.F < 0) throw core::InputError(core::kCommandLine, "--F", "expected F >= 0");
-  if (opt.beta && !(*opt.beta >= 1))
-    throw core::InputError(core::kCommandLine, "--beta", "expected beta >= 1");
-  if (opt.lambda_x && !(*opt.lambda_x >= 0))
-    throw core::InputError(core::kCommandLine, "--lambda-x", "expected lambda_x >= 0");
+  if (opt.beta && !(*opt.beta > 0 && std::isfinite(*opt.beta)))
+    throw core::InputError(core::kCommandLine, "--beta", "expected a finite beta > 0");
+  if (opt.lambda_x && !(*opt.lambda_x > 0 && std::isfinite(*opt.lambda_x)))
+    throw core::InputError(core::kCommandLine, "--lambda-x", "expected a finite lambda_x > 0");
 
   checks::Input in(sc);
   in.window = window, in.delta = opt.delta, in.horizon = horizon, in.time_limit = opt.time_limit;
   in.adversaries = sc.adversaries();
-  in.F = opt.F.value_or(static_cast<int>(in.adversaries.size()));
+  in.F = opt.F;
+  in.beta = opt.beta;
+  in.lambda_x = opt.lambda_x;
   in.pieces = switching_signal(sc, /*with_defence=*/false);
   graph::MetricsOptions metrics;
   metrics.time_limit = opt.time_limit;
@@ -75,17 +111,23 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   report.scenario = sc.name;
   report.window = window;
   report.delta = opt.delta;
-  // The list of checks, in report order.
-  report.checks.push_back(checks::graph_bounds(in));
-  report.checks.push_back(checks::robustness_to_disconnection(in));
-  report.checks.push_back(checks::net_level_obs(in));
-  report.checks.push_back(checks::observability_local(in));
+  // The list of checks, in report order; each status decided as it is added.
+  const auto add = [&report](CheckResult c) -> const CheckResult& {
+    c.status = decide_status(c);
+    report.checks.push_back(std::move(c));
+    return report.checks.back();
+  };
+  add(checks::graph_bounds(in));
+  add(checks::robustness_to_disconnection(in));
+  const CheckResult stealth = add(checks::net_level_obs(in));
+  add(checks::observability_local(in));
   if (opt.dynamics) {
-    const auto run = checks::attack_free_run(sc, window);
-    double lambda_chi = 0;
-    report.checks.push_back(checks::convergence_pe_like(in, run, lambda_chi));
-    report.checks.push_back(checks::detectability_local(
-        in, run, opt.beta, opt.lambda_x.value_or(lambda_chi), opt.tight_reset));
+    const auto free = checks::recorded_run(sc, window, /*attacks=*/false);
+    core::ConvergenceConstants constants;
+    const CheckResult convergence = add(checks::convergence_pe_like(in, free, constants));
+    add(checks::detectability_local(in, free, convergence, constants));
+    add(checks::rescue_outcome(
+        in, stealth, in.adversaries.empty() ? free : checks::recorded_run(sc, window, true)));
   }
   return report;
 }
@@ -100,6 +142,9 @@ nlohmann::ordered_json checks_to_json(const CheckReport& report) {
     nlohmann::ordered_json o;
     o["label"] = c.label;
     o["status"] = status_name(c.status);
+    o["premise"] = {{"met", c.premise_met}, {"failed", c.premise_failed}};
+    o["conclusion"] = conclusion_name(c.conclusion);
+    if (c.consistency) o["consistency"] = true;
     if (!c.reason.empty()) o["reason"] = c.reason;
     for (const auto& [k, v] : c.numbers.items()) o[k] = v;
     list.push_back(o);

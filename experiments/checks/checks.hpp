@@ -1,60 +1,21 @@
 #pragma once
-// Theorem checks of `rescue check SCENARIO.json` (docs/checks.md;
-// the paper's results are named by their LaTeX labels). A report is a list of check
-// results, one per label, in a fixed order; each says holds / violated /
-// not_applicable (with the reason) and carries its numbers as JSON.
+// Theorem checks of `rescue check SCENARIO.json` (docs/checks.md; the paper's results are
+// named by their LaTeX labels). A report is a list of check results, one per label, in a
+// fixed order. Each result states its PREMISE (met, or which parts failed, with numbers)
+// and its CONCLUSION (holds, violated, not evaluated) separately; its status follows from
+// them in one place (decide_status). Constants are the paper's, computed from the
+// scenario (core/convergence_bounds.hpp); nothing is fitted to a run.
 //
-// Checks, in report order (graph.cpp, dynamics.cpp, oracle.cpp in this folder):
-//
-//  prop:graph_bounds  ceil(lambda2/2 - 1e-9) <= r <= kappa <= N-1, and lambda2 <= kappa
-//    (1e-9 slack) unless complete, on the UNWEIGHTED PE graph G_T^mu = (V, E_T^mu(delta))
-//    with its own lambda2, and on every mode graph of the topology. r is the exact
-//    r-robustness; when its search hits --time-limit, only what is certified is
-//    checked (r's lower bound against kappa, r's upper bound against lambda2/2; both
-//    bounds are themselves derived from those inequalities, so that part is weak).
-//
-//  thm:robustness-to-disconection  mu <= mu_bar + |A| (+1e-9), mu = inf_t lambda2 of the
-//    window-averaged Laplacian of the whole signal, mu_bar the same for the signal
-//    induced on V \ A (A = the scenario's attackers). Also reports whether PE
-//    connectivity survives (mu_bar > 0), F-total (|A| <= F) and F-local (every
-//    cooperative agent has at most F attacker neighbours in E_T^mu(delta)) for --F
-//    (default |A|), and the largest number of attacker neighbours. Only the bound
-//    decides the status.
-//
-//  lemma:net_level_obs  (stealth.cpp) the network-level attacked system of each
-//    mode (experiments/scenario/attacked_system.hpp: A_sigma with replace-mode rows, B_A the
-//    adversaries' inputs, C what the cooperative agents measure: the positions of their
-//    2-hop (one_hop: 1-hop) sets and their own velocities). Reports per mode the
-//    pencil [lambda I - A, -B_A; C, 0]'s normal rank and the dimension of the weakly
-//    unobservable subspace, and over all modes the largest subspace that stays in every
-//    ker C_m and that the attack can hold under every A_m (core/zero_dynamics.hpp).
-//    holds iff that common subspace is {0}: no attack stays invisible across the
-//    switching. violated: a stealthy (zero-dynamics) attack exists -- a finding about the
-//    scenario, not a bug (see the signal kind "zda"). DoS windows (no links) are not
-//    counted as modes. not_applicable: no adversaries, a proximity topology, DP-MSR,
-//    more than 400 agents.
-//
-//  prop:convergence_PE_like  (sanity) the scenario run attack-free (attacks removed,
-//    schedules, DoS, packet loss and the detector kept). Measured rate = minus the
-//    least-squares slope of ln ||chi(t)|| over the run, chi = [P p~; P v] with
-//    P = I - 11'/N (the disagreement of all agents: with the attacks removed every
-//    agent cooperates). Also reported: the rate between t = 0 and the horizon.
-//    Bound lambda_chi = eta exp(-2 eta T), with this project's eta (not the paper's):
-//        eta = (gamma - Re sqrt(gamma^2 - 4 alpha mu)) / 2,
-//    the decay rate of the slowest non-consensus mode of the window-averaged system
-//    p'' + gamma p' + alpha mu p = 0 (mu of the attack-free signal, --window T). This is
-//    OUR choice, not a constant of the paper. holds iff measured >= bound;
-//    not_applicable if mu <= 0 (not PE-connected), the protocol is sampled (DP-MSR),
-//    or the disagreement is already below 1e-12 at t = 0.
-//
-//  prop:observability_local  (sanity) for every cooperative agent and every mode
-//    graph, PBH observability of its local pair (2-hop, or 1-hop with the one_hop
-//    detector): rank [lambda I - A^I; C] = 2n at every eigenvalue lambda of A^I,
-//    A^I = [[0, I], [-alpha L_local, -gamma I]], C = [[I_n, 0], [0, e_1']], rank by
-//    SVD with tolerance 1e-9 * largest singular value (at least 1e-12).
-//
-//  thm:detectability_local  ORACLE bound on every residual of the attack-free run
-//    (same run as prop:convergence_PE_like). See oracle.cpp for the exact bound.
+// Checks, in report order (graph.cpp, stealth.cpp, observability.cpp, convergence.cpp,
+// detectability.cpp, rescue.cpp in this folder; docs/checks.md gives each premise):
+//   prop:graph_bounds               consistency: the chain on the PE graph and every mode
+//   thm:robustness-to-disconection  mu <= mu_bar + |A| and mu_bar > 0
+//   lemma:net_level_obs             no attack invisible across the modes
+//   prop:observability_local        consistency (every position is measured): PBH
+//   prop:convergence_PE_like        eq. formation_consensus_expo on the attack-free run
+//   thm:detectability_local         eq. res_threshold on the attack-free run's residuals
+//   alg:rescue                      the attacked run's outcome: isolated, no false flags,
+//                                   still PE connected, disagreement shrinking
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -65,28 +26,47 @@
 
 namespace rescue::experiments {
 
-enum class CheckStatus { holds, violated, not_applicable };
+enum class CheckStatus {
+  holds,           // premise met, conclusion holds
+  violated,        // premise met, conclusion fails: a finding about the scenario, or a bug
+  not_applicable,  // premise not met (`conclusion` says whether it held anyway), or premise
+                   // met and nothing to evaluate
+  consistency,     // true of every input: the check tests our own computations
+};
 const char* status_name(CheckStatus s);
 
+enum class Conclusion { holds, violated, not_evaluated };
+const char* conclusion_name(Conclusion c);
+
 struct CheckResult {
-  std::string label;  // the paper's LaTeX label, e.g. "prop:graph_bounds"
-  CheckStatus status = CheckStatus::not_applicable;
-  std::string reason;  // why (always for not_applicable)
+  std::string label;         // the paper's LaTeX label, e.g. "prop:graph_bounds"
+  bool consistency = false;  // a result true of every input (see CheckStatus::consistency)
+  bool premise_met = true;
+  std::vector<std::string> premise_failed;  // each failed part, with its numbers
+  Conclusion conclusion = Conclusion::not_evaluated;
+  CheckStatus status = CheckStatus::not_applicable;  // decide_status of the fields above
+  std::string reason;                                // why (always for not_applicable and violated)
   nlohmann::ordered_json numbers = nlohmann::ordered_json::object();  // the check's values
+
+  // Records a failed part of the premise.
+  void fail_premise(const std::string& what);
 };
+
+// The one rule: premise not met -> not_applicable; else conclusion violated -> violated,
+// holds -> consistency or holds, not evaluated -> not_applicable.
+CheckStatus decide_status(const CheckResult& c);
 
 struct CheckOptions {
   std::optional<double> window;  // T, s; default: default_window()
   double delta = 1e-9;           // PE edge threshold, (0, 1]
   std::optional<int> F;          // F-total / F-local; default |A|
   double time_limit = 60;        // s, per r-robustness search
-  // Oracle constants of thm:detectability_local: ||chi(t)|| <= beta e^{-lambda_x t} ||chi(0)||.
-  std::optional<double> beta;      // default: the smallest beta fitting the run's samples
-  std::optional<double> lambda_x;  // default: lambda_chi of prop:convergence_PE_like
-  // w_I of thm:detectability_local: false, ||[p~_I; v_I]|| at the last reset (the full
-  // local state); true, ||e|| just after it (the velocities the reset sets to 0).
-  bool tight_reset = false;
-  bool dynamics = true;  // false: only the graph checks (no simulation)
+  // Overrides of prop:convergence_PE_like's pair (beta, lambda_x), for exploration; the
+  // report lists them under "overrides". Default: the pair that makes the bound smallest
+  // at the horizon (core/convergence_bounds.hpp).
+  std::optional<double> beta;      // > 0; lambda_x then the best for this beta
+  std::optional<double> lambda_x;  // > 0
+  bool dynamics = true;            // false: only the graph checks (no simulation)
 };
 
 struct CheckReport {
@@ -101,15 +81,15 @@ struct CheckReport {
 double default_window(const Scenario& scenario);
 
 // The labels run_checks reports, in report order: the four graph checks, then with
-// `dynamics` prop:convergence_PE_like and thm:detectability_local.
+// `dynamics` prop:convergence_PE_like, thm:detectability_local and alg:rescue.
 std::vector<std::string> check_labels(bool dynamics);
 
 // Runs every check. Throws core::InputError for bad options (window outside
-// (0, horizon], delta outside (0, 1], F < 0, beta < 1, lambda_x < 0).
+// (0, horizon], delta outside (0, 1], F < 0, beta <= 0, lambda_x <= 0).
 CheckReport run_checks(const Scenario& scenario, const CheckOptions& options = {});
 
-// {"scenario", "window", "delta", "checks": [{"label", "status", "reason"?, ...numbers}],
-//  "violations"}
+// {"scenario", "window", "delta", "checks": [{"label", "status", "premise": {"met",
+//  "failed"}, "conclusion", "reason"?, ...numbers}], "violations"}
 nlohmann::ordered_json checks_to_json(const CheckReport& report);
 
 }  // namespace rescue::experiments

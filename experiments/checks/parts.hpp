@@ -1,10 +1,17 @@
 #pragma once
-// Internal to the theorem checks (experiments/checks/checks.hpp): what the checks share and
-// one function per check. Not part of the library's interface.
+// Internal to the theorem checks (experiments/checks/checks.hpp): what the checks share,
+// and for each check the evaluator of its conclusion on plain data, so that a test can
+// feed it a constructed graph, trajectory or residual series. Not part of the library's
+// interface.
+#include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <vector>
 
+#include "core/convergence_bounds.hpp"
+#include "detectors/defence.hpp"
 #include "experiments/checks/checks.hpp"
+#include "graph/metrics.hpp"
 #include "graph/pe.hpp"
 
 namespace rescue::experiments::checks {
@@ -15,21 +22,53 @@ struct Input {
   explicit Input(const Scenario& s) : scenario(s) {}
   const Scenario& scenario;
   double window = 0, delta = 0, horizon = 0, time_limit = 0;
-  int F = 0;
+  std::optional<int> F;          // --F; default: A's own F-total |A| and F-local count
   std::vector<int> adversaries;  // ascending
   std::vector<graph::Piece> pieces;
-  graph::PeReport pe;  // pe_analysis of pieces with `adversaries`
+  graph::PeReport pe;                    // pe_analysis of pieces with `adversaries`
+  std::optional<double> beta, lambda_x;  // overrides of prop:convergence_PE_like's pair
 };
 
-// One observer's changes over the attack-free run, in time order.
+// The F-total / F-local part of a premise (thm:robustness-to-disconection,
+// lemma:net_level_obs, thm:detectability_local, alg:rescue): the adversary set is
+// (kappa-1)-total or (r-1)-local for the PE graph's kappa and certified r. Adds the
+// numbers to `c` and fails its premise when neither holds.
+void require_adversary_bound(const Input& in, CheckResult& c);
+
+// ---- prop:graph_bounds -------------------------------------------------------------------
+// The chain on one graph (JSON entry); the failed inequalities go to `failed`.
+nlohmann::ordered_json graph_bounds_of(const std::string& name, bool complete,
+                                       const graph::Metrics& m, std::vector<std::string>& failed);
+struct GraphEntry {
+  std::string name;
+  bool complete = false;
+  graph::Metrics metrics;
+};
+// The chain on every graph; premise: each has at least 2 nodes. A consistency check.
+void graph_bounds_list(const std::vector<GraphEntry>& graphs, CheckResult& c);
+
+// ---- lemma:net_level_obs ------------------------------------------------------------------
+// Whether some nonzero subspace stays in every ker C_m and can be held by the attack
+// input B under every A_m (core/zero_dynamics.hpp); holds iff none.
+void stealth_of(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& B,
+                const std::vector<Eigen::MatrixXd>& C, CheckResult& c);
+
+// ---- prop:observability_local ------------------------------------------------------------
+struct LocalPair {
+  int mode = 0, agent = 0;
+  Eigen::MatrixXd a, c;  // the local pair (A^I, C)
+  bool every_position_measured = true;
+};
+// PBH on every pair; a consistency check when every pair measures every position.
+void observability_of(const std::vector<LocalPair>& pairs, CheckResult& c);
+
+// ---- the recorded runs -------------------------------------------------------------------
+// One observer's changes over a run, in time order.
 struct ObserverChange {
   double t = 0;
-  enum class Kind { reset, model, coupling } kind = Kind::reset;
-  double w = 0;         // reset: ||[p~_I; v_I]|| at t
-  double w_error = 0;   // reset: ||v_k, k in I_i \ {i}|| at t, = ||e|| just after the reset
-  double kappa = 1;     // reset, model: cond(V), F = V D V^-1 (the observer matrix)
-  double lambda_e = 0;  // reset, model: -spectral abscissa of F
-  double coupling = 0;  // alpha * sigma_max(M): the plant's links missing from the model
+  enum class Kind { reset, model } kind = Kind::reset;
+  double kappa = 1;     // kappa_e = cond(V), F = V D V^-1 (the observer matrix)
+  double lambda_e = 0;  // lambda_e = -spectral abscissa of F
 };
 
 struct ResidualSample {
@@ -38,29 +77,71 @@ struct ResidualSample {
   double r = 0;  // |r^{i,j}(t)|
 };
 
-// The scenario run with its attacks removed (schedules, DoS, packet loss, detector kept).
-struct AttackFreeRun {
-  double mu = 0;           // inf_t mu(t) of the signal this run applied (isolations included)
-  int false_alarms = 0;    // detections in the run (every agent is cooperative)
-  bool observers = false;  // the detector runs observers, so residuals were recorded
-  std::vector<std::pair<double, double>> chi;  // (t, ||chi(t)||) on the sample grid + horizon
-  std::map<int, std::vector<ObserverChange>> changes;  // by detector agent
-  std::vector<ResidualSample> residuals;               // in time order
+// The cooperative agents' state at one sample.
+struct StateSample {
+  double t = 0;
+  double spread = 0;        // max_ij |p~_i - p~_j| = |p_i - p_j - p*_ij|
+  double speed = 0;         // max_i |v_i|
+  double disagreement = 0;  // ||[p~ - mean; v - mean]||
 };
 
-AttackFreeRun attack_free_run(const Scenario& scenario, double window);
+// The scenario run with or without its attacks (schedules, DoS, packet loss, detector
+// kept), observed on the detector's sample grid (or horizon/1000) and at the horizon.
+struct RecordedRun {
+  double mu = 0;                 // inf_t mu(t) of the signal this run applied (isolations included)
+  double x0 = 0;                 // ||x(t0)|| = ||[p~(0); v(0)]||, every agent
+  bool observers = false;        // the detector runs observers, so residuals were recorded
+  std::vector<int> cooperative;  // ascending
+  std::vector<StateSample> states;
+  std::map<int, std::vector<ObserverChange>> changes;  // by detector agent
+  std::vector<ResidualSample> residuals;               // in time order
+  std::vector<detectors::Detection> detections;
+  std::vector<detectors::Isolation> isolations;
+  std::vector<graph::Piece> pieces;  // the applied network signal
+};
+RecordedRun recorded_run(const Scenario& scenario, double window, bool attacks);
 
-// eta and lambda_chi = eta exp(-2 eta T) (checks.hpp documents the choice of eta).
-double eta_of(double alpha, double gamma, double mu);
+// The largest time DoS windows cover in any window of length T (the premise of
+// prop:convergence_PE_like asks for less than T).
+double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window);
 
+// ---- prop:convergence_PE_like ------------------------------------------------------------
+struct ConvergenceInput {
+  double alpha = 1, gamma = 1;
+  int agents = 0;
+  bool sampled = false;
+  double mu = 0, window = 0, horizon = 0;
+  double dos_in_window = 0;  // dos_time_in_window
+  double x0 = 0;
+  std::vector<StateSample> states;
+  std::optional<double> beta, lambda_x;  // overrides
+};
+// Fills premise, conclusion and numbers; returns the constants (the pair used).
+core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResult& c);
+
+// ---- thm:detectability_local -------------------------------------------------------------
+struct ResidualBoundInput {
+  double alpha = 1, kappa_x = 0, lambda_x = 0, x0 = 0;
+  double sup_attack = 0;  // sup ||u_a|| over the horizon (0: eq. res_threshold)
+  std::map<int, std::vector<ObserverChange>> changes;
+  std::vector<ResidualSample> residuals;
+};
+// eps^{i,j}_sigma(t) of eq. res_threshold (eq. detectability_local_st2 with sup_attack)
+// replayed along each observer's changes; checks every residual against it. Adds the
+// Hurwitz part of the premise.
+void residual_bound_of(const ResidualBoundInput& in, CheckResult& c);
+
+// ---- the checks, in report order ---------------------------------------------------------
 CheckResult graph_bounds(const Input& in);
 CheckResult robustness_to_disconnection(const Input& in);
-CheckResult observability_local(const Input& in);
 CheckResult net_level_obs(const Input& in);
-// lambda_chi (the bound) is returned through `lambda_chi` when the check computed it.
-CheckResult convergence_pe_like(const Input& in, const AttackFreeRun& run, double& lambda_chi);
-CheckResult detectability_local(const Input& in, const AttackFreeRun& run,
-                                const std::optional<double>& beta, double lambda_x,
-                                bool tight_reset);
+CheckResult observability_local(const Input& in);
+CheckResult convergence_pe_like(const Input& in, const RecordedRun& run,
+                                core::ConvergenceConstants& constants);
+CheckResult detectability_local(const Input& in, const RecordedRun& run,
+                                const CheckResult& convergence,
+                                const core::ConvergenceConstants& constants);
+CheckResult rescue_outcome(const Input& in, const CheckResult& net_level_obs,
+                           const RecordedRun& attacked);
 
 }  // namespace rescue::experiments::checks

@@ -11,25 +11,38 @@ constexpr int kMaxAgents = 400;  // dense SVDs of 2N x 2N blocks per mode
 
 }  // namespace
 
+void stealth_of(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& B,
+                const std::vector<Eigen::MatrixXd>& C, CheckResult& c) {
+  const auto V = core::common_weakly_unobservable_subspace(A, B, C);
+  const bool stealthy = V.cols() > 0;
+  c.numbers["common_weakly_unobservable_dim"] = V.cols();
+  c.numbers["stealthy_attack_exists"] = stealthy;
+  c.conclusion = stealthy ? Conclusion::violated : Conclusion::holds;
+  if (stealthy)
+    c.reason = "an output-zeroing attack survives every mode (dim " + std::to_string(V.cols()) +
+               "): the adversaries can stay invisible to the cooperative agents";
+}
+
 CheckResult net_level_obs(const Input& in) {
   CheckResult c;
   c.label = "lemma:net_level_obs";
   const auto& spec = *in.scenario.simulation;
   const auto& modes = spec.topology.modes;
   if (in.adversaries.empty()) {
-    c.reason = "no adversaries";
+    c.fail_premise("no adversaries");
     return c;
   }
+  require_adversary_bound(in, c);
   if (spec.topology.kind == events::TopologySpec::Kind::proximity || modes.empty()) {
-    c.reason = "a proximity topology has no fixed modes to check";
+    c.fail_premise("a proximity topology has no fixed modes to check");
     return c;
   }
   if (spec.protocol.sampled) {
-    c.reason = "the sampled (DP-MSR) protocol is not the continuous system of the lemma";
+    c.fail_premise("the sampled (DP-MSR) protocol is not the continuous system of the lemma");
     return c;
   }
   if (spec.agents() > kMaxAgents) {
-    c.reason = "more than " + std::to_string(kMaxAgents) + " agents (dense pencils)";
+    c.fail_premise("more than " + std::to_string(kMaxAgents) + " agents (dense pencils)");
     return c;
   }
   std::vector<Eigen::MatrixXd> A, C;
@@ -51,18 +64,11 @@ CheckResult net_level_obs(const Input& in) {
     C.push_back(sys.C);
     B = sys.B;
   }
-  const auto V = core::common_weakly_unobservable_subspace(A, B, C);
-  const bool stealthy = V.cols() > 0;
   c.numbers["measurements"] = in.scenario.detector.kind == detectors::DetectorSpec::Kind::two_hop
                                   ? "2-hop positions and own velocities"
                                   : "1-hop positions and own velocities";
   c.numbers["modes"] = per_mode;
-  c.numbers["common_weakly_unobservable_dim"] = V.cols();
-  c.numbers["stealthy_attack_exists"] = stealthy;
-  c.status = stealthy ? CheckStatus::violated : CheckStatus::holds;
-  if (stealthy)
-    c.reason = "an output-zeroing attack survives every mode (dim " + std::to_string(V.cols()) +
-               "): the adversaries can stay invisible to the cooperative agents";
+  stealth_of(A, B, C, c);
   return c;
 }
 

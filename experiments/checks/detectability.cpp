@@ -1,0 +1,132 @@
+// thm:detectability_local with the paper's constants (experiments/checks/checks.hpp).
+//
+// For detector i the theorem bounds every residual on [t_k, t_{k+1}) between changes of
+// its observer (eq. detectability_local_st2; with sup ||u_a|| = 0, eq. res_threshold):
+//   eps(t) = kappa_e w_I e^{-lambda_e (t - t_k)}
+//          + (kappa_r / lambda_e) ||x(t0)|| e^{-lambda_x t_k} (1 - e^{-lambda_e (t - t_k)})
+//          + ((1 + kappa_r) / lambda_e) sup ||u_a|| (1 - e^{-lambda_e (t - t_k)}),
+//   kappa_r = alpha kappa_x kappa_e,
+// kappa_x, lambda_x of prop:convergence_PE_like (the pair it chose), and per observer
+// matrix F = A^I - H C: kappa_e = cond(V) with F = V D V^-1, lambda_e = -max Re eig(F),
+// a valid pair since ||e^{F s}|| <= cond(V) e^{-lambda_e s}. w_I must exceed ||e(t_k)||:
+//   - at a reset (eq. 2hop_obs_IC: the node set changed, or k = 0) e(t_k) holds only the
+//     velocities of I \ {i}, and ||v(t_k)|| <= ||Y(t_k)|| <= kappa_x e^{-lambda_x t_k}
+//     ||x(t0)|| (eq. state_bounds), so w_I is that bound;
+//   - at a change of the links alone the error is kept, and w_I = eps(t_k) of the
+//     previous interval (eq. error_solution_bound bounds ||e||, not only its entries).
+// Nothing is taken from the run but the residuals and the change times.
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/checks/parts.hpp"
+
+namespace rescue::experiments::checks {
+namespace {
+
+struct Bound {
+  double t_k = 0, w = 0, kappa = 1, lambda_e = 1, forcing = 0, attack = 0;
+  bool started = false;
+  double at(double t) const {
+    const double decay = std::exp(-lambda_e * (t - t_k));
+    return kappa * w * decay + (forcing + attack) * (1 - decay);
+  }
+};
+
+}  // namespace
+
+void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
+  auto& num = c.numbers;
+  double min_lambda_e = INFINITY, max_kappa = 0;
+  for (const auto& [i, list] : in.changes)
+    for (const auto& ch : list) {
+      min_lambda_e = std::min(min_lambda_e, ch.lambda_e);
+      max_kappa = std::max(max_kappa, ch.kappa);
+    }
+  num["min_lambda_e"] = min_lambda_e;
+  num["max_kappa_e"] = max_kappa;
+  num["kappa_e"] = "cond(V), F = V D V^-1; lambda_e = -max Re eig(F)";
+  num["w_I"] = "reset: kappa_x e^{-lambda_x t_k} ||x(t0)||; links only: eps(t_k) carried";
+  num["sup_attack"] = in.sup_attack;
+  if (!(min_lambda_e > 0) || !std::isfinite(max_kappa)) {
+    c.fail_premise("an observer matrix A^I - H C is not Hurwitz (or not diagonalizable)");
+    return;
+  }
+  std::map<int, Bound> bounds;
+  std::map<int, std::size_t> next;
+  double worst = 0;
+  ResidualSample at_worst;
+  double bound_at_worst = 0;
+  long long over = 0;
+  for (const auto& s : in.residuals) {
+    auto& b = bounds[s.detector];
+    const auto& list = in.changes.at(s.detector);
+    auto& k = next[s.detector];
+    while (k < list.size() && list[k].t <= s.t) {
+      const auto& ch = list[k++];
+      const bool reset = ch.kind == ObserverChange::Kind::reset || !b.started;
+      const double w = reset ? in.kappa_x * std::exp(-in.lambda_x * ch.t) * in.x0 : b.at(ch.t);
+      const double kappa_r = in.alpha * in.kappa_x * ch.kappa;
+      b = {ch.t,
+           w,
+           ch.kappa,
+           ch.lambda_e,
+           kappa_r / ch.lambda_e * in.x0 * std::exp(-in.lambda_x * ch.t),
+           (1 + kappa_r) / ch.lambda_e * in.sup_attack,
+           true};
+    }
+    const double eps = b.at(s.t);
+    const double allowed = eps * (1 + 1e-9) + 1e-12 * in.x0;  // round-off slack
+    const double ratio = allowed > 0 ? s.r / allowed : (s.r > 0 ? INFINITY : 0.0);
+    if (ratio > worst) worst = ratio, at_worst = s, bound_at_worst = eps;
+    over += s.r > allowed;
+  }
+  num["residuals_tested"] = in.residuals.size();
+  num["above_bound"] = over;
+  num["worst_ratio"] = worst;
+  num["worst_at"] = {{"t", at_worst.t},
+                     {"detector", at_worst.detector},
+                     {"neighbour", at_worst.neighbour},
+                     {"residual", at_worst.r},
+                     {"eps", bound_at_worst}};
+  if (in.residuals.empty()) {
+    c.reason = "no residual was tested";
+    return;
+  }
+  c.conclusion = over == 0 ? Conclusion::holds : Conclusion::violated;
+  if (over) c.reason = "a residual exceeds eps^{i,j}_sigma of eq. res_threshold";
+}
+
+CheckResult detectability_local(const Input& in, const RecordedRun& run,
+                                const CheckResult& convergence,
+                                const core::ConvergenceConstants& k) {
+  CheckResult res;
+  res.label = "thm:detectability_local";
+  auto& num = res.numbers;
+  num["evaluated"] = "eq. res_threshold on the attack-free run (A = {})";
+  for (const auto& f : convergence.premise_failed)
+    res.fail_premise("prop:convergence_PE_like: " + f);
+  if (!run.observers) {
+    res.fail_premise("the detector runs no observers (kind none or dp_msr)");
+    return res;
+  }
+  if (in.scenario.detector.noise_std > 0)
+    res.fail_premise("measurement noise: the theorem's residuals are noise-free");
+  const int kappa = in.pe.pe_metrics.vertex_connectivity;
+  num["pe_vertex_connectivity"] = kappa;
+  if (kappa < 1) res.fail_premise("the PE graph is not connected (kappa = 0)");
+  if (!k.feasible || !(k.lambda_x > 0)) return res;  // no kappa_x, lambda_x to bound with
+  num["kappa_x"] = k.kappa_x;
+  num["lambda_x"] = k.lambda_x;
+  num["x0_norm"] = run.x0;
+  ResidualBoundInput r;
+  r.alpha = in.scenario.simulation->protocol.alpha;
+  r.kappa_x = k.kappa_x;
+  r.lambda_x = k.lambda_x;
+  r.x0 = run.x0;
+  r.changes = run.changes;
+  r.residuals = run.residuals;
+  residual_bound_of(r, res);
+  return res;
+}
+
+}  // namespace rescue::experiments::checks

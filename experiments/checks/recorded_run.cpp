@@ -1,0 +1,166 @@
+// The recorded runs of the dynamic checks (experiments/checks/parts.hpp): the scenario
+// with or without its attacks, with a recorder of the cooperative agents' state, the
+// applied network signal, and each observer's resets and model changes.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/linalg.hpp"
+
+#include "experiments/checks/parts.hpp"
+#include "experiments/run/assembly.hpp"
+
+namespace rescue::experiments::checks {
+namespace {
+
+// cond(V) of F = V D V^-1 and -spectral abscissa of F.
+std::pair<double, double> modal_constants(const Eigen::MatrixXd& f) {
+  const core::EigenDecomposition es = core::eigen_decomposition(f);
+  if (!es.ok) return {INFINITY, -INFINITY};
+  const Eigen::VectorXd s = core::jacobi_singular_values(es.vectors);
+  const double cond = s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1] : INFINITY;
+  return {cond, -es.values.real().maxCoeff()};
+}
+
+class Recorder final : public events::Participant {
+ public:
+  Recorder(RecordedRun& out, detectors::ObserverDefence* observers, double hv, events::Time dt)
+      : out_(out), observers_(observers), hv_(hv), dt_(dt) {}
+
+  void start(events::Context& c) override {
+    c.schedule(0, events::Phase::record, &Recorder::sample, this);
+  }
+  void finish(events::Context& c) override {
+    sample_state(c);
+    close_piece(c.spec().horizon);
+  }
+  void network_changed(events::Context& c) override {
+    close_piece(c.now());
+    edges_ = c.network().edges();
+    piece_start_ = c.now();
+    if (observers_) track_observers(c);
+  }
+
+ private:
+  void sample(events::Context& c) {
+    sample_state(c);
+    if (c.now() + dt_ < c.spec().horizon)
+      c.schedule(c.now() + dt_, events::Phase::record, &Recorder::sample, this);
+  }
+  void sample_state(const events::Context& c) {
+    const double t = events::to_seconds(c.now());
+    if (!out_.states.empty() && out_.states.back().t == t) return;
+    const auto& coop = out_.cooperative;
+    const int n = static_cast<int>(coop.size());
+    Eigen::VectorXd p(n), v(n);
+    for (int k = 0; k < n; ++k) p[k] = c.position(coop[k]), v[k] = c.velocity(coop[k]);
+    StateSample s;
+    s.t = t;
+    s.spread = n ? p.maxCoeff() - p.minCoeff() : 0.0;
+    s.speed = n ? v.cwiseAbs().maxCoeff() : 0.0;
+    p.array() -= p.mean();
+    v.array() -= v.mean();
+    s.disagreement = std::sqrt(p.squaredNorm() + v.squaredNorm());
+    out_.states.push_back(s);
+  }
+  void close_piece(events::Time t) {
+    if (t > piece_start_)
+      out_.pieces.push_back({events::to_seconds(piece_start_), events::to_seconds(t), edges_});
+  }
+  void track_observers(const events::Context& c) {
+    const double t = events::to_seconds(c.now());
+    for (int i : out_.cooperative) {
+      const auto& model = observers_->model(i);
+      auto& list = out_.changes[i];
+      const bool reset = observers_->last_reset(i) == c.now();
+      if (!reset && !list.empty() && model == models_[i]) continue;
+      ObserverChange ch;
+      ch.t = t;
+      ch.kind = reset || list.empty() ? ObserverChange::Kind::reset : ObserverChange::Kind::model;
+      models_[i] = model;
+      auto found = constants_.find(model);
+      if (found == constants_.end()) {
+        const auto block = detectors::observer_block(model, c.spec().protocol, hv_);
+        found = constants_.emplace(model, modal_constants(Eigen::MatrixXd(block->F))).first;
+      }
+      ch.kappa = found->second.first;
+      ch.lambda_e = found->second.second;
+      list.push_back(ch);
+    }
+  }
+
+  RecordedRun& out_;
+  detectors::ObserverDefence* observers_;
+  double hv_;
+  events::Time dt_;
+  events::Time piece_start_ = 0;
+  core::EdgeList edges_;
+  std::map<int, detectors::LocalModel> models_;
+  struct ModelLess {
+    bool operator()(const detectors::LocalModel& a, const detectors::LocalModel& b) const {
+      return std::tie(a.nodes, a.one_hop, a.edges) < std::tie(b.nodes, b.one_hop, b.edges);
+    }
+  };
+  std::map<detectors::LocalModel, std::pair<double, double>, ModelLess> constants_;
+};
+
+}  // namespace
+
+RecordedRun recorded_run(const Scenario& sc, double window, bool attacks) {
+  AssemblyOptions options;
+  options.attacks = attacks;
+  Assembly a = assemble(sc, options);
+  const auto& spec = a.spec();
+  RecordedRun out;
+  for (int i = 0; i < spec.agents(); ++i)
+    if (!spec.malicious(i)) out.cooperative.push_back(i);
+  for (int i = 0; i < spec.agents(); ++i) {
+    const double p = spec.position[i] - spec.formation[i], v = spec.velocity[i];
+    out.x0 += p * p + v * v;
+  }
+  out.x0 = std::sqrt(out.x0);
+  auto* observers = a.observers();
+  out.observers = observers != nullptr;
+  const events::Time dt = sc.detector.observers() ? sc.detector.sample_period
+                                                  : std::max<events::Time>(1, spec.horizon / 1000);
+  Recorder recorder(out, observers, sc.detector.hv, dt);
+  a.add(recorder);  // after the defence: sees each observer's new model and reset time
+  if (observers)
+    observers->set_residual_sink([&out](events::Time t, int i, int j, double r, double) {
+      out.residuals.push_back({events::to_seconds(t), i, j, std::abs(r)});
+    });
+  a.run();
+  if (a.defence()) {
+    out.detections = a.defence()->detections();
+    out.isolations = a.defence()->isolations();
+  }
+  const double horizon = events::to_seconds(spec.horizon);
+  out.mu = graph::pe_mu(graph::SwitchingSignal(spec.agents(), out.pieces, horizon), window).mu;
+  return out;
+}
+
+double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window) {
+  // Merge the windows, then slide [t, t + T): the covered time is largest with t at the
+  // start of a merged interval (moving t to the next start never loses coverage).
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& w : windows) {
+    const double s = events::to_seconds(w.start), e = events::to_seconds(w.end);
+    if (!merged.empty() && s <= merged.back().second)
+      merged.back().second = std::max(merged.back().second, e);
+    else
+      merged.emplace_back(s, e);
+  }
+  double best = 0;
+  for (std::size_t k = 0; k < merged.size(); ++k) {
+    const double end = merged[k].first + window;
+    double covered = 0;
+    for (std::size_t m = k; m < merged.size() && merged[m].first < end; ++m)
+      covered += std::min(merged[m].second, end) - merged[m].first;
+    best = std::max(best, covered);
+  }
+  return best;
+}
+
+}  // namespace rescue::experiments::checks
