@@ -1,6 +1,8 @@
 // prop:convergence_PE_like's constants (core/convergence_bounds.hpp).
 #include "core/convergence_bounds.hpp"
 
+#include "core/linalg.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
@@ -127,6 +129,37 @@ ConvergenceConstants convergence_constants(double alpha, double gamma, int agent
   k.kappa_x = kappa_x_of(alpha, gamma, agents, rate.lambda_chi, k.beta);
   k.kappa_u = kappa_u_of(alpha, gamma, agents, rate.lambda_chi, k.beta, k.lambda_x);
   return k;
+}
+
+double StateBound::at(double t) const {
+  return kappa_x * std::exp(-lambda_x * t) * x0;
+}
+
+ExponentialBound modal_exponential_bound(const Eigen::MatrixXd& f) {
+  const EigenDecomposition es = eigen_decomposition(f);
+  if (!es.ok)
+    return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  const Eigen::VectorXd s = jacobi_singular_values(es.vectors);
+  const double cond =
+      s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1] : std::numeric_limits<double>::infinity();
+  return {cond, -es.values.real().maxCoeff()};
+}
+
+double ResidualThreshold::at(double t) const {
+  const double decay = std::exp(-lambda_e * (t - t_k));
+  return start * decay + limit * (1 - decay);
+}
+
+ResidualThreshold residual_threshold(double t_k, double w_I, const ExponentialBound& observer,
+                                     double alpha, const StateBound& state, double sup_attack) {
+  const double kappa_r = alpha * state.kappa_x * observer.kappa;
+  ResidualThreshold r;
+  r.t_k = t_k;
+  r.lambda_e = observer.lambda;
+  r.start = observer.kappa * w_I;
+  r.limit = kappa_r / observer.lambda * state.x0 * std::exp(-state.lambda_x * t_k) +
+            (1 + kappa_r) / observer.lambda * sup_attack;
+  return r;
 }
 
 }  // namespace rescue::core

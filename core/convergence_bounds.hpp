@@ -10,7 +10,10 @@
 //   kappa_x    = ||C|| sqrt(max(1/lc, beta) / min(gamma/(alpha N), beta)) ||C^-1||
 //   kappa_u    = ||C|| max(1/lc, beta) / (lx min(gamma/(2 alpha N), beta/2))
 //
-// with C of eq. state_bounds. Math only: docs/checks.md says how the checks use them.
+// with C of eq. state_bounds; and the residual bound of thm:detectability_local built on
+// them (eq. res_threshold, eq. detectability_local_st2). Math only: docs/checks.md says
+// how the checks and the detector's "theorem" threshold use them.
+#include <Eigen/Core>
 #include <limits>
 
 namespace rescue::core {
@@ -59,5 +62,33 @@ ConvergenceConstants convergence_constants(double alpha, double gamma, int agent
 double kappa_x_of(double alpha, double gamma, int agents, double lambda_chi, double beta);
 double kappa_u_of(double alpha, double gamma, int agents, double lambda_chi, double beta,
                   double lambda_x);
+
+// ||Y(t)|| <= kappa_x e^{-lambda_x t} ||x(0)|| (eq. state_bounds with u_a = 0); Y holds
+// the velocities, so this also bounds ||v(t)||.
+struct StateBound {
+  double kappa_x = 0, lambda_x = 0, x0 = 0;
+  double at(double t) const;
+};
+
+// A valid pair for ||e^{F s}|| <= kappa e^{-lambda s}: kappa = cond(V) with F = V D V^-1,
+// lambda = -max Re eig(F). kappa is +inf when the eigenvectors are singular (F defective)
+// or the decomposition fails.
+struct ExponentialBound {
+  double kappa = 0, lambda = 0;
+};
+ExponentialBound modal_exponential_bound(const Eigen::MatrixXd& f);
+
+// eps^{i,j}_sigma on [t_k, t_k+1) (eq. res_threshold; with sup_attack > 0, eq.
+// detectability_local_st2):
+//   eps(t) = start e^{-lambda_e (t - t_k)} + limit (1 - e^{-lambda_e (t - t_k)}),
+//   start = kappa_e w_I,
+//   limit = (kappa_r/lambda_e) ||x(0)|| e^{-lambda_x t_k} + ((1 + kappa_r)/lambda_e) sup ||u_a||,
+//   kappa_r = alpha kappa_x kappa_e.
+struct ResidualThreshold {
+  double t_k = 0, start = 0, limit = 0, lambda_e = 1;
+  double at(double t) const;
+};
+ResidualThreshold residual_threshold(double t_k, double w_I, const ExponentialBound& observer,
+                                     double alpha, const StateBound& state, double sup_attack = 0);
 
 }  // namespace rescue::core

@@ -19,7 +19,7 @@ ObserverDefence::ObserverDefence(const DetectorSpec& detector, const events::Sim
   for (int i = 0; i < spec.agents(); ++i)
     if (!spec.malicious(i)) {
       index_[i] = observers_.size();
-      observers_.push_back(Observer{i, 0, {}, false, 0});
+      observers_.push_back(Observer{i, 0, {}, false, 0, {}});
     }
 }
 
@@ -29,10 +29,39 @@ void ObserverDefence::start(events::Context& c) {
   c.schedule(0, events::Phase::sample, &ObserverDefence::sample, this);
 }
 
+Threshold ObserverDefence::threshold_of(const Observer& o, double& t0) const {
+  const Threshold& th = detector_.threshold;
+  if (th.kind != Threshold::Kind::theorem) {
+    t0 = th.since == Threshold::Since::reset ? events::to_seconds(o.reset_time) : 0.0;
+    return th;
+  }
+  // start e^{-l (t - t_k)} + limit (1 - e^{-l (t - t_k)}) as an exponential from t_k.
+  Threshold e;
+  e.kind = Threshold::Kind::exponential;
+  e.k = o.theorem.start - o.theorem.limit;
+  e.rate = o.theorem.lambda_e;
+  e.floor = o.theorem.limit;
+  t0 = o.theorem.t_k;
+  return e;
+}
+
 double ObserverDefence::threshold_at(const Observer& o, events::Time t) const {
-  const double t0 =
-      detector_.threshold.since == Threshold::Since::reset ? events::to_seconds(o.reset_time) : 0.0;
-  return detector_.threshold.at(events::to_seconds(t), t0);
+  double t0 = 0;
+  return threshold_of(o, t0).at(events::to_seconds(t), t0);
+}
+
+// w_I: at a reset the error is the unmeasured velocities, bounded by the state bound
+// (eq. 2hop_obs_IC, eq. state_bounds); when only the links change the error is kept and
+// the bound carries on from the interval before.
+void ObserverDefence::restart_theorem_threshold(
+    Observer& o, const std::shared_ptr<const core::DrivenBlock>& block, bool reset, double now) {
+  auto found = modal_bounds_.find(block);
+  if (found == modal_bounds_.end())
+    found = modal_bounds_.emplace(block, core::modal_exponential_bound(Eigen::MatrixXd(block->F)))
+                .first;
+  const auto& state = detector_.threshold.state;
+  const double w = reset ? state.at(now) : o.theorem.at(now);
+  o.theorem = core::residual_threshold(now, w, found->second, protocol_.alpha, state);
 }
 
 // Agents whose local model an edge change can alter: for the 2-hop model those
@@ -115,6 +144,8 @@ void ObserverDefence::network_changed(events::Context& c) {
       c.set_block_model(o.block, blocks[k]);
       replaced.push_back(o.agent);
     }
+    if (detector_.threshold.kind == Threshold::Kind::theorem)
+      restart_theorem_threshold(o, blocks[k], new_nodes, events::to_seconds(c.now()));
   }
   if (!known) {
     std::vector<LocalModel> all;
@@ -129,14 +160,14 @@ void ObserverDefence::network_changed(events::Context& c) {
 // exponential, with its Lagrange remainder).
 core::TaylorModel ObserverDefence::threshold_model(const Observer& o, double at, double h,
                                                    int terms) const {
-  const Threshold& th = detector_.threshold;
+  double t0 = 0;
+  const Threshold th = threshold_of(o, t0);
   core::TaylorModel f;
   f.terms = terms;
   if (th.kind == Threshold::Kind::constant) {
     f.coef[0] = th.value;
     return f;
   }
-  const double t0 = th.since == Threshold::Since::reset ? events::to_seconds(o.reset_time) : 0.0;
   double term = th.k * std::exp(-th.rate * (at - t0));  // A (-rate)^m / m!
   f.coef[0] = th.floor;
   for (int m = 0; m < terms; ++m) {
@@ -216,7 +247,8 @@ void ObserverDefence::sample(events::Context& c) {
   // A residual is a few flops: only very large teams repay a parallel region here.
   const int workers = core::workers_for_items(first_residual_[n] / kResidualsPerItem);
   // Counted from the start, the threshold is one number for every observer.
-  const bool shared = detector_.threshold.since != Threshold::Since::reset;
+  const bool shared = detector_.threshold.kind != Threshold::Kind::theorem &&
+                      detector_.threshold.since != Threshold::Since::reset;
   const double common = shared && n > 0 ? threshold_at(observers_[0], t) : 0.0;
   core::parallel_for(n, workers, 64, [&](int q) {
     const Observer& o = observers_[q];

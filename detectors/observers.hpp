@@ -38,6 +38,7 @@ class ObserverDefence final : public Defence {
     LocalModel model;
     bool initialised = false;
     events::Time reset_time = 0;
+    core::ResidualThreshold theorem;  // kind theorem: eq. res_threshold since the last change
   };
 
   /// @name Events
@@ -53,6 +54,11 @@ class ObserverDefence final : public Defence {
   // crossing_time: a crossing no deeper than this fraction of eps may be passed over.
   static constexpr double kCrossingTolerance = 1e-12;
   double threshold_at(const Observer& o, events::Time t) const;
+  // The observer's threshold as a constant or an exponential, with its t0 (seconds).
+  Threshold threshold_of(const Observer& o, double& t0) const;
+  // kind theorem: restarts eq. res_threshold at the observer's model change (now).
+  void restart_theorem_threshold(Observer& o, const std::shared_ptr<const core::DrivenBlock>& block,
+                                 bool reset, double now);
 
   /// @name Configuration (fixed for the run)
   //@{
@@ -78,6 +84,7 @@ class ObserverDefence final : public Defence {
   /// @name Memo of what depends on the graph alone (no result depends on it)
   //@{
   ObserverModels cache_;
+  std::map<std::shared_ptr<const core::DrivenBlock>, core::ExponentialBound> modal_bounds_;
   //@}
 
   /// @name Scratch of sample(), reused between samples

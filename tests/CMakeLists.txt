@@ -66,7 +66,7 @@ target_link_libraries(scale_tests PRIVATE rescue_run)
 rescue_test(zda_tests zda_test.cpp)
 target_link_libraries(zda_tests PRIVATE rescue_checks)
 
-rescue_test(checks_tests checks_test.cpp checks_evaluators_test.cpp)
+rescue_test(checks_tests checks_test.cpp checks_evaluators_test.cpp theorem_threshold_test.cpp)
 target_link_libraries(checks_tests PRIVATE rescue_checks)
 add_dependencies(checks_tests rescue)
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "graph/io.hpp"
 
@@ -123,6 +124,11 @@ std::vector<InputFile> validate_campaign(const Campaign& c) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
     add(scenario.input_files);
+    try {  // the theorem threshold's premise, decided before any run
+      resolve_theorem_threshold(scenario);
+    } catch (const core::InputError& e) {
+      throw core::InputError(c.file, describe(r), e.what());
+    }
     const double horizon = events::to_seconds(scenario.simulation->horizon);
     if (c.checks && c.checks->window && *c.checks->window > horizon)
       throw core::InputError(c.file, "checks.window",

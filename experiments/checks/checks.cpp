@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "core/input_error.hpp"
 #include "experiments/checks/parts.hpp"
 #include "experiments/run/switching.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 
 namespace rescue::experiments {
 
@@ -71,13 +71,7 @@ std::vector<std::string> check_labels(bool dynamics) {
 }
 
 double default_window(const Scenario& sc) {
-  const auto& spec = *sc.simulation;
-  const double horizon = events::to_seconds(spec.horizon);
-  double w = horizon / 10;
-  if (spec.topology.kind == events::TopologySpec::Kind::periodic && !spec.topology.dwell.empty())
-    w = events::to_seconds(
-        std::accumulate(spec.topology.dwell.begin(), spec.topology.dwell.end(), events::Time{0}));
-  return std::min(w, horizon);
+  return default_pe_window(sc);
 }
 
 CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "experiments/checks/parts.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 
 namespace rescue::experiments::checks {
 namespace {
@@ -33,18 +34,10 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
   n["pd_aux_feasible"] = k.feasible;
   n["dos_time_in_window"] = in.dos_in_window;
   n["x0_norm"] = in.x0;
-  if (in.sampled)
-    c.fail_premise("sampled protocol (DP-MSR): the proposition is about eq. ctrl_proto");
-  if (!(in.mu > 1e-12)) c.fail_premise("not (mu, T)-PE connected: mu = " + num(in.mu));
-  if (!(in.dos_in_window < in.window))
-    c.fail_premise("DoS covers " + num(in.dos_in_window) + " s of a window T = " + num(in.window) +
-                   " s (the proposition asks for less than T)");
-  if (!k.feasible) {
-    c.fail_premise("eq. PD_aux is infeasible at gamma = " + num(in.gamma) +
-                   (std::isfinite(k.gamma_min) ? " (gamma_min = " + num(k.gamma_min) + ")"
-                                               : std::string(" (no gamma up to 1e12)")));
-    return k;
-  }
+  for (const auto& f :
+       convergence_premise_failures(in.sampled, in.mu, in.window, in.dos_in_window, in.gamma, k))
+    c.fail_premise(f);
+  if (!k.feasible) return k;
   // The pair: the best one, or the overrides (reported as such).
   auto overrides = nlohmann::ordered_json::array();
   if (in.beta) {

@@ -17,22 +17,11 @@
 // Nothing is taken from the run but the residuals and the change times.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "experiments/checks/parts.hpp"
 
 namespace rescue::experiments::checks {
-namespace {
-
-struct Bound {
-  double t_k = 0, w = 0, kappa = 1, lambda_e = 1, forcing = 0, attack = 0;
-  bool started = false;
-  double at(double t) const {
-    const double decay = std::exp(-lambda_e * (t - t_k));
-    return kappa * w * decay + (forcing + attack) * (1 - decay);
-  }
-};
-
-}  // namespace
 
 void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   auto& num = c.numbers;
@@ -51,7 +40,8 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
     c.fail_premise("an observer matrix A^I - H C is not Hurwitz (or not diagonalizable)");
     return;
   }
-  std::map<int, Bound> bounds;
+  const core::StateBound state{in.kappa_x, in.lambda_x, in.x0};
+  std::map<int, std::optional<core::ResidualThreshold>> bounds;
   std::map<int, std::size_t> next;
   double worst = 0;
   ResidualSample at_worst;
@@ -63,18 +53,13 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
     auto& k = next[s.detector];
     while (k < list.size() && list[k].t <= s.t) {
       const auto& ch = list[k++];
-      const bool reset = ch.kind == ObserverChange::Kind::reset || !b.started;
-      const double w = reset ? in.kappa_x * std::exp(-in.lambda_x * ch.t) * in.x0 : b.at(ch.t);
-      const double kappa_r = in.alpha * in.kappa_x * ch.kappa;
-      b = {ch.t,
-           w,
-           ch.kappa,
-           ch.lambda_e,
-           kappa_r / ch.lambda_e * in.x0 * std::exp(-in.lambda_x * ch.t),
-           (1 + kappa_r) / ch.lambda_e * in.sup_attack,
-           true};
+      const bool reset = ch.kind == ObserverChange::Kind::reset || !b;
+      const double w = reset ? state.at(ch.t) : b->at(ch.t);
+      b = core::residual_threshold(ch.t, w, {ch.kappa, ch.lambda_e}, in.alpha, state,
+                                   in.sup_attack);
     }
-    const double eps = b.at(s.t);
+    if (!b) throw std::logic_error("a residual before its observer's first change");
+    const double eps = b->at(s.t);
     const double allowed = eps * (1 + 1e-9) + 1e-12 * in.x0;  // round-off slack
     const double ratio = allowed > 0 ? s.r / allowed : (s.r > 0 ? INFINITY : 0.0);
     if (ratio > worst) worst = ratio, at_worst = s, bound_at_worst = eps;

@@ -101,17 +101,13 @@ struct RecordedRun {
 };
 RecordedRun recorded_run(const Scenario& scenario, double window, bool attacks);
 
-// The largest time DoS windows cover in any window of length T (the premise of
-// prop:convergence_PE_like asks for less than T).
-double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window);
-
 // ---- prop:convergence_PE_like ------------------------------------------------------------
 struct ConvergenceInput {
   double alpha = 1, gamma = 1;
   int agents = 0;
   bool sampled = false;
   double mu = 0, window = 0, horizon = 0;
-  double dos_in_window = 0;  // dos_time_in_window
+  double dos_in_window = 0;  // experiments/run/theorem_threshold.hpp
   double x0 = 0;
   std::vector<StateSample> states;
   std::optional<double> beta, lambda_x;  // overrides

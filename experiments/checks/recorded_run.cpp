@@ -7,22 +7,14 @@
 #include <map>
 #include <tuple>
 
-#include "core/linalg.hpp"
+#include "core/convergence_bounds.hpp"
 
 #include "experiments/checks/parts.hpp"
 #include "experiments/run/assembly.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 
 namespace rescue::experiments::checks {
 namespace {
-
-// cond(V) of F = V D V^-1 and -spectral abscissa of F.
-std::pair<double, double> modal_constants(const Eigen::MatrixXd& f) {
-  const core::EigenDecomposition es = core::eigen_decomposition(f);
-  if (!es.ok) return {INFINITY, -INFINITY};
-  const Eigen::VectorXd s = core::jacobi_singular_values(es.vectors);
-  const double cond = s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1] : INFINITY;
-  return {cond, -es.values.real().maxCoeff()};
-}
 
 class Recorder final : public events::Participant {
  public:
@@ -83,10 +75,11 @@ class Recorder final : public events::Participant {
       auto found = constants_.find(model);
       if (found == constants_.end()) {
         const auto block = detectors::observer_block(model, c.spec().protocol, hv_);
-        found = constants_.emplace(model, modal_constants(Eigen::MatrixXd(block->F))).first;
+        found = constants_.emplace(model, core::modal_exponential_bound(Eigen::MatrixXd(block->F)))
+                    .first;
       }
-      ch.kappa = found->second.first;
-      ch.lambda_e = found->second.second;
+      ch.kappa = found->second.kappa;
+      ch.lambda_e = found->second.lambda;
       list.push_back(ch);
     }
   }
@@ -103,7 +96,7 @@ class Recorder final : public events::Participant {
       return std::tie(a.nodes, a.one_hop, a.edges) < std::tie(b.nodes, b.one_hop, b.edges);
     }
   };
-  std::map<detectors::LocalModel, std::pair<double, double>, ModelLess> constants_;
+  std::map<detectors::LocalModel, core::ExponentialBound, ModelLess> constants_;
 };
 
 }  // namespace
@@ -116,11 +109,7 @@ RecordedRun recorded_run(const Scenario& sc, double window, bool attacks) {
   RecordedRun out;
   for (int i = 0; i < spec.agents(); ++i)
     if (!spec.malicious(i)) out.cooperative.push_back(i);
-  for (int i = 0; i < spec.agents(); ++i) {
-    const double p = spec.position[i] - spec.formation[i], v = spec.velocity[i];
-    out.x0 += p * p + v * v;
-  }
-  out.x0 = std::sqrt(out.x0);
+  out.x0 = initial_state_norm(spec);
   auto* observers = a.observers();
   out.observers = observers != nullptr;
   const events::Time dt = sc.detector.observers() ? sc.detector.sample_period
@@ -139,28 +128,6 @@ RecordedRun recorded_run(const Scenario& sc, double window, bool attacks) {
   const double horizon = events::to_seconds(spec.horizon);
   out.mu = graph::pe_mu(graph::SwitchingSignal(spec.agents(), out.pieces, horizon), window).mu;
   return out;
-}
-
-double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window) {
-  // Merge the windows, then slide [t, t + T): the covered time is largest with t at the
-  // start of a merged interval (moving t to the next start never loses coverage).
-  std::vector<std::pair<double, double>> merged;
-  for (const auto& w : windows) {
-    const double s = events::to_seconds(w.start), e = events::to_seconds(w.end);
-    if (!merged.empty() && s <= merged.back().second)
-      merged.back().second = std::max(merged.back().second, e);
-    else
-      merged.emplace_back(s, e);
-  }
-  double best = 0;
-  for (std::size_t k = 0; k < merged.size(); ++k) {
-    const double end = merged[k].first + window;
-    double covered = 0;
-    for (std::size_t m = k; m < merged.size() && merged[m].first < end; ++m)
-      covered += std::min(merged[m].second, end) - merged[m].first;
-    best = std::max(best, covered);
-  }
-  return best;
 }
 
 }  // namespace rescue::experiments::checks

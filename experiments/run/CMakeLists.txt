@@ -14,6 +14,7 @@ add_library(rescue_run
   run.cpp
   trace.cpp
   switching.cpp
+  theorem_threshold.cpp
   graph_json.cpp
   ${git_version_cpp}
 )

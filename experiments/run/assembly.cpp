@@ -2,6 +2,7 @@
 
 #include "core/input_error.hpp"
 #include "events/schedules.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 
 namespace rescue::experiments {
 namespace {
@@ -67,7 +68,8 @@ Assembly assemble(const Scenario& scenario, const AssemblyOptions& options) {
         std::make_unique<events::Simulator>(a.spec_, core::make_propagator(options.propagation));
     a.schedules_ = events::make_schedules(*a.spec_);
     for (auto& s : a.schedules_) a.simulator_->add(*s);
-    if (options.defence) a.defence_ = detectors::make_defence(scenario.detector, *a.spec_);
+    if (options.defence)
+      a.defence_ = detectors::make_defence(resolve_theorem_threshold(scenario), *a.spec_);
     if (a.defence_) a.simulator_->add(*a.defence_);
   });
   return a;

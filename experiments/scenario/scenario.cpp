@@ -23,9 +23,19 @@ std::vector<double> read_vector(const JsonReader& r, int n) {
   return v;
 }
 
-Threshold read_threshold(const JsonReader& r) {
+Threshold read_threshold(const JsonReader& r, double horizon) {
   Threshold t;
-  const std::string kind = r.at("kind").one_of({"constant", "exponential"});
+  const std::string kind = r.at("kind").one_of({"constant", "exponential", "theorem"});
+  if (kind == "theorem") {
+    // The constants come from the scenario (experiments/run/theorem_threshold.hpp).
+    r.allow_only({"kind", "window"});
+    t.kind = Threshold::Kind::theorem;
+    if (auto w = r.find("window")) {
+      t.window = w->positive(horizon);
+      if (const char* why = events::off_grid(t.window)) w->fail(why);
+    }
+    return t;
+  }
   if (kind == "constant") {
     r.allow_only({"kind", "value"});
     t.kind = Threshold::Kind::constant;
@@ -73,7 +83,7 @@ DetectorSpec read_detector(const JsonReader& r, double horizon, int agents) {
     d.sample_period = detail::read_time(*sp, horizon);
     if (d.sample_period <= 0) sp->fail("expected a sample period of at least 1 ns");
   }
-  d.threshold = read_threshold(r.at("threshold"));
+  d.threshold = read_threshold(r.at("threshold"), horizon);
   if (auto iso = r.find("isolate")) d.isolate = iso->boolean();
   if (auto noise = r.find("noise")) {
     noise->allow_only({"kind", "std"});
@@ -83,6 +93,10 @@ DetectorSpec read_detector(const JsonReader& r, double horizon, int agents) {
       noise->allow_only({"kind"});
     } else {
       d.noise_std = noise->at("std").number(0, kMaxMagnitude);
+      if (d.noise_std > 0 && d.threshold.kind == Threshold::Kind::theorem)
+        noise->at("std").fail(
+            "expected 0 with threshold kind \"theorem\": eq. res_threshold bounds noise-free "
+            "residuals");
     }
   }
   return d;

@@ -1,0 +1,39 @@
+#pragma once
+// The detector threshold {"kind": "theorem"} (docs/model.md, "Local detector"): eps of
+// eq. res_threshold needs kappa_x and lambda_x of prop:convergence_PE_like, which need
+// the scenario's (mu, T)-PE connectivity. They are computed here, from the links the
+// scenario applies without its detector, before the run; a scenario that misses the
+// proposition's premise is refused (core::InputError naming detector.threshold).
+#include <string>
+#include <vector>
+
+#include "core/convergence_bounds.hpp"
+#include "events/spec.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace rescue::experiments {
+
+// The default PE window T: one period of a periodic schedule (sum of its dwell times),
+// else horizon / 10; never more than the horizon.
+double default_pe_window(const Scenario& scenario);
+
+// The largest time DoS windows cover in any window of length T (prop:convergence_PE_like
+// asks for less than T).
+double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window);
+
+// ||x(0)|| = ||[p~(0); v(0)]|| over every agent.
+double initial_state_norm(const events::SimulationSpec& spec);
+
+// The parts of prop:convergence_PE_like's premise that fail, each a sentence with its
+// numbers: the continuous protocol, mu > 0, DoS covering less than T of every window T,
+// eq. PD_aux feasible (with gamma_min). `k` from core::convergence_constants.
+std::vector<std::string> convergence_premise_failures(bool sampled, double mu, double window,
+                                                      double dos_in_window, double gamma,
+                                                      const core::ConvergenceConstants& k);
+
+// The detector of `scenario` with the theorem threshold's state bound filled in (the
+// detector unchanged for other kinds). Throws core::InputError at detector.threshold
+// when the premise fails, giving what failed and gamma_min.
+detectors::DetectorSpec resolve_theorem_threshold(const Scenario& scenario);
+
+}  // namespace rescue::experiments
