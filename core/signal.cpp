@@ -97,6 +97,38 @@ double evaluate(const Signal& signal, double s) {
                     signal.kind);
 }
 
+double magnitude_bound(const Signal& signal, double duration) {
+  const double d = std::max(0.0, duration);
+  return std::visit(Overloaded{
+                        [&](const Polynomial& p) {
+                          double v = 0;
+                          for (auto it = p.coefficients.rbegin(); it != p.coefficients.rend(); ++it)
+                            v = v * d + std::abs(*it);
+                          return v;
+                        },
+                        [&](const Sinusoid& q) { return std::abs(q.amplitude); },
+                        [&](const Exponential& x) {
+                          return std::abs(x.amplitude) * std::exp(std::max(x.rate, 0.0) * d);
+                        },
+                        [&](const Sum& x) {
+                          double v = 0;
+                          for (const auto& t : x.terms) v += magnitude_bound(t, d);
+                          return v;
+                        },
+                        [&](const Product& x) {
+                          double v = 1;
+                          for (const auto& f : x.factors) v *= magnitude_bound(f, d);
+                          return v;
+                        },
+                        [&](const Samples& x) {
+                          double v = 0;
+                          for (double y : x.values) v = std::max(v, std::abs(y));
+                          return v;
+                        },
+                    },
+                    signal.kind);
+}
+
 Exosystem exosystem_at(const Signal& signal, double s0) {
   return std::visit(
       Overloaded{

@@ -45,6 +45,11 @@ struct Signal {
 // u(s) by its defining formula (independent of the exosystem; used for checks).
 double evaluate(const Signal& signal, double s);
 
+// An upper bound of |u(s)| over s in [0, duration], from each kind's formula: the sum of
+// |c_k| duration^k, |amplitude|, |amplitude| e^{max(rate, 0) duration}, sums and
+// products of their parts' bounds, the largest |value| of samples.
+double magnitude_bound(const Signal& signal, double duration);
+
 // The exosystem whose output at sigma >= 0 is u(s0 + sigma), valid up to the
 // next breakpoint of the signal after s0 (a Samples segment end).
 Exosystem exosystem_at(const Signal& signal, double s0);

@@ -169,6 +169,26 @@ TEST(Checks, AttackFreeExample1AtAGammaAboveGammaMinMeetsBothBounds) {
   EXPECT_EQ(find(report, "alg:rescue").status, experiments::CheckStatus::not_applicable);
 }
 
+TEST(Checks, AttackedRunIsJudgedByTheBoundWithTheAttackTermWhereItIsKnown) {
+  for (const auto* name : {"example1_additive.json", "example1.json"}) {
+    auto j = test_support::read_json(test_support::paper(name));
+    j["control"]["gamma"] = 25.0;
+    const auto report =
+        experiments::run_checks(experiments::parse_scenario(j, test_support::paper(name), "."));
+    const auto& d = find(report, "thm:detectability_local");
+    EXPECT_EQ(d.status, experiments::CheckStatus::holds) << name << d.reason;
+    const auto& attacked = d.numbers["attacked_run"];
+    if (std::string(name) == "example1_additive.json") {
+      // Ramps 0.3 t and 0.5 t over 10 s: sup ||u_a|| <= sqrt(3^2 + 5^2).
+      EXPECT_NEAR(attacked["sup_attack_bound"].get<double>(), std::sqrt(34.0), 1e-12);
+      EXPECT_GT(attacked["residuals_tested"].get<long long>(), 1000);
+      EXPECT_EQ(attacked["conclusion"], "holds");
+    } else {
+      EXPECT_NE(attacked.get<std::string>().find("replace-mode"), std::string::npos);
+    }
+  }
+}
+
 TEST(Checks, OverridesAreReportedAndOneOutsidePdAuxFailsThePremise) {
   auto j = test_support::read_json(test_support::paper("example1_free.json"));
   j["control"]["gamma"] = 25.0;

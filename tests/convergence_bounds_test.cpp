@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/convergence_bounds.hpp"
+#include "core/signal.hpp"
 
 using namespace rescue;
 
@@ -134,4 +135,25 @@ TEST(ConvergenceBounds, ChosenPairIsFeasibleAndNoGridPairIsTighter) {
         std::log(core::kappa_x_of(alpha, gamma, 8, k.lambda_chi, beta)) - sup * horizon;
     EXPECT_GE(cost, chosen - 1e-6) << beta;
   }
+}
+
+TEST(SignalMagnitudeBound, BoundsEveryKindOnADenseGrid) {
+  using core::Signal;
+  const Signal ramp{core::Polynomial{{1.0, -0.5, 0.02}}};
+  const Signal wave{core::Sinusoid{2.0, 0.3, 0.1}};
+  const Signal grow{core::Exponential{-0.5, 0.4}};
+  const Signal fall{core::Exponential{3.0, -1.0}};
+  const Signal sum{core::Sum{{ramp, wave}}};
+  const Signal prod{core::Product{{wave, grow}}};
+  const Signal samples{core::Samples{{0.0, 1.0, 2.0}, {0.5, -4.0, 1.0}}};
+  for (const Signal* s : {&ramp, &wave, &grow, &fall, &sum, &prod, &samples}) {
+    const double duration = 7.5, bound = core::magnitude_bound(*s, duration);
+    double largest = 0;
+    for (int k = 0; k <= 75000; ++k)
+      largest = std::max(largest, std::abs(core::evaluate(*s, duration * k / 75000.0)));
+    EXPECT_GE(bound, largest);
+  }
+  EXPECT_DOUBLE_EQ(core::magnitude_bound(wave, 10), 2.0);  // attained
+  EXPECT_DOUBLE_EQ(core::magnitude_bound(samples, 10), 4.0);
+  EXPECT_DOUBLE_EQ(core::magnitude_bound(fall, 10), 3.0);  // at s = 0
 }

@@ -117,11 +117,13 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   add(checks::observability_local(in));
   if (opt.dynamics) {
     const auto free = checks::recorded_run(sc, window, /*attacks=*/false);
+    std::optional<checks::RecordedRun> attacked;
+    if (!in.adversaries.empty()) attacked = checks::recorded_run(sc, window, true);
     core::ConvergenceConstants constants;
     const CheckResult convergence = add(checks::convergence_pe_like(in, free, constants));
-    add(checks::detectability_local(in, free, convergence, constants));
-    add(checks::rescue_outcome(
-        in, stealth, in.adversaries.empty() ? free : checks::recorded_run(sc, window, true)));
+    add(checks::detectability_local(in, free, attacked ? &*attacked : nullptr, convergence,
+                                    constants));
+    add(checks::rescue_outcome(in, stealth, attacked ? *attacked : free));
   }
   return report;
 }

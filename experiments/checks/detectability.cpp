@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <variant>
 
 #include "experiments/checks/parts.hpp"
 
@@ -81,8 +82,32 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   if (over) c.reason = "a residual exceeds eps^{i,j}_sigma of eq. res_threshold";
 }
 
+namespace {
+
+// An upper bound of sup ||u_a(t)|| over the horizon, or the reason there is none: the
+// theorem's u_a is added to eq. ctrl_proto, so a replace-mode or feedback attack (whose
+// input depends on the state) has no bound known before the run.
+std::optional<double> sup_attack_bound(const events::SimulationSpec& spec, std::string& why) {
+  std::map<int, double> per_agent;
+  const double horizon = events::to_seconds(spec.horizon);
+  for (const auto& a : spec.attacks) {
+    const auto* signal = std::get_if<core::Signal>(&a.law);
+    if (a.mode != core::AttackMode::additive || !signal) {
+      why = "agent " + std::to_string(a.agent) +
+            "'s attack is replace-mode or feedback: sup ||u_a|| is not known before the run";
+      return std::nullopt;
+    }
+    per_agent[a.agent] += core::magnitude_bound(*signal, horizon - events::to_seconds(a.start));
+  }
+  double s = 0;
+  for (const auto& [agent, b] : per_agent) s += b * b;
+  return std::sqrt(s);
+}
+
+}  // namespace
+
 CheckResult detectability_local(const Input& in, const RecordedRun& run,
-                                const CheckResult& convergence,
+                                const RecordedRun* attacked, const CheckResult& convergence,
                                 const core::ConvergenceConstants& k) {
   CheckResult res;
   res.label = "thm:detectability_local";
@@ -111,6 +136,32 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
   r.changes = run.changes;
   r.residuals = run.residuals;
   residual_bound_of(r, res);
+  if (!attacked) return res;
+  // With attacks: eq. detectability_local_st2 on the attacked run, where it applies.
+  CheckResult st2;
+  require_adversary_bound(in, st2);
+  std::string why;
+  const auto sup = sup_attack_bound(*in.scenario.simulation, why);
+  if (!sup) st2.fail_premise(why);
+  if (!st2.premise_met) {
+    num["attacked_run"] = "not evaluated: " + st2.premise_failed.front();
+    return res;
+  }
+  r.sup_attack = *sup;
+  r.changes = attacked->changes;
+  r.residuals = attacked->residuals;
+  residual_bound_of(r, st2);
+  num["attacked_run"] = {{"evaluated", "eq. detectability_local_st2"},
+                         {"sup_attack_bound", *sup},
+                         {"residuals_tested", st2.numbers["residuals_tested"]},
+                         {"above_bound", st2.numbers["above_bound"]},
+                         {"worst_ratio", st2.numbers["worst_ratio"]},
+                         {"conclusion", conclusion_name(st2.conclusion)}};
+  if (st2.conclusion == Conclusion::violated) {
+    res.conclusion = Conclusion::violated;
+    res.reason += (res.reason.empty() ? "" : "; ") +
+                  std::string("an attacked-run residual exceeds eq. detectability_local_st2");
+  }
   return res;
 }
 

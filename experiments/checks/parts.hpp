@@ -134,8 +134,10 @@ CheckResult net_level_obs(const Input& in);
 CheckResult observability_local(const Input& in);
 CheckResult convergence_pe_like(const Input& in, const RecordedRun& run,
                                 core::ConvergenceConstants& constants);
+// `attacked`: the scenario's own run (null without adversaries), judged by eq.
+// detectability_local_st2 where an a-priori bound of sup ||u_a|| exists.
 CheckResult detectability_local(const Input& in, const RecordedRun& run,
-                                const CheckResult& convergence,
+                                const RecordedRun* attacked, const CheckResult& convergence,
                                 const core::ConvergenceConstants& constants);
 CheckResult rescue_outcome(const Input& in, const CheckResult& net_level_obs,
                            const RecordedRun& attacked);
