@@ -145,6 +145,7 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
   if (!sup) st2.fail_premise(why);
   if (!st2.premise_met) {
     num["attacked_run"] = "not evaluated: " + st2.premise_failed.front();
+    num["attacked_run_conclusion"] = conclusion_name(Conclusion::not_evaluated);
     return res;
   }
   r.sup_attack = *sup;
@@ -157,6 +158,7 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
                          {"above_bound", st2.numbers["above_bound"]},
                          {"worst_ratio", st2.numbers["worst_ratio"]},
                          {"conclusion", conclusion_name(st2.conclusion)}};
+  num["attacked_run_conclusion"] = conclusion_name(st2.conclusion);  // a scalar for campaigns
   if (st2.conclusion == Conclusion::violated) {
     res.conclusion = Conclusion::violated;
     res.reason += (res.reason.empty() ? "" : "; ") +
