@@ -106,9 +106,10 @@ ConvergenceConstants convergence_constants(double alpha, double gamma, int agent
   // c = 1/lambda_chi -- the open interval between the roots of that quadratic.
   const double g = gap(alpha, gamma, agents), q = alpha * agents / (2 * gamma),
                c = 1 / rate.lambda_chi;
-  const double mid = g - 2 * q * q * c,
-               disc = std::sqrt(std::max(0.0, mid * mid - 4 * q * q * q * q * c * c));
-  const double b_lo = (mid - disc) / (2 * q * q), b_hi = (mid + disc) / (2 * q * q);
+  // The larger root directly, the smaller as c^2 / it (their product): no cancellation.
+  const double mid = g - 2 * q * q * c;
+  const double disc = std::sqrt(std::max(0.0, mid * mid - 4 * q * q * q * q * c * c));
+  const double b_hi = (mid + disc) / (2 * q * q), b_lo = c * c / b_hi;
   const auto cost = [&](double log_beta) {
     const double beta = std::exp(log_beta);
     const double l = pd_aux_lambda_sup(alpha, gamma, agents, rate.lambda_chi, beta);
@@ -121,8 +122,9 @@ ConvergenceConstants convergence_constants(double alpha, double gamma, int agent
   int best = 1;
   for (int s = 1; s < points; ++s)
     if (cost(a + s * h) < cost(a + best * h)) best = s;
-  const auto m =
-      boost::math::tools::brent_find_minima(cost, a + (best - 1) * h, a + (best + 1) * h, 40);
+  std::uintmax_t brent_iterations = 200;
+  const auto m = boost::math::tools::brent_find_minima(cost, a + (best - 1) * h, a + (best + 1) * h,
+                                                       40, brent_iterations);
   const double log_beta = m.second < cost(a + best * h) ? m.first : a + best * h;
   k.beta = std::exp(log_beta);
   k.lambda_x = pd_aux_lambda_sup(alpha, gamma, agents, rate.lambda_chi, k.beta) * (1 - 1e-9);

@@ -59,9 +59,15 @@ void ObserverDefence::restart_theorem_threshold(
   if (found == modal_bounds_.end())
     found = modal_bounds_.emplace(block, core::modal_exponential_bound(Eigen::MatrixXd(block->F)))
                 .first;
+  const auto& bound = found->second;
+  if (!(std::isfinite(bound.kappa) && bound.lambda > 0))
+    throw events::NumericalError("the observer matrix of agent " + std::to_string(o.agent) +
+                                 " at t = " + std::to_string(now) +
+                                 " s has no finite kappa_e (defective or not Hurwitz): the "
+                                 "theorem's threshold is not defined");
   const auto& state = detector_.threshold.state;
   const double w = reset ? state.at(now) : o.theorem.at(now);
-  o.theorem = core::residual_threshold(now, w, found->second, protocol_.alpha, state);
+  o.theorem = core::residual_threshold(now, w, bound, protocol_.alpha, state);
 }
 
 // Agents whose local model an edge change can alter: for the 2-hop model those
@@ -187,9 +193,13 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
   constexpr double kGrid = 1e-9;
   const int j = o.model.nodes[k];
   const events::Time previous = t - detector_.sample_period;
+  // Only segments since the last re-initialisation share the current node order; the
+  // theorem's threshold holds its current form only since the last model change.
+  const events::Time origin = detector_.threshold.kind == Threshold::Kind::theorem
+                                  ? std::max(o.reset_time, events::from_seconds(o.theorem.t_k))
+                                  : o.reset_time;
   for (const auto& seg : c.recent_segments()) {
-    // Only segments since the last re-initialisation share the current node order.
-    if (seg.end <= previous || seg.start < o.reset_time) continue;
+    if (seg.end <= previous || seg.start < origin) continue;
     const int np = seg.model->plant_dim();
     const std::array<std::pair<int, double>, 2> residual{
         {{c.layout().position(j), 1.0}, {np + k, -1.0}}};

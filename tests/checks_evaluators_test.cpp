@@ -129,7 +129,6 @@ TEST(CheckEvaluators, ConvergenceViolatedByATrajectoryAboveTheBound) {
   CheckResult ok;
   checks::convergence_of(in, ok);
   EXPECT_EQ(decided(ok), CheckStatus::holds);
-  EXPECT_NEAR(ok.numbers["worst_ratio"].get<double>(), 0.99, 1e-6);
   in.states[50].speed = 1.01 * bound(in.states[50].t);
   CheckResult bad;
   checks::convergence_of(in, bad);
@@ -188,12 +187,30 @@ TEST(CheckEvaluators, ResidualBoundIsEqResThreshold) {
     EXPECT_EQ(decided(d), f < 1 ? CheckStatus::holds : CheckStatus::violated) << f;
     EXPECT_NEAR(d.numbers["worst_at"]["eps"].get<double>(), eps2(3.0), 1e-12 * eps2(3.0));
   }
-  // The attack term of eq. detectability_local_st2 adds (1 + kappa_r)/lambda_e sup ||u_a||.
+  // Under attack (eq. detectability_local_st2): the limit gains (1 + kappa_r)/lambda_e
+  // sup ||u_a||, and w_I at the reset kappa_u sup ||u_a||.
   in.sup_attack = 0.1;
-  in.residuals = {{3.0, 0, 1, eps2(3.0) * 1.001}};
-  CheckResult attacked;
-  checks::residual_bound_of(in, attacked);
-  EXPECT_EQ(decided(attacked), CheckStatus::holds);
+  in.kappa_u = 7;
+  const double w1a = w1 + 7 * 0.1;
+  const auto eps1a = [&](double t) {
+    const double d = std::exp(-1.5 * (t - 1));
+    return 2 * w1a * d + ((1 * 4 * 2 / 1.5) * 2 * std::exp(-0.25) + (1 + 8) / 1.5 * 0.1) * (1 - d);
+  };
+  const double w2a = eps1a(2.0);
+  const auto eps2a = [&](double t) {
+    const double d = std::exp(-0.5 * (t - 2));
+    return 3 * w2a * d + ((1 * 4 * 3 / 0.5) * 2 * std::exp(-0.5) + (1 + 12) / 0.5 * 0.1) * (1 - d);
+  };
+  for (double f : {0.999, 1.001}) {
+    in.residuals = {{1.5, 0, 1, f * eps1a(1.5)}, {3.0, 0, 1, 0.5 * eps2a(3.0)}};
+    CheckResult a1;
+    checks::residual_bound_of(in, a1);
+    EXPECT_EQ(decided(a1), f < 1 ? CheckStatus::holds : CheckStatus::violated) << f;
+    in.residuals = {{1.5, 0, 1, 0.5 * eps1a(1.5)}, {3.0, 0, 1, f * eps2a(3.0)}};
+    CheckResult a2;
+    checks::residual_bound_of(in, a2);
+    EXPECT_EQ(decided(a2), f < 1 ? CheckStatus::holds : CheckStatus::violated) << f;
+  }
   // A non-Hurwitz observer matrix: premise not met.
   in.changes[0][1].lambda_e = -0.1;
   CheckResult unstable;
@@ -225,7 +242,7 @@ TEST(CheckEvaluators, RescueOutcome) {
   in.window = 1, in.delta = 1e-9, in.horizon = 20, in.time_limit = 60;
   in.adversaries = sc.adversaries();  // {4, 5}
   in.pe.pe_metrics = metrics(8, 2.1, 3, 3);
-  CheckResult lemma;
+  CheckResult lemma, convergence;  // convergence: premise met
   lemma.status = CheckStatus::holds;
   // A run in which agent 4 links to 0 and 5 to 1, both cut at 1 s, on 20 s of a complete
   // cooperative graph, with shrinking disagreement.
@@ -243,15 +260,43 @@ TEST(CheckEvaluators, RescueOutcome) {
   run.pieces = {{0, 1, with}, {1, 20, coop}};
   run.isolations = {{events::from_seconds(1.0), {0, 4}}, {events::from_seconds(1.0), {1, 5}}};
   run.states = {{0, 1, 1, 2.0}, {1, 1, 1, 1.0}, {20, 0, 0, 0.01}};
-  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, run)), CheckStatus::holds);
+  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, convergence, run)), CheckStatus::holds);
   auto flagged = run;
   flagged.detections.push_back({events::from_seconds(0.5), 0.5, 2, 3});  // 2 flags 3
-  const auto f = checks::rescue_outcome(in, lemma, flagged);
+  const auto f = checks::rescue_outcome(in, lemma, convergence, flagged);
   EXPECT_EQ(decided(f), CheckStatus::violated);
   EXPECT_NE(f.reason.find("flagged"), std::string::npos);
   auto kept = run;
   kept.isolations.pop_back();  // 5 keeps its link to 1
-  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, kept)), CheckStatus::violated);
+  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, convergence, kept)), CheckStatus::violated);
+  // The cooperative agents split in two after the isolations: not PE connected.
+  auto split = run;
+  core::EdgeList halves = {{0, 1}, {0, 2}, {1, 2}, {3, 6}, {3, 7}, {6, 7}};
+  split.pieces = {{0, 1, with}, {1, 20, halves}};
+  const auto s = checks::rescue_outcome(in, lemma, convergence, split);
+  EXPECT_EQ(decided(s), CheckStatus::violated);
+  EXPECT_NE(s.reason.find("PE connected"), std::string::npos);
+  // The disagreement grows after the last isolation.
+  auto grows = run;
+  grows.states.back().disagreement = 3.0;
+  const auto g = checks::rescue_outcome(in, lemma, convergence, grows);
+  EXPECT_EQ(decided(g), CheckStatus::violated);
+  EXPECT_NE(g.reason.find("shrink"), std::string::npos);
+  // The last isolation less than one window T before the horizon: not evaluated.
+  auto late = run;
+  late.isolations.back().time = events::from_seconds(19.5);
+  late.pieces = {{0, 1, with}, {1, 19.5, coop}, {19.5, 20, coop}};
+  late.pieces[1].edges.push_back({1, 5});
+  late.states = {{0, 1, 1, 2.0}, {19.5, 1, 1, 1.0}, {20, 0, 0, 3.0}};
+  const auto l = checks::rescue_outcome(in, lemma, convergence, late);
+  EXPECT_EQ(l.conclusion, Conclusion::not_evaluated);
+  EXPECT_EQ(decided(l), CheckStatus::not_applicable);
+  // prop:convergence_PE_like's premise is part of this one.
+  auto infeasible = convergence;
+  infeasible.fail_premise("eq. PD_aux is infeasible at gamma = 3 (gamma_min = 19.96)");
+  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, infeasible, run)),
+            CheckStatus::not_applicable);
   lemma.status = CheckStatus::violated;  // a stealthy attack exists: premise not met
-  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, run)), CheckStatus::not_applicable);
+  EXPECT_EQ(decided(checks::rescue_outcome(in, lemma, convergence, run)),
+            CheckStatus::not_applicable);
 }

@@ -115,7 +115,7 @@ TEST(Checks, PathWithAlternatingHalvesHasKnownMu) {
 }
 
 TEST(Checks, Example1StatusesWithThePapersConstants) {
-  // gamma = 3 is below gamma_min for N = 8, mu, T = 1: PD_aux is infeasible, so the two
+  // gamma = 3 is below gamma_min for N = 8, mu, T = 1: PD_aux is infeasible, so the
   // results that need kappa_x are not applicable; the attacked run isolates both attackers.
   const auto sc = experiments::load_scenario(test_support::paper("example1.json"));
   const auto report = experiments::run_checks(sc);
@@ -128,7 +128,7 @@ TEST(Checks, Example1StatusesWithThePapersConstants) {
       {"prop:observability_local", S::consistency},
       {"prop:convergence_PE_like", S::not_applicable},
       {"thm:detectability_local", S::not_applicable},
-      {"alg:rescue", S::holds}};
+      {"alg:rescue", S::not_applicable}};
   ASSERT_EQ(report.checks.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k) {
     EXPECT_EQ(report.checks[k].label, expected[k].first);
@@ -143,7 +143,9 @@ TEST(Checks, Example1StatusesWithThePapersConstants) {
   EXPECT_NE(conv.premise_failed[0].find("gamma_min"), std::string::npos);
   const auto& obs = find(report, "prop:observability_local");
   EXPECT_EQ(obs.numbers["pairs"].get<int>(), 12);  // 6 cooperative agents x 2 modes
+  // alg:rescue takes the proposition's premise too; its conclusion held anyway.
   const auto& rescue = find(report, "alg:rescue");
+  EXPECT_EQ(rescue.conclusion, experiments::Conclusion::holds);
   EXPECT_TRUE(rescue.numbers["not_isolated"].empty());
   EXPECT_TRUE(rescue.numbers["cooperative_flagged"].empty());
 }

@@ -157,3 +157,16 @@ TEST(SignalMagnitudeBound, BoundsEveryKindOnADenseGrid) {
   EXPECT_DOUBLE_EQ(core::magnitude_bound(samples, 10), 4.0);
   EXPECT_DOUBLE_EQ(core::magnitude_bound(fall, 10), 3.0);  // at s = 0
 }
+
+TEST(ConvergenceBounds, LargeGammaStaysFiniteAndFeasible) {
+  // Where the smaller root of the beta interval would cancel to 0 (gamma 5e4 for N = 2,
+  // 1e6 for N = 8): the pair must still be found, inside PD_aux.
+  for (const auto& [n, gamma] : {std::pair{2, 5e4}, std::pair{8, 1e5}, std::pair{8, 1e6}}) {
+    const auto k = core::convergence_constants(1.0, gamma, n, 0.38, 1.0, 10.0);
+    ASSERT_TRUE(k.feasible) << n << " " << gamma;
+    EXPECT_GT(k.beta, 0);
+    EXPECT_TRUE(std::isfinite(k.kappa_x));
+    EXPECT_GT(k.lambda_x, 0);
+    EXPECT_TRUE(pd_aux_positive(1.0, gamma, n, k.lambda_chi, k.beta, k.lambda_x)) << gamma;
+  }
+}

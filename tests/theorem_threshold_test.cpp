@@ -79,7 +79,8 @@ TEST_P(TheoremThresholdRuns, RaiseNoAlarmAndTheThresholdIsEqResThreshold) {
   experiments::checks::ConvergenceInput in;
   const auto& spec = *sc.simulation;
   in.alpha = spec.protocol.alpha, in.gamma = spec.protocol.gamma, in.agents = spec.agents();
-  in.mu = run.mu, in.window = window, in.horizon = events::to_seconds(spec.horizon);
+  in.mu = experiments::attack_free_mu(sc, window);
+  in.window = window, in.horizon = events::to_seconds(spec.horizon);
   const auto constants = experiments::checks::convergence_of(in, conv);
   ASSERT_TRUE(constants.feasible);
   const core::StateBound state{constants.kappa_x, constants.lambda_x, run.x0};

@@ -55,7 +55,8 @@ const char* kHelp =
     "      additive signal attacks, also the attacked run against eq.\n"
     "      detectability_local_st2 (sup ||u_a|| bounded from the signals' formulas).\n"
     "  alg:rescue  the attacked run. Premise: attackers within the bound, lemma:net_level_obs\n"
-    "      holds, Hurwitz observers that isolate. Conclusion: every adversary cut from every\n"
+    "      holds, prop:convergence_PE_like's premise, Hurwitz observers that isolate.\n"
+    "      Conclusion: every adversary cut from every\n"
     "      cooperative neighbour, no cooperative agent flagged, the cooperative agents PE\n"
     "      connected after the last isolation, their disagreement smaller at the horizon.";
 

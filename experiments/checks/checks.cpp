@@ -116,6 +116,7 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   const CheckResult stealth = add(checks::net_level_obs(in));
   add(checks::observability_local(in));
   if (opt.dynamics) {
+    in.mu_attack_free = attack_free_mu(sc, window);
     const auto free = checks::recorded_run(sc, window, /*attacks=*/false);
     std::optional<checks::RecordedRun> attacked;
     if (!in.adversaries.empty()) attacked = checks::recorded_run(sc, window, true);
@@ -123,7 +124,7 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
     const CheckResult convergence = add(checks::convergence_pe_like(in, free, constants));
     add(checks::detectability_local(in, free, attacked ? &*attacked : nullptr, convergence,
                                     constants));
-    add(checks::rescue_outcome(in, stealth, attacked ? *attacked : free));
+    add(checks::rescue_outcome(in, stealth, convergence, attacked ? *attacked : free));
   }
   return report;
 }

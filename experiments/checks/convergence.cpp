@@ -108,7 +108,8 @@ CheckResult convergence_pe_like(const Input& in, const RecordedRun& run,
   c.gamma = spec.protocol.gamma;
   c.agents = spec.agents();
   c.sampled = spec.protocol.sampled;
-  c.mu = run.mu;
+  c.mu = in.mu_attack_free;
+  res.numbers["mu_of_the_run"] = run.mu;  // with the isolations of its false alarms, if any
   c.window = in.window;
   c.horizon = in.horizon;
   c.dos_in_window = dos_time_in_window(events::dos_windows(spec), in.window);

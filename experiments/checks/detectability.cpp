@@ -11,7 +11,7 @@
 // a valid pair since ||e^{F s}|| <= cond(V) e^{-lambda_e s}. w_I must exceed ||e(t_k)||:
 //   - at a reset (eq. 2hop_obs_IC: the node set changed, or k = 0) e(t_k) holds only the
 //     velocities of I \ {i}, and ||v(t_k)|| <= ||Y(t_k)|| <= kappa_x e^{-lambda_x t_k}
-//     ||x(t0)|| (eq. state_bounds), so w_I is that bound;
+//     ||x(t0)|| (+ kappa_u sup ||u_a|| under attack; eq. state_bounds), so w_I is that;
 //   - at a change of the links alone the error is kept, and w_I = eps(t_k) of the
 //     previous interval (eq. error_solution_bound bounds ||e||, not only its entries).
 // Nothing is taken from the run but the residuals and the change times.
@@ -35,7 +35,9 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   num["min_lambda_e"] = min_lambda_e;
   num["max_kappa_e"] = max_kappa;
   num["kappa_e"] = "cond(V), F = V D V^-1; lambda_e = -max Re eig(F)";
-  num["w_I"] = "reset: kappa_x e^{-lambda_x t_k} ||x(t0)||; links only: eps(t_k) carried";
+  num["w_I"] =
+      "reset: kappa_x e^{-lambda_x t_k} ||x(t0)|| (+ kappa_u sup ||u_a||); links only: eps(t_k) "
+      "carried";
   num["sup_attack"] = in.sup_attack;
   if (!(min_lambda_e > 0) || !std::isfinite(max_kappa)) {
     c.fail_premise("an observer matrix A^I - H C is not Hurwitz (or not diagonalizable)");
@@ -55,7 +57,8 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
     while (k < list.size() && list[k].t <= s.t) {
       const auto& ch = list[k++];
       const bool reset = ch.kind == ObserverChange::Kind::reset || !b;
-      const double w = reset ? state.at(ch.t) : b->at(ch.t);
+      // Under attack ||v(t_k)|| <= ||Y(t_k)|| also carries kappa_u sup ||u_a|| (eq. state_bounds).
+      const double w = reset ? state.at(ch.t) + in.kappa_u * in.sup_attack : b->at(ch.t);
       b = core::residual_threshold(ch.t, w, {ch.kappa, ch.lambda_e}, in.alpha, state,
                                    in.sup_attack);
     }
@@ -149,6 +152,7 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
     return res;
   }
   r.sup_attack = *sup;
+  r.kappa_u = k.kappa_u;
   r.changes = attacked->changes;
   r.residuals = attacked->residuals;
   residual_bound_of(r, st2);

@@ -27,6 +27,7 @@ struct Input {
   std::vector<graph::Piece> pieces;
   graph::PeReport pe;                    // pe_analysis of pieces with `adversaries`
   std::optional<double> beta, lambda_x;  // overrides of prop:convergence_PE_like's pair
+  double mu_attack_free = 0;  // experiments/run/theorem_threshold.hpp attack_free_mu (dynamics)
 };
 
 // The F-total / F-local part of a premise (thm:robustness-to-disconection,
@@ -119,6 +120,7 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
 struct ResidualBoundInput {
   double alpha = 1, kappa_x = 0, lambda_x = 0, x0 = 0;
   double sup_attack = 0;  // sup ||u_a|| over the horizon (0: eq. res_threshold)
+  double kappa_u = 0;     // of eq. state_bounds: w_I at a reset adds kappa_u sup ||u_a||
   std::map<int, std::vector<ObserverChange>> changes;
   std::vector<ResidualSample> residuals;
 };
@@ -139,7 +141,8 @@ CheckResult convergence_pe_like(const Input& in, const RecordedRun& run,
 CheckResult detectability_local(const Input& in, const RecordedRun& run,
                                 const RecordedRun* attacked, const CheckResult& convergence,
                                 const core::ConvergenceConstants& constants);
+// The premise also takes prop:convergence_PE_like's (thm:detectability_local rests on it).
 CheckResult rescue_outcome(const Input& in, const CheckResult& net_level_obs,
-                           const RecordedRun& attacked);
+                           const CheckResult& convergence, const RecordedRun& attacked);
 
 }  // namespace rescue::experiments::checks

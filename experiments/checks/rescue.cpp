@@ -1,6 +1,7 @@
 // alg:rescue end to end (experiments/checks/checks.hpp): the premise is the union of the
-// theorems' (the adversary bound against the PE graph, lemma:net_level_obs, Hurwitz
-// observer gains, observers that isolate); the conclusion is the attacked run's outcome.
+// theorems' (the adversary bound against the PE graph, lemma:net_level_obs,
+// prop:convergence_PE_like's, Hurwitz observer gains, observers that isolate); the
+// conclusion is the attacked run's outcome.
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -31,7 +32,8 @@ std::optional<double> cooperative_mu(const RecordedRun& run, double from, double
 
 }  // namespace
 
-CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const RecordedRun& run) {
+CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const CheckResult& convergence,
+                           const RecordedRun& run) {
   CheckResult res;
   res.label = "alg:rescue";
   auto& num = res.numbers;
@@ -41,6 +43,8 @@ CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const Record
     return res;
   }
   require_adversary_bound(in, res);
+  for (const auto& f : convergence.premise_failed)
+    res.fail_premise("prop:convergence_PE_like: " + f);
   if (obs.status != CheckStatus::holds)
     res.fail_premise(std::string("lemma:net_level_obs is ") + status_name(obs.status) +
                      (obs.reason.empty() ? "" : " (" + obs.reason + ")"));
@@ -95,7 +99,7 @@ CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const Record
   }
   const auto from = std::find_if(run.states.begin(), run.states.end(),
                                  [&](const StateSample& s) { return s.t >= last; });
-  if (from != run.states.end() && !run.states.empty()) {
+  if (mu && from != run.states.end()) {  // at least one window T after the last isolation
     num["disagreement_at_last_isolation"] = from->disagreement;
     num["disagreement_at_horizon"] = run.states.back().disagreement;
     if (!(run.states.back().disagreement < from->disagreement ||
@@ -108,7 +112,9 @@ CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const Record
   else if (evaluated)
     res.conclusion = Conclusion::holds;
   else
-    res.reason = "less than one window T after the last isolation: PE connectivity not evaluated";
+    res.reason =
+        "less than one window T after the last isolation: PE connectivity and the shrinking "
+        "disagreement not evaluated";
   return res;
 }
 

@@ -28,9 +28,10 @@ class NetworkRecorder final : public events::Participant {
 
 }  // namespace
 
-std::vector<graph::Piece> switching_signal(const Scenario& sc, bool with_defence) {
+std::vector<graph::Piece> switching_signal(const Scenario& sc, bool with_defence, bool attacks) {
   AssemblyOptions options;
   options.defence = with_defence;
+  options.attacks = attacks;
   Assembly a = assemble(sc, options);
   NetworkRecorder recorder;
   a.add(recorder);

@@ -10,8 +10,10 @@
 namespace rescue::experiments {
 
 // Pieces [start, end) covering [0, horizon). with_defence: run the scenario's
-// detector too, so its isolations are part of the signal.
-std::vector<graph::Piece> switching_signal(const Scenario& scenario, bool with_defence);
+// detector too, so its isolations are part of the signal. attacks: false for the
+// attack-free twin (the links differ only under a proximity topology).
+std::vector<graph::Piece> switching_signal(const Scenario& scenario, bool with_defence,
+                                           bool attacks = true);
 
 // The same signal on the agents outside `removed`, renumbered 0.. in ascending
 // order of the kept ids (for the induced network's mu(t)).

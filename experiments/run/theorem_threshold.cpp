@@ -50,6 +50,14 @@ double dos_time_in_window(const std::vector<events::DosWindow>& windows, double 
   return best;
 }
 
+double attack_free_mu(const Scenario& sc, double window) {
+  const auto& spec = *sc.simulation;
+  return graph::pe_mu(graph::SwitchingSignal(spec.agents(), switching_signal(sc, false, false),
+                                             events::to_seconds(spec.horizon)),
+                      window)
+      .mu;
+}
+
 double initial_state_norm(const events::SimulationSpec& spec) {
   double s = 0;
   for (int i = 0; i < spec.agents(); ++i) {
@@ -82,10 +90,7 @@ detectors::DetectorSpec resolve_theorem_threshold(const Scenario& sc) {
   const auto& spec = *sc.simulation;
   const double horizon = events::to_seconds(spec.horizon);
   const double window = d.threshold.window > 0 ? d.threshold.window : default_pe_window(sc);
-  const double mu =
-      graph::pe_mu(graph::SwitchingSignal(spec.agents(), switching_signal(sc, false), horizon),
-                   window)
-          .mu;
+  const double mu = attack_free_mu(sc, window);
   const auto& p = spec.protocol;
   const auto k = core::convergence_constants(p.alpha, p.gamma, spec.agents(), mu, window, horizon);
   const auto failed = convergence_premise_failures(
@@ -97,6 +102,12 @@ detectors::DetectorSpec resolve_theorem_threshold(const Scenario& sc) {
     for (std::size_t q = 0; q < failed.size(); ++q) why += (q ? "; " : "") + failed[q];
     throw core::InputError(sc.file, "detector.threshold", why);
   }
+  if (!(std::isfinite(k.kappa_x) && k.lambda_x > 0))
+    throw core::InputError(
+        sc.file, "detector.threshold",
+        "kind \"theorem\": no finite kappa_x with lambda_x > 0 inside eq. PD_aux "
+        "was found (gamma = " +
+            num(p.gamma) + ")");
   d.threshold.state = {k.kappa_x, k.lambda_x, initial_state_norm(spec)};
   return d;
 }

@@ -21,6 +21,11 @@ double default_pe_window(const Scenario& scenario);
 // asks for less than T).
 double dos_time_in_window(const std::vector<events::DosWindow>& windows, double window);
 
+// mu of prop:convergence_PE_like: inf_t lambda2 of the window-averaged Laplacian of the
+// links the scenario applies with its attacks removed and without its detector (so
+// before any isolation: what a threshold fixed before the run can know).
+double attack_free_mu(const Scenario& scenario, double window);
+
 // ||x(0)|| = ||[p~(0); v(0)]|| over every agent.
 double initial_state_norm(const events::SimulationSpec& spec);
 
