@@ -8,15 +8,6 @@
 #include "experiments/run/theorem_threshold.hpp"
 
 namespace rescue::experiments::checks {
-namespace {
-
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
-
-}  // namespace
 
 core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResult& c) {
   auto& n = c.numbers;
@@ -51,10 +42,7 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
     overrides.push_back("lambda_x");
     k.lambda_x = *in.lambda_x;
   }
-  if (!(k.lambda_x > 0 && k.lambda_x < sup))
-    c.fail_premise("eq. PD_aux is not positive definite at beta = " + num(k.beta) +
-                   ", lambda_x = " + num(k.lambda_x) + " (it is for lambda_x in (0, " + num(sup) +
-                   "))");
+  if (auto why = pair_outside_pd_aux(k.beta, k.lambda_x, sup)) c.fail_premise(*why);
   k.kappa_x = core::kappa_x_of(in.alpha, in.gamma, in.agents, k.lambda_chi, k.beta);
   k.kappa_u = k.lambda_x > 0 ? core::kappa_u_of(in.alpha, in.gamma, in.agents, k.lambda_chi, k.beta,
                                                 k.lambda_x)

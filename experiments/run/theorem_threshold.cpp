@@ -84,6 +84,12 @@ std::vector<std::string> convergence_premise_failures(bool sampled, double mu, d
   return failed;
 }
 
+std::optional<std::string> pair_outside_pd_aux(double beta, double lambda_x, double sup) {
+  if (lambda_x > 0 && lambda_x < sup) return std::nullopt;
+  return "eq. PD_aux is not positive definite at beta = " + num(beta) +
+         ", lambda_x = " + num(lambda_x) + " (it is for lambda_x in (0, " + num(sup) + "))";
+}
+
 detectors::DetectorSpec resolve_theorem_threshold(const Scenario& sc) {
   detectors::DetectorSpec d = sc.detector;
   if (!d.observers() || d.threshold.kind != detectors::Threshold::Kind::theorem) return d;

@@ -4,6 +4,7 @@
 // the scenario's (mu, T)-PE connectivity. They are computed here, from the links the
 // scenario applies without its detector, before the run; a scenario that misses the
 // proposition's premise is refused (core::InputError naming detector.threshold).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ double initial_state_norm(const events::SimulationSpec& spec);
 std::vector<std::string> convergence_premise_failures(bool sampled, double mu, double window,
                                                       double dos_in_window, double gamma,
                                                       const core::ConvergenceConstants& k);
+
+// Why (beta, lambda_x) is outside eq. PD_aux, whose lambda_x for this beta must lie in
+// (0, sup); nullopt when it is inside.
+std::optional<std::string> pair_outside_pd_aux(double beta, double lambda_x, double sup);
 
 // The detector of `scenario` with the theorem threshold's state bound filled in (the
 // detector unchanged for other kinds). Throws core::InputError at detector.threshold
