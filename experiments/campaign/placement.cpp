@@ -2,6 +2,7 @@
 
 #include "experiments/checks/checks.hpp"
 #include "experiments/run/switching.hpp"
+#include "experiments/run/theorem_threshold.hpp"
 #include "graph/pe.hpp"
 
 #include <algorithm>
@@ -119,7 +120,7 @@ core::EdgeList placement_reference_edges(const Scenario& scenario, const Placeme
   if (placement.kind != Placement::Kind::random_f_local)
     return events::union_of_modes(spec.topology);
   const double horizon = events::to_seconds(spec.horizon);
-  const double window = placement.window > 0 ? placement.window : default_window(scenario);
+  const double window = placement.window > 0 ? placement.window : default_pe_window(scenario);
   if (window > horizon)
     throw std::invalid_argument("placement window " + std::to_string(window) +
                                 " s is longer than the horizon");

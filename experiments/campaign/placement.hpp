@@ -22,7 +22,7 @@ struct Placement {
   int F = 0;
   int count = 0;  // random_f_local only
   // random_f_local: the PE edge set E_T^mu(delta) of the run's switching signal (modes,
-  // schedule, DoS, losses; no isolations) is its reference. window 0: default_window
+  // schedule, DoS, losses; no isolations) is its reference. window 0: default_pe_window
   // of experiments/checks/checks.hpp (one period of a periodic schedule, else horizon / 10).
   double window = 0, delta = 1e-9;
 

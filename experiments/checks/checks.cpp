@@ -70,14 +70,10 @@ std::vector<std::string> check_labels(bool dynamics) {
   return labels;
 }
 
-double default_window(const Scenario& sc) {
-  return default_pe_window(sc);
-}
-
 CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   const auto& spec = *sc.simulation;
   const double horizon = events::to_seconds(spec.horizon);
-  const double window = opt.window.value_or(default_window(sc));
+  const double window = opt.window.value_or(default_pe_window(sc));
   if (!(window > 0) || window > horizon)
     throw core::InputError(core::kCommandLine, "--window",
                            "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");

@@ -57,7 +57,7 @@ struct CheckResult {
 CheckStatus decide_status(const CheckResult& c);
 
 struct CheckOptions {
-  std::optional<double> window;  // T, s; default: default_window()
+  std::optional<double> window;  // T, s; default: default_pe_window (run/theorem_threshold.hpp)
   double delta = 1e-9;           // PE edge threshold, (0, 1]
   std::optional<int> F;          // F-total / F-local; default |A|
   double time_limit = 60;        // s, per r-robustness search
@@ -75,10 +75,6 @@ struct CheckReport {
   std::vector<CheckResult> checks;
   int violations() const;
 };
-
-// The default window T: one period of a periodic schedule (sum of its dwell times),
-// else horizon / 10; never more than the horizon.
-double default_window(const Scenario& scenario);
 
 // The labels run_checks reports, in report order: the four graph checks, then with
 // `dynamics` prop:convergence_PE_like, thm:detectability_local and alg:rescue.

@@ -7,27 +7,24 @@
 #include <set>
 
 #include "experiments/checks/parts.hpp"
+#include "experiments/run/switching.hpp"
 
 namespace rescue::experiments::checks {
 namespace {
 
-// mu of the cooperative agents' signal on [from, horizon), renumbered and shifted to 0;
-// nullopt when that interval is shorter than the window.
-std::optional<double> cooperative_mu(const RecordedRun& run, double from, double horizon,
-                                     double window) {
-  if (horizon - from < window) return std::nullopt;
-  std::map<int, int> index;
-  for (int i : run.cooperative) index.emplace(i, static_cast<int>(index.size()));
+// mu of the cooperative agents' signal (experiments/run/switching.hpp's induced_signal)
+// on [from, horizon), shifted to 0; nullopt when that interval is shorter than the window.
+std::optional<double> cooperative_mu(const Input& in, const RecordedRun& run, double from) {
+  if (in.horizon - from < in.window) return std::nullopt;
   std::vector<graph::Piece> pieces;
-  for (const auto& p : run.pieces) {
+  for (auto& p : induced_signal(run.pieces, in.scenario.simulation->agents(), in.adversaries)) {
     if (p.end <= from) continue;
-    graph::Piece q{std::max(p.start, from) - from, p.end - from, {}};
-    for (const auto& e : p.edges)
-      if (index.count(e.i) && index.count(e.j)) q.edges.push_back({index[e.i], index[e.j]});
-    pieces.push_back(std::move(q));
+    p.start = std::max(p.start, from) - from;
+    p.end -= from;
+    pieces.push_back(std::move(p));
   }
-  const int n = static_cast<int>(index.size());
-  return graph::pe_mu(graph::SwitchingSignal(n, pieces, horizon - from), window).mu;
+  const int n = static_cast<int>(run.cooperative.size());
+  return graph::pe_mu(graph::SwitchingSignal(n, pieces, in.horizon - from), in.window).mu;
 }
 
 }  // namespace
@@ -89,7 +86,7 @@ CheckResult rescue_outcome(const Input& in, const CheckResult& obs, const CheckR
   if (!not_isolated.empty()) failed.push_back("an adversary keeps a cooperative neighbour");
   if (!flagged.empty()) failed.push_back("a cooperative agent was flagged");
   bool evaluated = true;
-  const auto mu = cooperative_mu(run, last, in.horizon, in.window);
+  const auto mu = cooperative_mu(in, run, last);
   if (mu) {
     num["mu_after_isolation"] = *mu;
     if (!(*mu > 1e-9)) failed.push_back("the cooperative agents are not PE connected after it");
