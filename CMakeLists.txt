@@ -14,6 +14,7 @@ option(RESCUE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RESCUE_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(RESCUE_WITH_MPI "Build MPI campaign support when MPI is found" ON)
 option(RESCUE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(RESCUE_PYTHON "Build the Python package rescue (python/, pybind11) when pybind11 is found" ON)
 
 add_compile_options(-Wall -Wextra)
 # The sanitizer pass (preset asan: clang, -O1 -gline-tables-only) builds the tests and,
@@ -67,12 +68,53 @@ if(RESCUE_WITH_MPI)
   endif()
 endif()
 
+# The Python package links the same static libraries into a shared module, so they are
+# compiled position-independent (the default build is PIE already: no change of code
+# paths or results). Not in the sanitizer tree: the interpreter is not instrumented.
+set(RESCUE_HAVE_PYTHON OFF)
+if(RESCUE_PYTHON AND NOT RESCUE_SANITIZE AND NOT RESCUE_FUZZ)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with its numpy and pandas
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_FOUND)
+    set(RESCUE_HAVE_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11 or Python headers not found: no Python package (RESCUE_PYTHON ignored)")
+  endif()
+endif()
+
+# The dependencies linked statically into the executables (RESCUE_STATIC_DEPS), each as
+# an interface target that gives a target with the property RESCUE_SHARED_DEPS (the
+# Python module) the shared library instead: Debian's static archives of Boost.Graph and
+# SQLite are not position-independent, so they cannot go into a shared object.
+function(rescue_dependency name imported shared_name)
+  add_library(${name} INTERFACE)
+  if(RESCUE_HAVE_PYTHON AND RESCUE_STATIC_DEPS)
+    find_library(${name}_shared NAMES ${shared_name} REQUIRED)
+    target_include_directories(${name} INTERFACE
+                               $<TARGET_PROPERTY:${imported},INTERFACE_INCLUDE_DIRECTORIES>)
+    target_link_libraries(${name} INTERFACE
+      "$<IF:$<BOOL:$<TARGET_PROPERTY:RESCUE_SHARED_DEPS>>,${${name}_shared},${imported}>")
+  else()
+    target_link_libraries(${name} INTERFACE ${imported})
+  endif()
+endfunction()
+rescue_dependency(rescue_dep_boost_graph Boost::graph libboost_graph.so.${Boost_VERSION_STRING})
+rescue_dependency(rescue_dep_sqlite SQLite::SQLite3 libsqlite3.so.0)
+
 add_subdirectory(core)
 add_subdirectory(graph)
 add_subdirectory(events)
 add_subdirectory(detectors)
 add_subdirectory(experiments)
 add_subdirectory(tools)
+if(RESCUE_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(RESCUE_FUZZ)
   add_subdirectory(fuzz)

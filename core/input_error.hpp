@@ -17,9 +17,11 @@ class InputError : public std::runtime_error {
   InputError(std::string file, std::string where, std::string expected)
       : std::runtime_error(compose(file, where, expected)),
         file_(std::move(file)),
-        where_(std::move(where)) {}
+        where_(std::move(where)),
+        expected_(std::move(expected)) {}
   const std::string& file() const { return file_; }
   const std::string& where() const { return where_; }
+  const std::string& expected() const { return expected_; }
 
  private:
   static std::string compose(const std::string& file, const std::string& where,
@@ -43,7 +45,7 @@ class InputError : public std::runtime_error {
     }
     return out;
   }
-  std::string file_, where_;
+  std::string file_, where_, expected_;
 };
 
 }  // namespace rescue::core

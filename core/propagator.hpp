@@ -2,6 +2,7 @@
 // Exact propagation of the cascade between two events.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -65,6 +66,14 @@ std::unique_ptr<Propagator> make_cascade_propagator(std::size_t cache_bytes = st
 // automatic: per configuration, the cascade where its dense per-step products are fewer
 // than the Taylor series' (never above kCascadeLimit states), sparse otherwise.
 enum class PropagationMethod { automatic, dense, sparse, cascade };
+// By the names users write: "auto", "dense", "sparse", "cascade"; nullopt otherwise.
+inline std::optional<PropagationMethod> propagation_method(std::string_view name) {
+  if (name == "auto") return PropagationMethod::automatic;
+  if (name == "dense") return PropagationMethod::dense;
+  if (name == "sparse") return PropagationMethod::sparse;
+  if (name == "cascade") return PropagationMethod::cascade;
+  return std::nullopt;
+}
 inline constexpr int kCascadeLimit = 400;
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method);
 

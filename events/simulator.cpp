@@ -159,6 +159,7 @@ void Simulator::run() {
   c.schedule(0, Phase::network, [](Context&) {});  // the t = 0 commit sets up the network
   const Time horizon = c.spec().horizon;
   for (;;) {
+    if (interruption_point_) interruption_point_();
     Time next = c.queue_.empty() ? horizon : std::min(c.queue_.top().time, horizon);
     std::optional<Participant::Witness> first;
     if (next > c.now_) {

@@ -12,6 +12,7 @@
 // records.
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -179,6 +180,10 @@ class Simulator {
             std::unique_ptr<core::Propagator> propagator);
   void add(Participant& participant) { participants_.push_back(&participant); }
   void set_trace(TraceSink* sink) { context_.set_trace(sink); }
+  // Called before each instant of the run, outside the dynamics (it sees nothing and
+  // changes nothing): a caller that must be able to stop a long run (Ctrl-C in Python)
+  // throws from it, and the run unwinds from there.
+  void set_interruption_point(std::function<void()> poll) { interruption_point_ = std::move(poll); }
 
   // Runs [0, horizon); the final state is the state at the horizon.
   void run();
@@ -196,6 +201,7 @@ class Simulator {
   Context context_;
   std::unique_ptr<core::Propagator> propagator_;
   std::vector<Participant*> participants_;
+  std::function<void()> interruption_point_;
   core::CascadeState readout_state_;  // scratch: the state at a readout's instant
 };
 

@@ -5,6 +5,7 @@ add_library(rescue_graph
   robustness.cpp
   robustness_search.cpp
   generators.cpp
+  generator_catalogue.cpp
   io.cpp
   io_json.cpp
   io_npy.cpp
@@ -16,6 +17,6 @@ add_library(rescue_graph
   metrics.cpp
   pe.cpp
 )
-target_link_libraries(rescue_graph PUBLIC rescue_core Boost::graph Eigen3::Eigen)
+target_link_libraries(rescue_graph PUBLIC rescue_core rescue_dep_boost_graph Eigen3::Eigen)
 # Only the .json graph reader/writer uses JSON.
 target_link_libraries(rescue_graph PRIVATE nlohmann_json::nlohmann_json)

@@ -119,6 +119,15 @@ std::vector<std::string> dot_node_order(const std::string& text) {
   return order;
 }
 
+bool dot_is_strict(const std::string& text) {
+  const std::vector<Token> t = tokens(text);
+  if (t.empty() || t[0].kind != Kind::kKeyword) return false;
+  std::string first = t[0].text;
+  std::transform(first.begin(), first.end(), first.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return first == "strict";
+}
+
 int dot_nesting_depth(const std::string& text) {
   int depth = 0, deepest = 0;
   for (const Token& t : tokens(text)) {

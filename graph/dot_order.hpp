@@ -13,6 +13,9 @@ namespace rescue::graph::detail {
 // (attribute names and values, ports, graph and subgraph names are not node ids).
 std::vector<std::string> dot_node_order(const std::string& text);
 
+// Whether the graph is declared `strict` (its repeated edges merge into one).
+bool dot_is_strict(const std::string& text);
+
 // The deepest nesting of braces and brackets: Boost's parser recurses once per level,
 // so a deep enough file would overflow the stack (callers refuse it first).
 int dot_nesting_depth(const std::string& text);

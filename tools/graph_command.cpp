@@ -1,6 +1,5 @@
 // `rescue graph ...`: parse, call graph/, print.
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -9,7 +8,7 @@
 #include "core/input_error.hpp"
 #include "core/output_file.hpp"
 #include "experiments/run/graph_json.hpp"
-#include "graph/generators.hpp"
+#include "graph/generator_catalogue.hpp"
 #include "graph/io.hpp"
 #include "graph/metrics.hpp"
 #include "tools/commands.hpp"
@@ -74,23 +73,15 @@ void add_metrics(CLI::App& graph) {
   });
 }
 
-struct GenParams {
-  int nodes = 0, degree = 0, k = 0, a = 0, b = 0, r = 0;
-  double p = 0, radius = 0;
-  std::uint64_t seed = 0;
-  std::string out;
-};
-
 void add_generate(CLI::App& graph) {
   auto* gen = graph.add_subcommand(
       "generate", "Write a generated graph; the output format follows the extension of -o");
   gen->require_subcommand(1);
-  using Make = std::function<graph::Graph(const GenParams&)>;
-  auto kind = [gen](const std::string& name, const std::string& help, bool seeded,
-                    const std::vector<std::string>& params, Make make) {
-    auto* cmd = gen->add_subcommand(name, help);
-    auto p = std::make_shared<GenParams>();
-    for (const auto& param : params) {
+  for (const graph::GeneratorKind& kind : graph::generator_kinds()) {
+    auto* cmd = gen->add_subcommand(kind.name, kind.help);
+    auto p = std::make_shared<graph::GeneratorParameters>();
+    auto out = std::make_shared<std::string>();
+    for (const auto& param : kind.params) {
       if (param == "nodes")
         cmd->add_option("-n,--nodes", p->nodes, "Number of vertices")->required();
       if (param == "p") cmd->add_option("-p,--p", p->p, "Edge probability in [0, 1]")->required();
@@ -105,55 +96,27 @@ void add_generate(CLI::App& graph) {
         cmd->add_option("-r", p->r, "Robustness to guarantee (links per new node)")->required();
     }
     cmd->add_option("--seed", p->seed,
-                    seeded ? "Seed: the same (parameters, seed) give the same graph everywhere"
-                           : "Ignored: this family is deterministic")
+                    kind.seeded ? "Seed: the same (parameters, seed) give the same graph everywhere"
+                                : "Ignored: this family is deterministic")
         ->capture_default_str();
-    cmd->add_option("-o,--output", p->out,
+    cmd->add_option("-o,--output", *out,
                     "Output file (.json, .graphml, .dot, .gv, .npy), written atomically")
         ->required()
         ->check(kOutputName);
-    cmd->callback([p, make, name] {
-      core::OutputFile file(p->out, "--output");  // checked before the generation
-      graph::require_graph_extension(p->out, "--output");
+    cmd->callback([p, out, &kind] {
+      core::OutputFile file(*out, "--output");  // checked before the generation
+      graph::require_graph_extension(*out, "--output");
       graph::Graph g;
       try {
-        g = make(*p);
+        g = kind.make(*p);
       } catch (const std::invalid_argument& e) {
-        throw core::InputError(core::kCommandLine, "graph generate " + name, e.what());
+        throw core::InputError(core::kCommandLine, "graph generate " + kind.name, e.what());
       }
-      file.stream() << graph::format_graph_file(p->out, g);
+      file.stream() << graph::format_graph_file(*out, g);
       file.commit();
-      std::printf("wrote %s: %d nodes, %zu edges\n", p->out.c_str(), g.nodes, g.edges.size());
+      std::printf("wrote %s: %d nodes, %zu edges\n", out->c_str(), g.nodes, g.edges.size());
     });
-  };
-  kind("gnp", "Erdos-Renyi G(n, p)", true, {"nodes", "p"},
-       [](const GenParams& q) { return graph::erdos_renyi(q.nodes, q.p, q.seed); });
-  kind("geometric", "Random geometric graph: n uniform points in the unit square", true,
-       {"nodes", "radius"},
-       [](const GenParams& q) { return graph::random_geometric(q.nodes, q.radius, q.seed); });
-  kind("geometric-torus", "Random geometric graph on the unit torus (no boundary), radius <= 1/2",
-       true, {"nodes", "radius"},
-       [](const GenParams& q) { return graph::random_geometric_torus(q.nodes, q.radius, q.seed); });
-  kind("regular", "Random k-regular graph (pairing with restarts)", true, {"nodes", "degree"},
-       [](const GenParams& q) { return graph::random_regular(q.nodes, q.degree, q.seed); });
-  kind("pa-robust", "Preferential attachment that is r-robust (LeBlanc et al. 2013)", true,
-       {"nodes", "r"}, [](const GenParams& q) {
-         return graph::preferential_attachment_robust(q.nodes, q.r, q.seed);
-       });
-  kind("circulant", "Circulant C_n(1..k)", false, {"nodes", "k"},
-       [](const GenParams& q) { return graph::circulant(q.nodes, q.k); });
-  kind("complete", "Complete graph K_n", false, {"nodes"},
-       [](const GenParams& q) { return graph::complete(q.nodes); });
-  kind("bipartite", "Complete bipartite graph K_{a,b}", false, {"a", "b"},
-       [](const GenParams& q) { return graph::complete_bipartite(q.a, q.b); });
-  kind("path", "Path P_n", false, {"nodes"},
-       [](const GenParams& q) { return graph::path(q.nodes); });
-  kind("cycle", "Cycle C_n", false, {"nodes"},
-       [](const GenParams& q) { return graph::cycle(q.nodes); });
-  kind("star", "Star on n vertices (centre 0)", false, {"nodes"},
-       [](const GenParams& q) { return graph::star(q.nodes); });
-  kind("leblanc-fig6", "The 14-node graph of LeBlanc et al. 2013, Fig. 6", false, {},
-       [](const GenParams&) { return graph::leblanc2013_fig6(); });
+  }
 }
 
 }  // namespace

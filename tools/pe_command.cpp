@@ -5,8 +5,7 @@
 #include <memory>
 
 #include "core/input_error.hpp"
-#include "experiments/run/graph_json.hpp"
-#include "experiments/run/switching.hpp"
+#include "experiments/run/pe_report.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {
@@ -23,40 +22,17 @@ struct PeArgs {
 
 void run_pe(const PeArgs& a) {
   const auto sc = experiments::load_scenario(a.scenario);
-  const double horizon = events::to_seconds(sc.simulation->horizon);
-  if (!(a.window > 0) || a.window > horizon)
-    throw core::InputError(core::kCommandLine, "--window",
-                           "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
-  if (!(a.delta > 0) || a.delta > 1)
-    throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
-  std::vector<int> adversaries = a.adversaries_given ? a.adversaries : sc.adversaries();
-  std::sort(adversaries.begin(), adversaries.end());
-  for (int i : adversaries)
-    if (i < 0 || i >= sc.simulation->agents())
-      throw core::InputError(
-          core::kCommandLine, "--adversaries",
-          "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
-  const auto pieces = experiments::switching_signal(sc, a.isolations);
-  std::vector<double> grid;
-  for (int k = 0; k < a.grid; ++k)
-    grid.push_back((horizon - a.window) * k / std::max(1, a.grid - 1));
-  graph::MetricsOptions options;
-  options.time_limit = a.time_limit;
-  const auto report = graph::pe_analysis(sc.simulation->agents(), pieces, horizon, a.window,
-                                         a.delta, adversaries, grid, options);
-  const int kept = sc.simulation->agents() - static_cast<int>(adversaries.size());
-  std::vector<std::pair<double, double>> induced_mu_t;
-  if (kept >= 2)
-    induced_mu_t = graph::mu_on_grid(
-        graph::SwitchingSignal(
-            kept, experiments::induced_signal(pieces, sc.simulation->agents(), adversaries),
-            horizon),
-        a.window, grid);
-  auto j = experiments::pe_to_json(report, induced_mu_t);
-  j["scenario"] = sc.name;
-  j["isolations_included"] = a.isolations;
+  experiments::PeRequest request;
+  request.window = a.window;
+  request.delta = a.delta;
+  request.grid = a.grid;
+  request.time_limit = a.time_limit;
+  request.isolations = a.isolations;
+  if (a.adversaries_given) request.adversaries = a.adversaries;
+  const auto result = experiments::pe_report(sc, request);
+  const graph::PeReport& report = result.report;
   if (a.json) {
-    std::cout << j.dump() << "\n";
+    std::cout << result.json.dump() << "\n";
     return;
   }
   const auto& m = report.pe_metrics;

@@ -54,24 +54,10 @@ void run_scenario_file(const RunArgs& a) {
   if (a.samples.empty() && a.sample_dt > 0)
     throw core::InputError(core::kCommandLine, "--samples",
                            "expected a CSV file name with --sample-dt");
-  if (!a.samples.empty()) {
-    if (const char* problem = events::off_grid(a.sample_dt))
-      throw core::InputError(core::kCommandLine, "--sample-dt", problem);
-    const double rows = static_cast<double>(sc.simulation->horizon) /
-                        static_cast<double>(events::from_seconds(a.sample_dt));
-    if (rows > experiments::kMaxSampleRows)
-      throw core::InputError(
-          core::kCommandLine, "--sample-dt",
-          "would write " + std::to_string(static_cast<long long>(rows)) +
-              " sample rows over the horizon, more than the limit of " +
-              std::to_string(static_cast<long long>(experiments::kMaxSampleRows)) +
-              "; choose a larger interval");
-  }
+  experiments::check_output_request(sc, a.samples.empty() ? 0.0 : a.sample_dt,
+                                    !a.residuals.empty(), a.residual_agents);
   experiments::RunOptions options;
-  options.propagation = a.propagation == "dense"     ? core::PropagationMethod::dense
-                        : a.propagation == "sparse"  ? core::PropagationMethod::sparse
-                        : a.propagation == "cascade" ? core::PropagationMethod::cascade
-                                                     : core::PropagationMethod::automatic;
+  options.propagation = core::propagation_method(a.propagation).value();  // CLI11 checked it
   const std::string summary_path =
       a.out_dir.empty() ? "" : (std::filesystem::path(a.out_dir) / "summary.json").string();
   std::vector<std::pair<std::string, std::string>> files{{a.scenario, "the scenario"}};
@@ -81,16 +67,6 @@ void run_scenario_file(const RunArgs& a) {
                                      {summary_path, "--out"}})
     if (!path.empty()) files.emplace_back(path, option);
   core::refuse_same_file(files);
-  if (!a.residuals.empty()) {
-    if (!sc.detector.observers())
-      throw core::InputError(a.scenario, "detector.kind",
-                             "--residuals needs an observer detector (two_hop or one_hop)");
-    for (int i : a.residual_agents)
-      if (i < 0 || i >= sc.simulation->agents())
-        throw core::InputError(
-            core::kCommandLine, "--residual-agents",
-            "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
-  }
   // Every output is opened before the run: a path that cannot be written stops us now.
   OutDirectory out_dir(a.out_dir);
   std::optional<core::OutputFile> trace, samples, residuals, summary_file;

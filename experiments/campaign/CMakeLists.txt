@@ -19,7 +19,7 @@ add_library(rescue_campaign
   runner.cpp
 )
 target_link_libraries(rescue_campaign PUBLIC rescue_checks
-                      PRIVATE SQLite::SQLite3 Threads::Threads Boost::headers)  # stats: Student t
+                      PRIVATE rescue_dep_sqlite Threads::Threads Boost::headers)  # stats: Student t
 # MPI campaigns: only the cluster transport needs MPI; everything compiles without it.
 # The transport is a module loaded at run time (cluster.hpp), so that only MPI jobs
 # load Open MPI.

@@ -78,11 +78,16 @@ int default_jobs(const Cluster& cluster) {
 class Collector {
  public:
   Collector(ResultsStore& store, const std::filesystem::path& out, Progress& progress,
-            CampaignRunReport& report)
-      : store_(store), out_(out), progress_(progress), report_(report) {}
+            CampaignRunReport& report, const CampaignRunOptions& options)
+      : store_(store), out_(out), progress_(progress), report_(report), options_(options) {
+    tell();
+  }
 
   void store(std::vector<RunRecord>& batch) {
-    if (batch.empty()) return;
+    if (batch.empty()) {
+      tell();  // a poll even when nothing finished: on_progress may be asked to stop
+      return;
+    }
     std::size_t failed = 0;
     for (const auto& r : batch) {
       if (!r.trace.empty())
@@ -96,13 +101,20 @@ class Collector {
     report_.failed += failed;
     progress_.advance(batch.size(), failed);
     batch.clear();
+    tell();
   }
 
  private:
+  void tell() const {
+    if (options_.on_progress)
+      options_.on_progress(report_.skipped + report_.ran, report_.failed, report_.runs);
+  }
+
   ResultsStore& store_;
   const std::filesystem::path& out_;
   Progress& progress_;
   CampaignRunReport& report_;
+  const CampaignRunOptions& options_;
 };
 
 void collect_at_root(RunPool& pool, Cluster& cluster, Collector& collector) {
@@ -240,7 +252,7 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
                  [&](std::size_t run) { return execute_run(*campaign, run, options.traces); });
     if (root) {
       Progress progress(report.runs, report.skipped, stderr, options.progress);
-      Collector collector(*store, options.out_dir, progress, report);
+      Collector collector(*store, options.out_dir, progress, report, options);
       collect_at_root(pool, *cluster, collector);
       write_campaign_outputs(*outputs, *store);
       progress.finish();

@@ -5,6 +5,7 @@
 // the missing runs.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,12 @@ struct CampaignRunOptions {
   bool resume = false;   // continue the campaign stored in out_dir
   bool traces = false;   // write out_dir/traces/run-K.jsonl
   bool progress = true;  // on stderr, from rank 0
+  // Polled on rank 0's calling thread every few milliseconds while runs are going,
+  // once before the first: runs done so far (this session and earlier ones), how many
+  // of this session's failed, and the total. It may throw to stop the campaign: no
+  // further run starts, the running ones finish and are stored, and results.csv and
+  // summary.json are not written (resume continues).
+  std::function<void(std::size_t done, std::size_t failed, std::size_t total)> on_progress;
 };
 
 struct CampaignRunReport {

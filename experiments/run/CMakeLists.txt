@@ -1,7 +1,8 @@
 # rescue_run: one run of a Scenario. The single assembly of a scenario into a ready
 # simulator with its participants (assembly), the run and its summary (run), its
 # outputs (trace, samples, residuals), the applied
-# switching signal (switching) and the JSON users read of graph metrics (graph_json).
+# switching signal (switching), its PE analysis (pe_report) and the JSON users read of graph
+# metrics (graph_json).
 # May use: scenario/ and everything below experiments/.
 set(git_version_cpp ${CMAKE_CURRENT_BINARY_DIR}/git_version.cpp)
 add_custom_target(rescue_git_version
@@ -16,6 +17,7 @@ add_library(rescue_run
   switching.cpp
   theorem_threshold.cpp
   graph_json.cpp
+  pe_report.cpp
   ${git_version_cpp}
 )
 add_dependencies(rescue_run rescue_git_version)

@@ -97,18 +97,57 @@ ordered_json outcome(const Scenario& sc, const events::Context& c,
   return j;
 }
 
-detectors::ResidualSink residual_writer(std::ostream& out, std::vector<int> agents) {
+detectors::ResidualSink residual_writer(std::ostream* out, ResidualTable* table,
+                                        std::vector<int> agents) {
   std::sort(agents.begin(), agents.end());
-  return [&out, agents](events::Time t, int i, int j, double r, double eps) {
+  return [out, table, agents](events::Time t, int i, int j, double r, double eps) {
     if (!agents.empty() && !std::binary_search(agents.begin(), agents.end(), i)) return;
-    char line[160];
-    std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j, r,
-                  eps);
-    out << line;
+    if (out) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j,
+                    r, eps);
+      *out << line;
+    }
+    if (table) {
+      table->time.push_back(events::to_seconds(t));
+      table->detector.push_back(i);
+      table->neighbour.push_back(j);
+      table->residual.push_back(r);
+      table->threshold.push_back(eps);
+    }
   };
 }
 
 }  // namespace
+
+void check_output_request(const Scenario& sc, double sample_dt, bool residuals,
+                          const std::vector<int>& residual_agents,
+                          const OutputArgumentNames& names) {
+  if (sample_dt != 0) {
+    if (!(sample_dt > 0))
+      throw core::InputError(names.source, names.sample_dt,
+                             "expected a positive sampling interval in seconds");
+    if (const char* problem = events::off_grid(sample_dt))
+      throw core::InputError(names.source, names.sample_dt, problem);
+    const double rows = static_cast<double>(sc.simulation->horizon) /
+                        static_cast<double>(events::from_seconds(sample_dt));
+    if (rows > kMaxSampleRows)
+      throw core::InputError(names.source, names.sample_dt,
+                             "would write " + std::to_string(static_cast<long long>(rows)) +
+                                 " sample rows over the horizon, more than the limit of " +
+                                 std::to_string(static_cast<long long>(kMaxSampleRows)) +
+                                 "; choose a larger interval");
+  }
+  if (!residuals) return;
+  if (!sc.detector.observers())
+    throw core::InputError(sc.file, "detector.kind",
+                           names.residuals + " needs an observer detector (two_hop or one_hop)");
+  for (int i : residual_agents)
+    if (i < 0 || i >= sc.simulation->agents())
+      throw core::InputError(
+          names.source, names.residual_agents,
+          "expected agent ids in 0.." + std::to_string(sc.simulation->agents() - 1));
+}
 
 nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -116,17 +155,22 @@ nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& option
   AssemblyOptions assembly;
   assembly.propagation = options.propagation;
   Assembly a = assemble(sc, assembly);
-  TraceWriter writer(options.trace, options.samples);
+  const bool sampled = options.samples || options.sample_table;
+  TraceWriter writer(options.trace, options.samples, options.sample_table);
   std::unique_ptr<events::StateSampler> sampler;
-  if (options.samples && options.sample_dt > 0) {
+  if (sampled && options.sample_dt > 0) {
     sampler = std::make_unique<events::StateSampler>(options.sample_dt);
     a.add(*sampler);
   }
-  if (options.trace || options.samples) a.simulator().set_trace(&writer);
-  if (auto* observers = a.observers(); observers && options.residuals) {
-    *options.residuals << "t,detector,neighbour,residual,threshold\n";
-    observers->set_residual_sink(residual_writer(*options.residuals, options.residual_agents));
+  if (options.trace || sampled) a.simulator().set_trace(&writer);
+  if (auto* observers = a.observers();
+      observers && (options.residuals || options.residual_table)) {
+    if (options.residuals) *options.residuals << "t,detector,neighbour,residual,threshold\n";
+    observers->set_residual_sink(
+        residual_writer(options.residuals, options.residual_table, options.residual_agents));
   }
+  if (options.interruption_point)
+    a.simulator().set_interruption_point(options.interruption_point);
   a.run();
 
   const events::Context& c = a.context();

@@ -3,22 +3,58 @@
 // schedules and defence, run it, and summarise (docs/outputs.md).
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <ostream>
+#include <string>
 #include <vector>
 
+#include "core/input_error.hpp"
 #include "core/propagator.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace rescue::experiments {
 
+// The samples and residuals of a run kept in memory (the Python package's DataFrames):
+// the very values the CSV files print with %.17g, so parsing either gives the same bits.
+struct SampleTable {
+  int agents = 0;
+  std::vector<double> rows;  // per sample: t, p_0..p_{N-1} (with the offsets), v_0..v_{N-1}
+};
+struct ResidualTable {
+  std::vector<double> time, residual, threshold;
+  std::vector<int> detector, neighbour;
+};
+
 struct RunOptions {
   core::PropagationMethod propagation = core::PropagationMethod::automatic;
+  /// @name Outputs: none of them changes the run (docs/outputs.md)
+  //@{
   std::ostream* trace = nullptr;    // JSON Lines, one object per applied event
   std::ostream* samples = nullptr;  // CSV of the state every sample_dt, and at the horizon
+  SampleTable* sample_table = nullptr;  // the same rows, in memory
   events::Time sample_dt = 0;
   std::ostream* residuals = nullptr;  // CSV t,detector,neighbour,residual,threshold at every test
-  std::vector<int> residual_agents;   // detectors whose residuals are written (empty: all)
+  ResidualTable* residual_table = nullptr;  // the same rows, in memory
+  std::vector<int> residual_agents;         // detectors whose residuals are kept (empty: all)
+  //@}
+  // Polled before each instant (events::Simulator::set_interruption_point); may throw
+  // to stop the run.
+  std::function<void()> interruption_point;
 };
+
+// How a front end names the arguments that ask for outputs, in errors.
+struct OutputArgumentNames {
+  std::string source = core::kCommandLine;
+  std::string sample_dt = "--sample-dt", residuals = "--residuals",
+              residual_agents = "--residual-agents";
+};
+
+// Checks, before the run, the outputs asked of it: samples every sample_dt seconds
+// (0: none) on the time grid and within kMaxSampleRows, residuals only of an observer
+// detector, residual agents among the scenario's. Throws core::InputError.
+void check_output_request(const Scenario& scenario, double sample_dt, bool residuals,
+                          const std::vector<int>& residual_agents,
+                          const OutputArgumentNames& names = {});
 
 // The summary object (keys in docs/outputs.md). Throws events::NumericalError
 // if the trajectory goes non-finite, core::InputError for model errors found while

@@ -23,7 +23,8 @@ void put(std::ostream& out, double x) {
 
 }  // namespace
 
-TraceWriter::TraceWriter(std::ostream* jsonl, std::ostream* csv) : jsonl_(jsonl), csv_(csv) {}
+TraceWriter::TraceWriter(std::ostream* jsonl, std::ostream* csv, SampleTable* table)
+    : jsonl_(jsonl), csv_(csv), table_(table) {}
 
 void TraceWriter::applied(const events::AppliedEvent& e, const events::Context& c) {
   if (!jsonl_) return;
@@ -43,8 +44,14 @@ void TraceWriter::applied(const events::AppliedEvent& e, const events::Context& 
 }
 
 void TraceWriter::sample(const events::Context& c) {
-  if (!csv_) return;
   const int n = c.spec().agents();
+  if (table_) {
+    table_->agents = n;
+    table_->rows.push_back(events::to_seconds(c.now()));
+    for (int i = 0; i < n; ++i) table_->rows.push_back(c.position(i) + c.spec().formation[i]);
+    for (int i = 0; i < n; ++i) table_->rows.push_back(c.velocity(i));
+  }
+  if (!csv_) return;
   if (!header_written_) {
     *csv_ << "t";
     for (int i = 0; i < n; ++i) *csv_ << ",p" << i;

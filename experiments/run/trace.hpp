@@ -3,18 +3,21 @@
 #include <ostream>
 
 #include "events/simulator.hpp"
+#include "experiments/run/run.hpp"
 
 namespace rescue::experiments {
 
 class TraceWriter final : public events::TraceSink {
  public:
-  TraceWriter(std::ostream* jsonl, std::ostream* csv);
+  // Any of the three may be null.
+  TraceWriter(std::ostream* jsonl, std::ostream* csv, SampleTable* table = nullptr);
   void applied(const events::AppliedEvent& e, const events::Context& c) override;
   void sample(const events::Context& c) override;
 
  private:
   std::ostream* jsonl_;
   std::ostream* csv_;
+  SampleTable* table_;
   bool header_written_ = false;
 };
 

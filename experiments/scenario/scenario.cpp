@@ -265,4 +265,11 @@ Scenario load_scenario(const std::string& path) {
   return sc;
 }
 
+Scenario scenario_from_text(const std::string& text, const std::string& file,
+                            const std::filesystem::path& base_dir) {
+  Scenario sc = parse_scenario(parse_json_text(text, file), file, base_dir);
+  sc.sha256 = sha256_hex(text);
+  return sc;
+}
+
 }  // namespace rescue::experiments

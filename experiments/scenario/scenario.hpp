@@ -37,6 +37,10 @@ struct Scenario {
 };
 
 Scenario load_scenario(const std::string& path);
+// The same from the text of a scenario (the Python package's Scenario.from_dict):
+// `file` names it in errors, relative paths inside resolve against `base_dir`.
+Scenario scenario_from_text(const std::string& text, const std::string& file,
+                            const std::filesystem::path& base_dir);
 
 // `file` names the source in errors; relative paths inside resolve against `base_dir`.
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file,

@@ -1,0 +1,33 @@
+# The Python package `rescue`: the extension rescue._core (src/, pybind11) over the same
+# libraries as the command line, and the pure-Python half (rescue/). The build tree's
+# python/ directory is an importable copy (PYTHONPATH=build/python, used by the tests);
+# `cmake --install build --component python` puts it into Debian's python3.
+pybind11_add_module(_core
+  src/module.cpp
+  src/run_bindings.cpp
+  src/analysis_bindings.cpp
+  src/campaign_bindings.cpp
+)
+target_include_directories(_core PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(_core PRIVATE rescue_campaign)
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/rescue)
+set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+set_target_properties(_core PROPERTIES RESCUE_SHARED_DEPS ON)  # rescue_dependency, top CMakeLists
+
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rescue/*.py)
+set(package_copies "")
+foreach(src ${package_sources})
+  get_filename_component(name ${src} NAME)
+  add_custom_command(OUTPUT ${package_dir}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} ${package_dir}/${name}
+                     DEPENDS ${src})
+  list(APPEND package_copies ${package_dir}/${name})
+endforeach()
+add_custom_target(rescue_python_package ALL DEPENDS ${package_copies})
+add_dependencies(_core rescue_python_package)
+
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE default_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(RESCUE_PYTHON_SITE ${default_site} CACHE PATH "Where `cmake --install --component python` puts the package")
+install(TARGETS _core LIBRARY DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
+install(FILES ${package_sources} DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)

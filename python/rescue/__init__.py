@@ -1,0 +1,36 @@
+"""rescue-sim from Python: exact event-driven simulation of resilient multi-robot
+consensus (Bahrami & Jafarnejadsani, RESCUE), over the same C++ libraries as the
+``rescue`` command line.
+
+A tour (docs/python.md has more)::
+
+    import rescue
+    sc = rescue.Scenario.load("experiments/paper/example1.json")
+    r = rescue.run(sc, samples=0.01, residuals=True, trace=True)
+    r.summary["detections"]; r.samples; r.residuals; r.fingerprint
+    rescue.plot.run(r, agent=6, pe=rescue.pe(sc, window=1.0))
+    rescue.check(sc)                       # the paper's theorem checks
+    rescue.graph.metrics(networkx_graph)   # lambda2, kappa, exact r-robustness
+    rescue.campaign.run("C.json", "out/", jobs=2); rescue.campaign.load("out/")
+
+Bad input raises rescue.InputError with the command line's message; a numerical
+failure raises rescue.RunError. Long calls release the GIL (Python threads run
+simulations in parallel) and stop on Ctrl-C (KeyboardInterrupt).
+"""
+from . import _core
+from .errors import InputError, RunError
+from .scenario import Scenario
+from .runs import RunResult, run
+from .analysis import PeResult, check, pe
+from . import graph, campaign
+
+__version__ = _core.version
+__all__ = ["Scenario", "run", "RunResult", "pe", "PeResult", "check", "graph", "campaign",
+           "plot", "InputError", "RunError"]
+
+
+def __getattr__(name):
+    if name == "plot":  # matplotlib is imported only when a figure is asked for
+        from . import plot
+        return plot
+    raise AttributeError(f"module 'rescue' has no attribute {name!r}")

@@ -1,0 +1,137 @@
+"""rescue.campaign: run a campaign (``rescue campaign run``) and read its outputs back as
+DataFrames (docs/campaign.md)."""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from typing import Optional
+
+import numpy as np
+import pandas as pd
+
+from . import _core
+from .errors import input_error
+
+
+class CampaignResult:
+    """The outputs of a campaign directory.
+
+    results
+        results.csv as a DataFrame, one row per run with typed columns: ``run``,
+        ``point``, ``repetition`` (int), ``seed`` (uint64), the swept and drawn values
+        (JSON values), every metric as its own numeric column (NaN where a run has none),
+        ``check:LABEL`` statuses (category), ``fingerprint``, ``error`` ("" for none),
+        ``wall_time_s``;
+    summary
+        summary.json as a dict;
+    points
+        the per-point summary as a DataFrame: ``point``, the swept values, ``runs``,
+        ``failures`` and, per metric M, ``M`` (the mean), ``M_lo`` and ``M_hi`` (its 95%
+        interval).
+    """
+
+    def __init__(self, out: str):
+        self.out = os.fspath(out)
+        for name in ("results.csv", "summary.json"):
+            if not os.path.exists(os.path.join(self.out, name)):
+                raise FileNotFoundError(f"{os.path.join(self.out, name)}: missing (rescue campaign run --out "
+                                        f"{self.out} writes it when every run is done)")
+        with open(os.path.join(self.out, "summary.json")) as f:
+            self.summary: dict = json.load(f)
+        self.results = _read_results(os.path.join(self.out, "results.csv"), list(self.summary["sweep"]))
+        self.points = _points(self.summary)
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return f"<rescue.CampaignResult {s['campaign']!r}: {s['finished']} of {s['runs']} runs, {s['failures']} failed>"
+
+
+def _read_results(path: str, swept: list) -> pd.DataFrame:
+    df = pd.read_csv(path, dtype={"seed": np.uint64, "fingerprint": "string", "error": "string"},
+                     float_precision="round_trip")
+    df["error"] = df["error"].fillna("")
+    for column in df.columns:
+        if column.startswith("check:"):
+            df[column] = df[column].astype("category")
+        elif df[column].dtype == object:  # swept or drawn JSON values that are not numbers
+            df[column] = [json.loads(v) if isinstance(v, str) else v for v in df[column]]
+    return df
+
+
+def _points(summary: dict) -> pd.DataFrame:
+    rows = []
+    for p in summary["points"]:
+        row = {"point": p["point"], **p["values"], "runs": p["runs"], "failures": p["failures"]}
+        for name, m in p["metrics"].items():
+            lo, hi = m.get("ci95") or (None, None)
+            row[name], row[name + "_lo"], row[name + "_hi"] = m.get("mean"), lo, hi
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def load(out: str) -> CampaignResult:
+    """The outputs of ``rescue campaign run ... --out OUT`` (or of :func:`run`)."""
+    return CampaignResult(out)
+
+
+class _Bar:
+    """Runs done / total, redrawn in place: a display in a notebook, a line on a terminal's
+    stderr, nothing elsewhere until the end."""
+
+    def __init__(self):
+        self.handle, self.start, self.last = None, time.monotonic(), None
+        try:
+            from IPython import get_ipython
+
+            shell = get_ipython()
+            if shell is not None and "IPKernelApp" in shell.config:
+                from IPython.display import display
+
+                self.handle = display("", display_id=True)
+        except ImportError:
+            pass
+        self.terminal = self.handle is None and sys.stderr.isatty()
+
+    def text(self, done, failed, total):
+        width = 30
+        filled = width * done // max(1, total)
+        rate = done / max(1e-9, time.monotonic() - self.start)
+        return (f"[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs"
+                f"{f', {failed} failed' if failed else ''}, {rate:.1f} runs/s")
+
+    def __call__(self, done, failed, total):
+        if (done, failed) == self.last:
+            return
+        self.last = (done, failed)
+        if self.handle is not None:
+            self.handle.update(self.text(done, failed, total))
+        elif self.terminal:
+            print("\r" + self.text(done, failed, total), end="", file=sys.stderr, flush=True)
+
+    def close(self):
+        if self.terminal:
+            print(file=sys.stderr)
+
+
+def run(campaign: str, out: str, *, jobs: Optional[int] = None, resume: bool = False, traces: bool = False,
+        progress: bool = True) -> CampaignResult:
+    """Runs every run of a campaign file on ``jobs`` threads (default: the cores), as
+    ``rescue campaign run CAMPAIGN --out OUT``, and returns its outputs. Each finished
+    run is committed to OUT/results.sqlite as it finishes; with ``resume`` only the runs
+    missing from OUT run. ``progress`` draws a bar (in a notebook or on a terminal).
+
+    Ctrl-C raises KeyboardInterrupt once the runs in progress finish: those already
+    finished stay stored, results.csv and summary.json are not written, and
+    ``resume=True`` continues. A bad campaign or directory raises rescue.InputError
+    before any run."""
+    if jobs is not None and not (isinstance(jobs, int) and 1 <= jobs <= 4096):
+        raise input_error("rescue.campaign.run", "jobs", f"expected a thread count in 1..4096, got {jobs!r}")
+    bar = _Bar() if progress else None
+    try:
+        _core.run_campaign(os.fspath(campaign), os.fspath(out), int(jobs or 0), bool(resume), bool(traces), bar)
+    finally:
+        if bar is not None:
+            bar.close()
+    return CampaignResult(out)

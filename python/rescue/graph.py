@@ -1,0 +1,97 @@
+"""rescue.graph: metrics of a graph (``rescue graph metrics``) and the generators
+(``rescue graph generate``), for networkx graphs, edge lists and numpy adjacencies."""
+from __future__ import annotations
+
+import json
+import os
+from typing import Any, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from .errors import input_error
+
+
+def _edges_of(g: Any, nodes: Optional[int]) -> Tuple[int, list]:
+    """(N, [(i, j), ...]) with nodes 0..N-1 from a networkx graph (renumbered in sorted
+    order when its nodes are not already 0..N-1), a square numpy adjacency (nonzero
+    entries are edges; it must be symmetric) or an edge list (N = nodes, or max id + 1)."""
+    where = "rescue.graph.metrics"
+    if hasattr(g, "nodes") and hasattr(g, "edges"):
+        if g.is_directed():
+            raise input_error(where, "graph", "expected an undirected graph (networkx.Graph)")
+        order = sorted(g.nodes())
+        index = {v: k for k, v in enumerate(order)}
+        return len(order), [(index[a], index[b]) for a, b in g.edges()]
+    if isinstance(g, np.ndarray):
+        if g.ndim != 2 or g.shape[0] != g.shape[1]:
+            raise input_error(where, "graph", f"expected a square adjacency matrix, got shape {g.shape}")
+        if not np.array_equal(g != 0, (g != 0).T):
+            raise input_error(where, "graph", "expected a symmetric adjacency matrix (an undirected graph)")
+        i, j = np.nonzero(np.triu(g != 0, 1))
+        if np.any(np.diag(g) != 0):
+            raise input_error(where, "graph", "expected no self-loops (a zero diagonal)")
+        return g.shape[0], list(zip(i.tolist(), j.tolist()))
+    edges = [(int(a), int(b)) for a, b in g]
+    n = nodes if nodes is not None else (max((max(e) for e in edges), default=-1) + 1)
+    return int(n), edges
+
+
+def metrics(g: Any, *, nodes: Optional[int] = None, time_limit: float = 60.0) -> dict:
+    """lambda2, vertex and edge connectivity, minimum degree, connectedness and exact
+    r-robustness with a witness (S1, S2), as ``rescue graph metrics FILE --json`` (keys:
+    docs/graphs.md). ``g`` is a networkx graph, an (N, N) numpy adjacency, an edge list
+    (with ``nodes`` = N, default max id + 1) or a graph file name (.json, .graphml, .dot,
+    .gv, .npy). Past ``time_limit`` seconds (0: none) r is given as certified bounds with
+    ``exact`` false."""
+    if isinstance(g, (str, os.PathLike)):
+        n, edges = _core.read_graph_file(os.fspath(g))
+    else:
+        n, edges = _edges_of(g, nodes)
+    return json.loads(_core.graph_metrics(n, edges, float(time_limit)))
+
+
+def kinds() -> dict:
+    """{kind: (help, seeded, [parameters])} of every generator."""
+    return {name: (help_, seeded, list(params)) for name, help_, seeded, params in _core.generator_kinds()}
+
+
+def generate(kind: str, *, seed: int = 0, nodes: int = 0, p: float = 0.0, radius: float = 0.0, degree: int = 0,
+             k: int = 0, a: int = 0, b: int = 0, r: int = 0):
+    """A generated graph as a networkx.Graph on nodes 0..N-1, the same as
+    ``rescue graph generate KIND ... --seed S`` writes: gnp (nodes, p), geometric and
+    geometric-torus (nodes, radius), regular (nodes, degree), pa-robust (nodes, r),
+    circulant (nodes, k), complete, path, cycle, star (nodes), bipartite (a, b),
+    leblanc-fig6. The same (kind, parameters, seed) give the same graph everywhere."""
+    import networkx as nx
+
+    given = {"nodes": nodes, "p": p, "radius": radius, "degree": degree, "k": k, "a": a, "b": b, "r": r}
+    known = kinds()
+    if kind in known:
+        for name in known[kind][2]:
+            if not given[name] and name != "p":
+                raise input_error("rescue.graph.generate", name, f"expected {name} for a {kind} graph")
+    if not isinstance(seed, int) or seed < 0 or seed >= 2**64:
+        raise input_error("rescue.graph.generate", "seed", "expected an integer in [0, 2^64)")
+    n, edges = _core.generate(kind, int(nodes), float(p), float(radius), int(degree), int(k), int(a), int(b),
+                              int(r), seed)
+    g = nx.Graph()
+    g.add_nodes_from(range(n))
+    g.add_edges_from(edges)
+    return g
+
+
+def read(path: str):
+    """A graph file (.json, .graphml, .dot, .gv, .npy; docs/graphs.md) as a networkx.Graph."""
+    import networkx as nx
+
+    n, edges = _core.read_graph_file(os.fspath(path))
+    g = nx.Graph()
+    g.add_nodes_from(range(n))
+    g.add_edges_from(edges)
+    return g
+
+
+def edges(g: Any) -> Sequence[Tuple[int, int]]:
+    """The sorted edge list (i < j) of a networkx graph on 0..N-1, for scenario modes."""
+    return sorted(tuple(sorted(e)) for e in g.edges())

@@ -1,0 +1,53 @@
+"""rescue.plot: the figures of ``tools/plot`` (the same code: rescue/figures.py) from
+results in memory. Each function returns a matplotlib Figure; ``save(fig, stem)``
+writes STEM.png and STEM.pdf."""
+from __future__ import annotations
+
+import os
+from typing import Optional, Union
+
+from . import figures
+from .analysis import PeResult
+from .campaign import CampaignResult
+from .runs import RunResult
+
+PlotError = figures.PlotError
+save = figures.save
+
+
+def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, dict, None] = None):
+    """Positions and velocities over time with DoS windows shaded (from the trace, when
+    the run recorded one) and detections dotted; with recorded residuals, the |residuals|
+    of detector ``agent`` (default: the first that detected) against its threshold; with
+    ``pe`` (rescue.pe's result), mu(t) of the network and of the network without the
+    adversaries. Needs a run with ``samples=dt``."""
+    if result._samples is None:
+        raise PlotError("the run recorded no samples: run it with samples=dt")
+    n = result.summary["agents"]
+    t = result.times.tolist()
+    pos = result.positions.T.tolist()
+    vel = result.velocities.T.tolist()
+    windows = figures.dos_windows(result.trace_records(), result.summary["horizon"]) \
+        if result._trace_text is not None else []
+    rows = None
+    if result._residuals is not None:
+        r = result._residuals
+        rows = zip(r["time"], r["detector"], r["neighbour"], r["value"], r["threshold"])
+        rows = list(rows)
+    report = pe.report if isinstance(pe, PeResult) else pe
+    assert len(pos) == n
+    return figures.run_figure(result.summary, t, pos, vel, windows, rows, agent, report)
+
+
+def campaign(out: Union[str, CampaignResult], x: str, y: Optional[str] = None, *, roc: bool = False):
+    """A campaign's metric ``y`` (mean and 95% interval) against the swept path ``x``, one
+    line per value of the other swept paths; or, with ``roc`` and ``x`` a swept detector
+    threshold, the ROC curve and the time-to-detection distribution (``rescue campaign
+    plot``)."""
+    directory = out.out if isinstance(out, CampaignResult) else os.fspath(out)
+    summary, rows = figures.read_campaign_dir(directory)
+    if roc:
+        return figures.roc_figure(summary, rows, x)
+    if not y:
+        raise PlotError("y: a metric of summary.json is required (or roc=True)")
+    return figures.metric_figure(summary, x, y)

@@ -1,0 +1,131 @@
+// Graphs, PE analysis and the theorem checks: rescue.graph, rescue.pe, rescue.check.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <stdexcept>
+
+#include "core/input_error.hpp"
+#include "experiments/checks/checks.hpp"
+#include "experiments/run/graph_json.hpp"
+#include "experiments/run/pe_report.hpp"
+#include "graph/generator_catalogue.hpp"
+#include "graph/io.hpp"
+#include "graph/metrics.hpp"
+#include "python/src/bindings.hpp"
+
+namespace rescue::python {
+namespace {
+
+using ScenarioPtr = std::shared_ptr<experiments::Scenario>;
+using Pairs = std::vector<std::pair<int, int>>;
+
+std::pair<int, Pairs> plain(const graph::Graph& g) {
+  Pairs edges;
+  edges.reserve(g.edges.size());
+  for (const auto& e : g.edges) edges.emplace_back(e.i, e.j);
+  return {g.nodes, edges};
+}
+
+graph::Graph graph_of(int nodes, const Pairs& edges, const char* source) {
+  core::EdgeList list;
+  list.reserve(edges.size());
+  for (const auto& [i, j] : edges) list.emplace_back(i, j);
+  try {
+    return graph::make_graph(nodes, std::move(list));
+  } catch (const std::invalid_argument& e) {
+    throw core::InputError(source, "graph", e.what());
+  }
+}
+
+std::string metrics(int nodes, const Pairs& edges, double time_limit) {
+  if (!(time_limit >= 0))
+    throw core::InputError("rescue.graph.metrics", "time_limit",
+                           "expected seconds >= 0 (0: no limit)");
+  const graph::Graph g = graph_of(nodes, edges, "rescue.graph.metrics");
+  return without_gil([&](SignalPoll&) {
+    graph::MetricsOptions options;
+    options.time_limit = time_limit;
+    return experiments::metrics_to_json(graph::graph_metrics(g, options)).dump();
+  });
+}
+
+std::pair<int, Pairs> generate(const std::string& kind, const graph::GeneratorParameters& p) {
+  const graph::GeneratorKind* k = graph::find_generator(kind);
+  if (!k) {
+    std::string names;
+    for (const auto& g : graph::generator_kinds()) names += (names.empty() ? "" : ", ") + g.name;
+    throw core::InputError("rescue.graph.generate", "kind",
+                           "expected one of " + names + ", got \"" + kind + "\"");
+  }
+  try {
+    return plain(k->make(p));
+  } catch (const std::invalid_argument& e) {
+    throw core::InputError("rescue.graph.generate", kind, e.what());
+  }
+}
+
+std::string pe(const ScenarioPtr& sc, const experiments::PeRequest& request) {
+  return without_gil([&](SignalPoll&) {
+    return experiments::pe_report(*sc, request, {"rescue.pe", ""}).json.dump();
+  });
+}
+
+std::string check(const ScenarioPtr& sc, const experiments::CheckOptions& options) {
+  return without_gil([&](SignalPoll&) {
+    return experiments::checks_to_json(experiments::run_checks(*sc, options)).dump();
+  });
+}
+
+}  // namespace
+
+void bind_analysis(py::module_& m) {
+  m.def("graph_metrics", &metrics, py::arg("nodes"), py::arg("edges"), py::arg("time_limit"));
+  m.def(
+      "read_graph_file", [](const std::string& path) { return plain(graph::read_graph_file(path)); },
+      py::arg("path"));
+  m.def(
+      "generator_kinds",
+      [] {
+        py::list out;
+        for (const auto& k : graph::generator_kinds())
+          out.append(py::make_tuple(k.name, k.help, k.seeded, k.params));
+        return out;
+      },
+      "(name, help, seeded, parameters) of every generator");
+  m.def(
+      "generate",
+      [](const std::string& kind, int nodes, double p, double radius, int degree, int k, int a,
+         int b, int r, std::uint64_t seed) {
+        graph::GeneratorParameters q;
+        q.nodes = nodes, q.p = p, q.radius = radius, q.degree = degree, q.k = k, q.a = a,
+        q.b = b, q.r = r, q.seed = seed;
+        return generate(kind, q);
+      },
+      py::arg("kind"), py::arg("nodes"), py::arg("p"), py::arg("radius"), py::arg("degree"),
+      py::arg("k"), py::arg("a"), py::arg("b"), py::arg("r"), py::arg("seed"));
+  m.def(
+      "pe",
+      [](const ScenarioPtr& sc, double window, double delta, int grid, double time_limit,
+         bool isolations, std::optional<std::vector<int>> adversaries) {
+        experiments::PeRequest q;
+        q.window = window, q.delta = delta, q.grid = grid, q.time_limit = time_limit;
+        q.isolations = isolations, q.adversaries = std::move(adversaries);
+        return pe(sc, q);
+      },
+      py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("grid"),
+      py::arg("time_limit"), py::arg("isolations"), py::arg("adversaries"));
+  m.def(
+      "check",
+      [](const ScenarioPtr& sc, std::optional<double> window, double delta, std::optional<int> F,
+         double time_limit, std::optional<double> beta, std::optional<double> lambda_x,
+         bool dynamics) {
+        experiments::CheckOptions o;
+        o.window = window, o.delta = delta, o.F = F, o.time_limit = time_limit, o.beta = beta;
+        o.lambda_x = lambda_x, o.dynamics = dynamics;
+        return check(sc, o);
+      },
+      py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("F"),
+      py::arg("time_limit"), py::arg("beta"), py::arg("lambda_x"), py::arg("dynamics"));
+}
+
+}  // namespace rescue::python

@@ -1,0 +1,49 @@
+#include <pybind11/pybind11.h>
+
+#include "core/input_error.hpp"
+#include "events/simulator.hpp"
+#include "experiments/run/run.hpp"
+#include "python/src/bindings.hpp"
+
+namespace rescue::python {
+
+SignalPoll::SignalPoll()
+    : main_thread_(py::module_::import("threading").attr("main_thread")().attr("ident").cast<
+                       unsigned long>() == PyThread_get_thread_ident()),
+      last_(std::chrono::steady_clock::now()) {}
+
+void SignalPoll::operator()() {
+  if (!main_thread_ || ++calls_ % 16 != 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ < std::chrono::milliseconds(50)) return;
+  last_ = now;
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw PythonErrorPending();
+}
+
+}  // namespace rescue::python
+
+PYBIND11_MODULE(_core, m) {
+  namespace py = pybind11;
+  using namespace rescue;
+  m.doc() = "Compiled core of the rescue package; use the documented API of `rescue`.";
+  m.attr("version") = experiments::version();
+  m.attr("git_commit") = experiments::git_commit();
+  // The Python classes live in rescue/errors.py, so that they carry attributes and
+  // docstrings like any Python exception.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const core::InputError& e) {
+      const py::object cls = py::module_::import("rescue.errors").attr("InputError");
+      const py::object error = cls(e.what(), e.file(), e.where(), e.expected());
+      PyErr_SetObject(cls.ptr(), error.ptr());
+    } catch (const events::NumericalError& e) {
+      const py::object cls = py::module_::import("rescue.errors").attr("RunError");
+      PyErr_SetString(cls.ptr(), e.what());
+    }
+  });
+  python::bind_runs(m);
+  python::bind_analysis(m);
+  python::bind_campaigns(m);
+}

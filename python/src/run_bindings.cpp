@@ -1,0 +1,114 @@
+// Scenarios and runs: rescue.Scenario and rescue.run (python/rescue/scenario.py, runs.py).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/parallel.hpp"
+#include "experiments/run/run.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "python/src/bindings.hpp"
+
+namespace rescue::python {
+namespace {
+
+using experiments::Scenario;
+using ScenarioPtr = std::shared_ptr<Scenario>;  // never changed after loading
+
+template <class T>
+py::array_t<T> to_numpy(std::vector<T>&& v) {
+  auto* owner = new std::vector<T>(std::move(v));
+  py::capsule free_when_done(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>({owner->size()}, {sizeof(T)}, owner->data(), free_when_done);
+}
+
+py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
+             const std::vector<int>& residual_agents, bool trace, int threads,
+             const std::string& propagation) {
+  const char* source = "rescue.run";
+  if (threads < 1 || threads > 256)
+    throw core::InputError(source, "threads", "expected a thread count in 1..256");
+  const auto method = core::propagation_method(propagation);
+  if (!method)
+    throw core::InputError(source, "propagation",
+                           "expected \"auto\", \"dense\", \"cascade\" or \"sparse\", got \"" +
+                               propagation + "\"");
+  experiments::check_output_request(*sc, sample_dt, residuals, residual_agents,
+                                    {source, "samples", "residuals", "residual_agents"});
+  experiments::RunOptions options;
+  options.propagation = *method;
+  experiments::SampleTable samples;
+  experiments::ResidualTable residual_rows;
+  std::ostringstream trace_text;
+  if (sample_dt > 0) {
+    options.sample_table = &samples;
+    options.sample_dt = events::from_seconds(sample_dt);
+  }
+  if (residuals) {
+    options.residual_table = &residual_rows;
+    options.residual_agents = residual_agents;
+  }
+  if (trace) options.trace = &trace_text;
+  const std::string summary = without_gil([&](SignalPoll& poll) {
+    core::set_worker_threads(threads);
+    options.interruption_point = [&poll] { poll(); };
+    return experiments::run_scenario(*sc, options).dump();
+  });
+  py::dict out;
+  out["summary"] = summary;
+  if (sample_dt > 0) {
+    const auto columns = static_cast<std::size_t>(1 + 2 * sc->simulation->agents());
+    const std::size_t rows = samples.rows.size() / columns;
+    auto flat = to_numpy(std::move(samples.rows));
+    out["samples"] = flat.reshape({rows, columns});
+  }
+  if (residuals) {
+    py::dict r;
+    r["time"] = to_numpy(std::move(residual_rows.time));
+    r["detector"] = to_numpy(std::move(residual_rows.detector));
+    r["neighbour"] = to_numpy(std::move(residual_rows.neighbour));
+    r["value"] = to_numpy(std::move(residual_rows.residual));
+    r["threshold"] = to_numpy(std::move(residual_rows.threshold));
+    out["residuals"] = r;
+  }
+  if (trace) out["trace"] = trace_text.str();
+  return out;
+}
+
+}  // namespace
+
+void bind_runs(py::module_& m) {
+  py::class_<Scenario, ScenarioPtr>(m, "LoadedScenario",
+                                    "A validated scenario (wrapped by rescue.Scenario)")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("file", [](const Scenario& s) { return s.file; })
+      .def_property_readonly("sha256", [](const Scenario& s) { return s.sha256; })
+      .def_property_readonly("agents", [](const Scenario& s) { return s.simulation->agents(); })
+      .def_property_readonly(
+          "horizon", [](const Scenario& s) { return events::to_seconds(s.simulation->horizon); })
+      .def_property_readonly("adversaries", &Scenario::adversaries)
+      .def_property_readonly("observers", [](const Scenario& s) { return s.detector.observers(); })
+      .def("source_json", [](const Scenario& s) { return s.source.dump(); });
+  m.def(
+      "load_scenario",
+      [](const std::string& path) {
+        return without_gil([&](SignalPoll&) {
+          return std::make_shared<Scenario>(experiments::load_scenario(path));
+        });
+      },
+      py::arg("path"));
+  m.def(
+      "scenario_from_text",
+      [](const std::string& text, const std::string& file, const std::string& base_dir) {
+        return std::make_shared<Scenario>(
+            experiments::scenario_from_text(text, file, base_dir));
+      },
+      py::arg("text"), py::arg("file"), py::arg("base_dir"));
+  m.def("run", &run, py::arg("scenario"), py::arg("sample_dt"), py::arg("residuals"),
+        py::arg("residual_agents"), py::arg("trace"), py::arg("threads"),
+        py::arg("propagation"));
+}
+
+}  // namespace rescue::python
