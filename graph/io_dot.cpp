@@ -103,10 +103,8 @@ Graph parse_dot(const std::string& text, const std::string& name) {
   for (std::size_t k = 0; k < r.edges.size(); ++k) {
     const auto& e = r.edges[k];
     const int a = vertex.at(e.source), b = vertex.at(e.target);
-    if (r.strict && a != b && !merged.emplace(std::min(a, b), std::max(a, b)).second)
-      continue;
-    const std::string at =
-        "edge " + std::to_string(k) + " (" + e.source + " -- " + e.target + ")";
+    if (r.strict && a != b && !merged.emplace(std::min(a, b), std::max(a, b)).second) continue;
+    const std::string at = "edge " + std::to_string(k) + " (" + e.source + " -- " + e.target + ")";
     if (const auto w = e.props.find("weight"); w != e.props.end())
       detail::check_unit_weight(w->second, name, at);
     add_checked_edge(g, a, b, name, at);

@@ -31,3 +31,12 @@ execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconf
 set(RESCUE_PYTHON_SITE ${default_site} CACHE PATH "Where `cmake --install --component python` puts the package")
 install(TARGETS _core LIBRARY DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
 install(FILES ${package_sources} DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
+
+# The Python tests (pytest) against the package in this tree and the `rescue` built beside it.
+if(RESCUE_BUILD_TESTS)
+  add_test(NAME python_tests
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RESCUE_CLI=$<TARGET_FILE:rescue>;PYDEVD_DISABLE_FILE_VALIDATION=1"
+    TIMEOUT 900)
+endif()

@@ -54,8 +54,8 @@ void run_scenario_file(const RunArgs& a) {
   if (a.samples.empty() && a.sample_dt > 0)
     throw core::InputError(core::kCommandLine, "--samples",
                            "expected a CSV file name with --sample-dt");
-  experiments::check_output_request(sc, a.samples.empty() ? 0.0 : a.sample_dt,
-                                    !a.residuals.empty(), a.residual_agents);
+  experiments::check_output_request(sc, a.samples.empty() ? 0.0 : a.sample_dt, !a.residuals.empty(),
+                                    a.residual_agents);
   experiments::RunOptions options;
   options.propagation = core::propagation_method(a.propagation).value();  // CLI11 checked it
   const std::string summary_path =

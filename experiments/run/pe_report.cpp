@@ -16,7 +16,8 @@ PeResult pe_report(const Scenario& sc, const PeRequest& a, const ArgumentNames& 
   if (!(a.window > 0) || a.window > horizon)
     throw refuse("window", "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
   if (!(a.delta > 0) || a.delta > 1) throw refuse("delta", "expected a weight in (0, 1]");
-  if (a.grid < 1 || a.grid > 100000) throw refuse("grid", "expected a number of points in 1..100000");
+  if (a.grid < 1 || a.grid > 100000)
+    throw refuse("grid", "expected a number of points in 1..100000");
   if (!(a.time_limit >= 0)) throw refuse("time-limit", "expected seconds >= 0 (0: no limit)");
   std::vector<int> adversaries = a.adversaries ? *a.adversaries : sc.adversaries();
   std::sort(adversaries.begin(), adversaries.end());

@@ -20,7 +20,7 @@ struct PeRequest {
   double delta = 1e-9;
   int grid = 201;  // points of mu(t) over [0, horizon - T]
   double time_limit = 60;
-  bool isolations = false;                 // run the detector so its isolations count
+  bool isolations = false;                      // run the detector so its isolations count
   std::optional<std::vector<int>> adversaries;  // default: the scenario's attackers
 };
 

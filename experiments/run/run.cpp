@@ -104,8 +104,8 @@ detectors::ResidualSink residual_writer(std::ostream* out, ResidualTable* table,
     if (!agents.empty() && !std::binary_search(agents.begin(), agents.end(), i)) return;
     if (out) {
       char line[160];
-      std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j,
-                    r, eps);
+      std::snprintf(line, sizeof line, "%.17g,%d,%d,%.17g,%.17g\n", events::to_seconds(t), i, j, r,
+                    eps);
       *out << line;
     }
     if (table) {
@@ -163,14 +163,12 @@ nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& option
     a.add(*sampler);
   }
   if (options.trace || sampled) a.simulator().set_trace(&writer);
-  if (auto* observers = a.observers();
-      observers && (options.residuals || options.residual_table)) {
+  if (auto* observers = a.observers(); observers && (options.residuals || options.residual_table)) {
     if (options.residuals) *options.residuals << "t,detector,neighbour,residual,threshold\n";
     observers->set_residual_sink(
         residual_writer(options.residuals, options.residual_table, options.residual_agents));
   }
-  if (options.interruption_point)
-    a.simulator().set_interruption_point(options.interruption_point);
+  if (options.interruption_point) a.simulator().set_interruption_point(options.interruption_point);
   a.run();
 
   const events::Context& c = a.context();

@@ -29,8 +29,8 @@ struct RunOptions {
   core::PropagationMethod propagation = core::PropagationMethod::automatic;
   /// @name Outputs: none of them changes the run (docs/outputs.md)
   //@{
-  std::ostream* trace = nullptr;    // JSON Lines, one object per applied event
-  std::ostream* samples = nullptr;  // CSV of the state every sample_dt, and at the horizon
+  std::ostream* trace = nullptr;        // JSON Lines, one object per applied event
+  std::ostream* samples = nullptr;      // CSV of the state every sample_dt, and at the horizon
   SampleTable* sample_table = nullptr;  // the same rows, in memory
   events::Time sample_dt = 0;
   std::ostream* residuals = nullptr;  // CSV t,detector,neighbour,residual,threshold at every test

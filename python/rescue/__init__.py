@@ -30,7 +30,8 @@ __all__ = ["Scenario", "run", "RunResult", "pe", "PeResult", "check", "graph", "
 
 
 def __getattr__(name):
-    if name == "plot":  # matplotlib is imported only when a figure is asked for
-        from . import plot
-        return plot
+    if name in ("plot", "figures"):  # matplotlib is imported only when a figure is asked for
+        import importlib
+
+        return importlib.import_module(f"{__name__}.{name}")
     raise AttributeError(f"module 'rescue' has no attribute {name!r}")

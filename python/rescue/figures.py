@@ -123,7 +123,7 @@ def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None,
             ax.plot(t, s, lw=1.4 if bad else 0.9, ls="--" if bad else "-", color=colour(i),
                     label=f"agent {i}" + (" (adv.)" if bad else ""))
         ax.set_ylabel(label)
-        if adversaries and coop and k == 0:
+        if adversaries and coop:  # the cooperative agents' range: an attacker's e^t would flatten them
             lo = min(min(series[i]) for i in coop)
             hi = max(max(series[i]) for i in coop)
             pad = 0.5 * (hi - lo + 1e-9)

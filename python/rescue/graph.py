@@ -56,23 +56,26 @@ def kinds() -> dict:
     return {name: (help_, seeded, list(params)) for name, help_, seeded, params in _core.generator_kinds()}
 
 
-def generate(kind: str, *, seed: int = 0, nodes: int = 0, p: float = 0.0, radius: float = 0.0, degree: int = 0,
-             k: int = 0, a: int = 0, b: int = 0, r: int = 0):
+def generate(kind: str, *, seed: int = 0, nodes: Optional[int] = None, p: Optional[float] = None,
+             radius: Optional[float] = None, degree: Optional[int] = None, k: Optional[int] = None,
+             a: Optional[int] = None, b: Optional[int] = None, r: Optional[int] = None):
     """A generated graph as a networkx.Graph on nodes 0..N-1, the same as
     ``rescue graph generate KIND ... --seed S`` writes: gnp (nodes, p), geometric and
     geometric-torus (nodes, radius), regular (nodes, degree), pa-robust (nodes, r),
     circulant (nodes, k), complete, path, cycle, star (nodes), bipartite (a, b),
-    leblanc-fig6. The same (kind, parameters, seed) give the same graph everywhere."""
+    leblanc-fig6 (none); :func:`kinds` lists them. The same (kind, parameters, seed) give
+    the same graph everywhere (docs/graphs.md)."""
     import networkx as nx
 
     given = {"nodes": nodes, "p": p, "radius": radius, "degree": degree, "k": k, "a": a, "b": b, "r": r}
     known = kinds()
     if kind in known:
         for name in known[kind][2]:
-            if not given[name] and name != "p":
-                raise input_error("rescue.graph.generate", name, f"expected {name} for a {kind} graph")
+            if given[name] is None:
+                raise input_error("rescue.graph.generate", name, f"expected {name}= for a {kind} graph")
     if not isinstance(seed, int) or seed < 0 or seed >= 2**64:
         raise input_error("rescue.graph.generate", "seed", "expected an integer in [0, 2^64)")
+    nodes, p, radius, degree, k, a, b, r = (0 if v is None else v for v in given.values())
     n, edges = _core.generate(kind, int(nodes), float(p), float(radius), int(degree), int(k), int(a), int(b),
                               int(r), seed)
     g = nx.Graph()

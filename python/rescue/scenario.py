@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import os
 from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
@@ -43,6 +44,10 @@ class Scenario:
         resolve against ``base_dir``."""
         if not isinstance(d, Mapping):
             raise input_error(file, "(top level)", f"expected an object (a dict), got {type(d).__name__}")
+        bad = _first_non_finite(d, "")
+        if bad is not None:
+            raise input_error(file, bad[0] or "(top level)",
+                              f"expected a finite number (JSON has no NaN or infinity), got {bad[1]}")
         try:
             text = json.dumps(d, allow_nan=False)
         except (TypeError, ValueError) as e:
@@ -154,3 +159,20 @@ def as_scenario(scenario: Union[Scenario, PathLike, Mapping[str, Any]]) -> Scena
         return Scenario.load(scenario)
     raise TypeError(f"expected a rescue.Scenario, a file name or a dict, got {type(scenario).__name__}")
 
+
+def _first_non_finite(value, path):
+    """(JSON path, value) of the first NaN or infinity in a dict's values, in the paths
+    the C++ reader names (a.b[2].c), or None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return path, value
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            found = _first_non_finite(v, f"{path}.{k}" if path else str(k))
+            if found:
+                return found
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            found = _first_non_finite(v, f"{path}[{i}]")
+            if found:
+                return found
+    return None

@@ -81,8 +81,8 @@ std::string check(const ScenarioPtr& sc, const experiments::CheckOptions& option
 void bind_analysis(py::module_& m) {
   m.def("graph_metrics", &metrics, py::arg("nodes"), py::arg("edges"), py::arg("time_limit"));
   m.def(
-      "read_graph_file", [](const std::string& path) { return plain(graph::read_graph_file(path)); },
-      py::arg("path"));
+      "read_graph_file",
+      [](const std::string& path) { return plain(graph::read_graph_file(path)); }, py::arg("path"));
   m.def(
       "generator_kinds",
       [] {
@@ -97,8 +97,8 @@ void bind_analysis(py::module_& m) {
       [](const std::string& kind, int nodes, double p, double radius, int degree, int k, int a,
          int b, int r, std::uint64_t seed) {
         graph::GeneratorParameters q;
-        q.nodes = nodes, q.p = p, q.radius = radius, q.degree = degree, q.k = k, q.a = a,
-        q.b = b, q.r = r, q.seed = seed;
+        q.nodes = nodes, q.p = p, q.radius = radius, q.degree = degree, q.k = k, q.a = a, q.b = b,
+        q.r = r, q.seed = seed;
         return generate(kind, q);
       },
       py::arg("kind"), py::arg("nodes"), py::arg("p"), py::arg("radius"), py::arg("degree"),
@@ -124,8 +124,8 @@ void bind_analysis(py::module_& m) {
         o.lambda_x = lambda_x, o.dynamics = dynamics;
         return check(sc, o);
       },
-      py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("F"),
-      py::arg("time_limit"), py::arg("beta"), py::arg("lambda_x"), py::arg("dynamics"));
+      py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("F"), py::arg("time_limit"),
+      py::arg("beta"), py::arg("lambda_x"), py::arg("dynamics"));
 }
 
 }  // namespace rescue::python

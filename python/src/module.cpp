@@ -8,8 +8,10 @@
 namespace rescue::python {
 
 SignalPoll::SignalPoll()
-    : main_thread_(py::module_::import("threading").attr("main_thread")().attr("ident").cast<
-                       unsigned long>() == PyThread_get_thread_ident()),
+    : main_thread_(py::module_::import("threading")
+                       .attr("main_thread")()
+                       .attr("ident")
+                       .cast<unsigned long>() == PyThread_get_thread_ident()),
       last_(std::chrono::steady_clock::now()) {}
 
 void SignalPoll::operator()() {

@@ -32,9 +32,9 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
     throw core::InputError(source, "threads", "expected a thread count in 1..256");
   const auto method = core::propagation_method(propagation);
   if (!method)
-    throw core::InputError(source, "propagation",
-                           "expected \"auto\", \"dense\", \"cascade\" or \"sparse\", got \"" +
-                               propagation + "\"");
+    throw core::InputError(
+        source, "propagation",
+        "expected \"auto\", \"dense\", \"cascade\" or \"sparse\", got \"" + propagation + "\"");
   experiments::check_output_request(*sc, sample_dt, residuals, residual_agents,
                                     {source, "samples", "residuals", "residual_agents"});
   experiments::RunOptions options;
@@ -102,13 +102,11 @@ void bind_runs(py::module_& m) {
   m.def(
       "scenario_from_text",
       [](const std::string& text, const std::string& file, const std::string& base_dir) {
-        return std::make_shared<Scenario>(
-            experiments::scenario_from_text(text, file, base_dir));
+        return std::make_shared<Scenario>(experiments::scenario_from_text(text, file, base_dir));
       },
       py::arg("text"), py::arg("file"), py::arg("base_dir"));
   m.def("run", &run, py::arg("scenario"), py::arg("sample_dt"), py::arg("residuals"),
-        py::arg("residual_agents"), py::arg("trace"), py::arg("threads"),
-        py::arg("propagation"));
+        py::arg("residual_agents"), py::arg("trace"), py::arg("threads"), py::arg("propagation"));
 }
 
 }  // namespace rescue::python

@@ -1,0 +1,63 @@
+"""rescue.plot draws tools/plot's figures (the same code) from results in memory."""
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pytest  # noqa: E402
+
+import rescue  # noqa: E402
+from conftest import PAPER, ROOT, cli  # noqa: E402
+
+CAMPAIGN = os.path.join(ROOT, "docs", "examples", "first_campaign.json")
+
+
+def lines_of(fig):
+    return [[(tuple(l.get_xdata()), tuple(l.get_ydata())) for l in ax.get_lines()] for ax in fig.axes]
+
+
+def test_run_figure_equals_the_one_tools_plot_draws_from_the_files(tmp_path):
+    path = os.path.join(PAPER, "example1.json")
+    r = rescue.run(path, samples=0.01, residuals=True, residual_agents=[6], trace=True)
+    pe = rescue.pe(path, window=1.0)
+    fig = rescue.plot.run(r, agent=6, pe=pe)
+    assert len(fig.axes) == 4
+    assert "9 detections, 0 false alarms" in fig.axes[0].get_title()
+    # The same data through the files tools/plot reads.
+    d = tmp_path / "run"
+    assert cli("run", path, "--out", d, "--trace", d / "trace.jsonl", "--samples", d / "samples.csv",
+               "--sample-dt", 0.01, "--residuals", d / "residuals.csv", "--residual-agents", 6).status == 0
+    (d / "pe.json").write_text(cli("graph", "pe", path, "--window", 1, "--json").out)
+    figures = rescue.figures
+    from_files = figures.run_figure(*figures.read_run_dir(str(d))[:6], agent=6,
+                                    pe=__import__("json").loads((d / "pe.json").read_text()))
+    assert lines_of(fig) == lines_of(from_files)
+    # DoS windows were shaded from the trace: as many spans as the trace has windows.
+    windows = figures.dos_windows(r.trace_records(), 10.0)
+    assert len(windows) > 0 and len(fig.axes[0].patches) == len(windows)
+    written = rescue.plot.save(fig, str(tmp_path / "fig"))
+    assert [os.path.basename(w) for w in written] == ["fig.png", "fig.pdf"]
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "plot"), "run", str(d), "--agent", "6",
+                          "--pe", str(d / "pe.json"), "-o", str(tmp_path / "cli")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+
+
+def test_run_figure_needs_samples():
+    r = rescue.run(os.path.join(PAPER, "example1.json"))
+    with pytest.raises(rescue.plot.PlotError, match="samples=dt"):
+        rescue.plot.run(r)
+
+
+def test_campaign_figures(tmp_path):
+    c = rescue.campaign.run(CAMPAIGN, tmp_path / "out", progress=False)
+    fig = rescue.plot.campaign(c, "detector.threshold.value", "detection_rate")
+    (line,) = [l for l in fig.axes[0].get_lines() if l.get_marker() == "o"]
+    assert list(line.get_xdata()) == [0.3, 0.5, 1.0]
+    assert list(line.get_ydata()) == list(c.points["detection_rate"])
+    roc = rescue.plot.campaign(tmp_path / "out", "detector.threshold.value", roc=True)
+    assert len(roc.axes) == 2
+    with pytest.raises(rescue.plot.PlotError, match="not a swept path"):
+        rescue.plot.campaign(c, "control.gamma", "detection_rate")
