@@ -14,7 +14,9 @@ option(RESCUE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RESCUE_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(RESCUE_WITH_MPI "Build MPI campaign support when MPI is found" ON)
 option(RESCUE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-option(RESCUE_PYTHON "Build the Python package rescue (python/, pybind11) when pybind11 is found" ON)
+# ON: the Python package rescue (python/, pybind11) when pybind11 is found; REQUIRED: stop
+# when it is not (scripts/test.sh, so the Python tests cannot silently go missing); OFF.
+set(RESCUE_PYTHON ON CACHE STRING "Build the Python package: ON (when found), REQUIRED or OFF")
 
 add_compile_options(-Wall -Wextra)
 # The sanitizer pass (preset asan: clang, -O1 -gline-tables-only) builds the tests and,
@@ -83,6 +85,10 @@ if(RESCUE_PYTHON AND NOT RESCUE_SANITIZE AND NOT RESCUE_FUZZ)
     set(RESCUE_HAVE_PYTHON ON)
     set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   else()
+    if(RESCUE_PYTHON STREQUAL "REQUIRED")
+      message(FATAL_ERROR "RESCUE_PYTHON=REQUIRED, but pybind11 or the Python headers are missing: "
+                          "RESCUE_WITH_PYTHON=1 bash scripts/install-deps.sh")
+    endif()
     message(STATUS "pybind11 or Python headers not found: no Python package (RESCUE_PYTHON ignored)")
   endif()
 endif()
@@ -136,6 +142,9 @@ endif()
 # sources may include only headers of the rooms it links, directly or through them.
 set(rescue_rooms rescue_core rescue_graph rescue_events rescue_detectors rescue_scenario
                  rescue_run rescue_checks rescue_campaign rescue)
+if(TARGET _core)
+  list(APPEND rescue_rooms _core)
+endif()
 set(rooms_json "{")
 foreach(room ${rescue_rooms})
   get_target_property(dir ${room} SOURCE_DIR)
