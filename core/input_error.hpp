@@ -12,6 +12,20 @@ namespace rescue::core {
 // The "file" of an InputError about a command-line option (the place is the option).
 inline constexpr const char* kCommandLine = "command line";
 
+// How a front end names its arguments in errors: the command line's options ("command
+// line", "--time-limit") or a Python function's keywords ("rescue.pe", "time_limit").
+struct ArgumentNames {
+  std::string source = kCommandLine;
+  bool keywords = false;
+  std::string operator()(const std::string& option) const {  // option as the CLI spells it
+    if (!keywords) return "--" + option;
+    std::string keyword = option;
+    for (char& c : keyword)
+      if (c == '-') c = '_';
+    return keyword;
+  }
+};
+
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string where, std::string expected)

@@ -74,16 +74,20 @@ CheckReport run_checks(const Scenario& sc, const CheckOptions& opt) {
   const auto& spec = *sc.simulation;
   const double horizon = events::to_seconds(spec.horizon);
   const double window = opt.window.value_or(default_pe_window(sc));
+  auto refuse = [&](const char* option, const std::string& expected) {
+    return core::InputError(opt.names.source, opt.names(option), expected);
+  };
   if (!(window > 0) || window > horizon)
-    throw core::InputError(core::kCommandLine, "--window",
-                           "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
-  if (!(opt.delta > 0) || opt.delta > 1)
-    throw core::InputError(core::kCommandLine, "--delta", "expected a weight in (0, 1]");
-  if (opt.F && *opt.F < 0) throw core::InputError(core::kCommandLine, "--F", "expected F >= 0");
+    throw refuse("window", "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
+  if (window < 1e-9) throw refuse("window", "expected a window of at least 1 ns");
+  if (!(opt.delta > 0) || opt.delta > 1) throw refuse("delta", "expected a weight in (0, 1]");
+  if (opt.F && *opt.F < 0) throw refuse("F", "expected F >= 0");
   if (opt.beta && !(*opt.beta > 0 && std::isfinite(*opt.beta)))
-    throw core::InputError(core::kCommandLine, "--beta", "expected a finite beta > 0");
+    throw refuse("beta", "expected a finite beta > 0");
   if (opt.lambda_x && !(*opt.lambda_x > 0 && std::isfinite(*opt.lambda_x)))
-    throw core::InputError(core::kCommandLine, "--lambda-x", "expected a finite lambda_x > 0");
+    throw refuse("lambda-x", "expected a finite lambda_x > 0");
+  if (!(opt.time_limit >= 0) || !std::isfinite(opt.time_limit))
+    throw refuse("time-limit", "expected finite seconds >= 0 (0: no limit)");
 
   checks::Input in(sc);
   in.window = window, in.delta = opt.delta, in.horizon = horizon, in.time_limit = opt.time_limit;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace rescue::experiments {
@@ -67,6 +68,7 @@ struct CheckOptions {
   std::optional<double> beta;      // > 0; lambda_x then the best for this beta
   std::optional<double> lambda_x;  // > 0
   bool dynamics = true;            // false: only the graph checks (no simulation)
+  core::ArgumentNames names;       // how errors name the options above
 };
 
 struct CheckReport {

@@ -1,6 +1,7 @@
 #include "experiments/run/pe_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/input_error.hpp"
 #include "experiments/run/graph_json.hpp"
@@ -8,19 +9,23 @@
 
 namespace rescue::experiments {
 
-PeResult pe_report(const Scenario& sc, const PeRequest& a, const ArgumentNames& names) {
+PeResult pe_report(const Scenario& sc, const PeRequest& a, const core::ArgumentNames& names) {
   const double horizon = events::to_seconds(sc.simulation->horizon);
   auto refuse = [&](const char* argument, const std::string& expected) {
-    return core::InputError(names.source, names.prefix + argument, expected);
+    return core::InputError(names.source, names(argument), expected);
   };
   if (!(a.window > 0) || a.window > horizon)
     throw refuse("window", "expected a window in (0, horizon = " + std::to_string(horizon) + "] s");
+  if (a.window < 1e-9) throw refuse("window", "expected a window of at least 1 ns");
   if (!(a.delta > 0) || a.delta > 1) throw refuse("delta", "expected a weight in (0, 1]");
   if (a.grid < 1 || a.grid > 100000)
     throw refuse("grid", "expected a number of points in 1..100000");
-  if (!(a.time_limit >= 0)) throw refuse("time-limit", "expected seconds >= 0 (0: no limit)");
+  if (!(a.time_limit >= 0) || !std::isfinite(a.time_limit))
+    throw refuse("time-limit", "expected finite seconds >= 0 (0: no limit)");
   std::vector<int> adversaries = a.adversaries ? *a.adversaries : sc.adversaries();
   std::sort(adversaries.begin(), adversaries.end());
+  if (std::adjacent_find(adversaries.begin(), adversaries.end()) != adversaries.end())
+    throw refuse("adversaries", "expected distinct agent ids");
   for (int i : adversaries)
     if (i < 0 || i >= sc.simulation->agents())
       throw refuse("adversaries",

@@ -24,13 +24,6 @@ struct PeRequest {
   std::optional<std::vector<int>> adversaries;  // default: the scenario's attackers
 };
 
-// How the front end names its arguments in errors: the CLI's options are
-// ("command line", "--window"), Python's keywords ("rescue.pe", "window").
-struct ArgumentNames {
-  std::string source = core::kCommandLine;
-  std::string prefix = "--";
-};
-
 struct PeResult {
   graph::PeReport report;
   nlohmann::ordered_json json;  // what `rescue graph pe --json` prints
@@ -39,6 +32,6 @@ struct PeResult {
 // Throws core::InputError, naming the argument, for a request that does not fit the
 // scenario, before any work.
 PeResult pe_report(const Scenario& scenario, const PeRequest& request,
-                   const ArgumentNames& names = {});
+                   const core::ArgumentNames& names = {});
 
 }  // namespace rescue::experiments

@@ -8,6 +8,7 @@ from typing import Any, Mapping, Optional, Sequence, Union
 import pandas as pd
 
 from . import _core
+from .errors import flag, integer, integers, number
 from .scenario import PathLike, Scenario, as_scenario
 
 ScenarioLike = Union[Scenario, PathLike, Mapping[str, Any]]
@@ -37,6 +38,7 @@ class PeResult:
 
     @property
     def mu_t(self) -> pd.DataFrame:
+        """time, mu (and mu_without_adversaries) on the grid."""
         df = pd.DataFrame(self.report["mu_t"], columns=["time", "mu"])
         induced = self.report["induced"]["mu_t"]
         if induced:
@@ -45,6 +47,7 @@ class PeResult:
 
     @property
     def pe_graph(self):
+        """The PE edge set as a networkx.Graph on 0..N-1 (edge attribute min_weight)."""
         import networkx as nx
 
         g = nx.Graph()
@@ -66,9 +69,12 @@ def pe(scenario: ScenarioLike, window: float, delta: float = 1e-9, *, grid: int 
     every window) and their metrics (exact r-robustness within ``time_limit`` seconds),
     and the same without ``adversaries`` (default: the scenario's attackers). With
     ``isolations`` the scenario's detector runs and its isolations enter the signal."""
+    w = "rescue.pe"
+    args = (number(window, w, "window"), number(delta, w, "delta"), integer(grid, w, "grid"),
+            number(time_limit, w, "time_limit"), flag(isolations, w, "isolations"),
+            None if adversaries is None else integers(adversaries, w, "adversaries"))
     sc = as_scenario(scenario)
-    text = _core.pe(sc._loaded, float(window), float(delta), int(grid), float(time_limit), bool(isolations),
-                    None if adversaries is None else [int(a) for a in adversaries])
+    text = _core.pe(sc._loaded, *args)
     return PeResult(json.loads(text))
 
 
@@ -79,11 +85,16 @@ def check(scenario: ScenarioLike, *, window: Optional[float] = None, delta: floa
     ``{"scenario", "window", "delta", "checks": [...], "violations"}``, each check with its
     LaTeX label, status (holds, violated, not_applicable, consistency), premise,
     conclusion and numbers (docs/checks.md). The arguments are the command's options:
-    ``window`` T (default: one period of a periodic schedule, else horizon/10), ``F`` of
-    F-total/F-local (default |A|), ``beta``/``lambda_x`` overriding
+    ``window`` T (default: one period of a periodic schedule, else horizon/10), ``delta``
+    the PE threshold (edges whose average weight over every window is >= delta), ``F``
+    of F-total/F-local (default |A|), ``time_limit`` seconds per exact r-robustness
+    search (then certified bounds), ``beta``/``lambda_x`` overriding
     prop:convergence_PE_like's pair, ``graph_only`` for the graph checks alone."""
+    w = "rescue.check"
+    args = (None if window is None else number(window, w, "window"), number(delta, w, "delta"),
+            None if F is None else integer(F, w, "F"), number(time_limit, w, "time_limit"),
+            None if beta is None else number(beta, w, "beta"),
+            None if lambda_x is None else number(lambda_x, w, "lambda_x"), not flag(graph_only, w, "graph_only"))
     sc = as_scenario(scenario)
-    text = _core.check(sc._loaded, None if window is None else float(window), float(delta),
-                       None if F is None else int(F), float(time_limit), None if beta is None else float(beta),
-                       None if lambda_x is None else float(lambda_x), not graph_only)
+    text = _core.check(sc._loaded, *args)
     return json.loads(text)

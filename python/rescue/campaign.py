@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from . import _core
-from .errors import input_error
+from .errors import flag, integer
 
 
 class CampaignResult:
@@ -20,8 +20,8 @@ class CampaignResult:
 
     results
         results.csv as a DataFrame, one row per run with typed columns: ``run``,
-        ``point``, ``repetition`` (int), ``seed`` (uint64), the swept and drawn values
-        (JSON values), every metric as its own numeric column (NaN where a run has none),
+        ``point``, ``repetition`` (int), ``seed`` (uint64), the swept values (JSON
+        values), every metric as its own numeric column (NaN where a run has none),
         ``check:LABEL`` statuses (category), ``fingerprint``, ``error`` ("" for none),
         ``wall_time_s``;
     summary
@@ -32,12 +32,17 @@ class CampaignResult:
         interval).
     """
 
-    def __init__(self, out: str):
+    def __init__(self, out: "os.PathLike[str] | str", report: Optional[dict] = None):
         self.out = os.fspath(out)
+        #: what the run that returned this did (runs, skipped, ran, failed, jobs, wall_time_s);
+        #: None when loaded with rescue.campaign.load.
+        self.report = report
+        if not os.path.isdir(self.out):
+            raise FileNotFoundError(f"{self.out}: no such campaign directory")
         for name in ("results.csv", "summary.json"):
             if not os.path.exists(os.path.join(self.out, name)):
-                raise FileNotFoundError(f"{os.path.join(self.out, name)}: missing (rescue campaign run --out "
-                                        f"{self.out} writes it when every run is done)")
+                raise FileNotFoundError(f"{os.path.join(self.out, name)}: missing (a campaign writes it when "
+                                        "every run is done; an interrupted one continues with resume=True)")
         with open(os.path.join(self.out, "summary.json")) as f:
             self.summary: dict = json.load(f)
         self.results = _read_results(os.path.join(self.out, "results.csv"), list(self.summary["sweep"]))
@@ -55,7 +60,7 @@ def _read_results(path: str, swept: list) -> pd.DataFrame:
     for column in df.columns:
         if column.startswith("check:"):
             df[column] = df[column].astype("category")
-        elif df[column].dtype == object:  # swept or drawn JSON values that are not numbers
+        elif column in swept and df[column].dtype == object:  # JSON values that are not numbers
             df[column] = [json.loads(v) if isinstance(v, str) else v for v in df[column]]
     return df
 
@@ -71,7 +76,7 @@ def _points(summary: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def load(out: str) -> CampaignResult:
+def load(out: "os.PathLike[str] | str") -> CampaignResult:
     """The outputs of ``rescue campaign run ... --out OUT`` (or of :func:`run`)."""
     return CampaignResult(out)
 
@@ -87,9 +92,10 @@ class _Bar:
 
             shell = get_ipython()
             if shell is not None and "IPKernelApp" in shell.config:
-                from IPython.display import display
+                from IPython.display import Pretty, display
 
-                self.handle = display("", display_id=True)
+                self._pretty = Pretty
+                self.handle = display(Pretty(""), display_id=True)
         except ImportError:
             pass
         self.terminal = self.handle is None and sys.stderr.isatty()
@@ -106,7 +112,7 @@ class _Bar:
             return
         self.last = (done, failed)
         if self.handle is not None:
-            self.handle.update(self.text(done, failed, total))
+            self.handle.update(self._pretty(self.text(done, failed, total)))
         elif self.terminal:
             print("\r" + self.text(done, failed, total), end="", file=sys.stderr, flush=True)
 
@@ -115,23 +121,26 @@ class _Bar:
             print(file=sys.stderr)
 
 
-def run(campaign: str, out: str, *, jobs: Optional[int] = None, resume: bool = False, traces: bool = False,
-        progress: bool = True) -> CampaignResult:
+def run(campaign: "os.PathLike[str] | str", out: "os.PathLike[str] | str", *, jobs: Optional[int] = None,
+        resume: bool = False, traces: bool = False, progress: bool = True) -> CampaignResult:
     """Runs every run of a campaign file on ``jobs`` threads (default: the cores), as
-    ``rescue campaign run CAMPAIGN --out OUT``, and returns its outputs. Each finished
-    run is committed to OUT/results.sqlite as it finishes; with ``resume`` only the runs
-    missing from OUT run. ``progress`` draws a bar (in a notebook or on a terminal).
+    ``rescue campaign run CAMPAIGN --out OUT``, and returns its outputs (with ``.report``:
+    runs, skipped, ran, failed, jobs, wall_time_s). Each finished run is committed to
+    OUT/results.sqlite as it finishes; with ``resume`` only the runs missing from OUT
+    run; ``traces`` writes OUT/traces/run-K.jsonl for every run (``--traces``).
+    ``progress`` draws a bar (in a notebook or on a terminal).
 
     Ctrl-C raises KeyboardInterrupt once the runs in progress finish: those already
     finished stay stored, results.csv and summary.json are not written, and
     ``resume=True`` continues. A bad campaign or directory raises rescue.InputError
     before any run."""
-    if jobs is not None and not (isinstance(jobs, int) and 1 <= jobs <= 4096):
-        raise input_error("rescue.campaign.run", "jobs", f"expected a thread count in 1..4096, got {jobs!r}")
-    bar = _Bar() if progress else None
+    w = "rescue.campaign.run"
+    jobs = 0 if jobs is None else integer(jobs, w, "jobs", 1, 4096)
+    resume, traces = flag(resume, w, "resume"), flag(traces, w, "traces")
+    bar = _Bar() if flag(progress, w, "progress") else None
     try:
-        _core.run_campaign(os.fspath(campaign), os.fspath(out), int(jobs or 0), bool(resume), bool(traces), bar)
+        report = _core.run_campaign(os.fspath(campaign), os.fspath(out), jobs, resume, traces, bar)
     finally:
         if bar is not None:
             bar.close()
-    return CampaignResult(out)
+    return CampaignResult(out, dict(report))

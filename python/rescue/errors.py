@@ -31,3 +31,43 @@ class RunError(RuntimeError):
 def input_error(file: str, path: str, expected: str) -> InputError:
     """An InputError raised on the Python side, worded as the C++ side words them."""
     return InputError(f"{file or '<input>'}{': ' + path if path else ''}: {expected}", file, path, expected)
+
+
+# ---- arguments, checked before any work, worded as the command line words its options ----
+
+
+def integer(value, where: str, name: str, lo=None, hi=None) -> int:
+    """value as an int, or InputError(where, name, ...): no bool, no float, no string."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise input_error(where, name, f"expected an integer, got {value!r}")
+    value = int(value)
+    if lo is None and hi is None:  # what the C++ side holds (an int)
+        lo, hi = -(2**31), 2**31 - 1
+    if (lo is not None and value < lo) or (hi is not None and value > hi):
+        raise input_error(where, name, f"expected an integer in {lo}..{hi}, got {value}")
+    return value
+
+
+def number(value, where: str, name: str) -> float:
+    """value as a float, or InputError: no bool, no string."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise input_error(where, name, f"expected a number, got {value!r}")
+    return float(value)
+
+
+def flag(value, where: str, name: str) -> bool:
+    import numpy as np
+
+    if not isinstance(value, (bool, np.bool_)):
+        raise input_error(where, name, f"expected True or False, got {value!r}")
+    return bool(value)
+
+
+def integers(values, where: str, name: str) -> list:
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise input_error(where, name, f"expected a list of integers, got {values!r}")
+    return [integer(v, where, name) for v in values]

@@ -138,7 +138,7 @@ def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None,
             agent = detections[0]["detector"] if detections else 0
         res = residuals_of(residual_rows, agent)
         if not res:
-            raise PlotError(f"no residuals of agent {agent} (record them: --residual-agents {agent})")
+            raise PlotError(f"no residuals of agent {agent} (the run recorded those of other detectors)")
         _shade(ax, windows)
         floor = 1e-4
         for j, pts in sorted(res.items()):
@@ -190,13 +190,13 @@ def _label(value):
 def _check(summary, x, metrics=()):
     if x not in summary["sweep"]:
         swept = ", ".join(summary["sweep"]) or "nothing"
-        raise PlotError(f"--x {x}: not a swept path of this campaign (swept: {swept})")
+        raise PlotError(f"{x}: not a swept path of this campaign (swept: {swept})")
     if not summary["points"]:
         raise PlotError("summary.json holds no finished point")
     known = summary["points"][0]["metrics"]
     for m in metrics:
         if m not in known:
-            raise PlotError(f"--y {m}: not a metric of summary.json (metrics: {', '.join(known)})")
+            raise PlotError(f"{m}: not a metric of summary.json (metrics: {', '.join(known)})")
 
 
 def _groups(summary, x):
@@ -301,7 +301,8 @@ def roc_figure(summary, rows, x):
 
 
 def save(fig, stem):
-    """Writes STEM.png and STEM.pdf, each whole or not at all; returns their paths."""
+    """Writes STEM.png and STEM.pdf, each whole or not at all; returns their paths. The
+    figure stays open (a notebook still shows it; plt.close(fig) frees it)."""
     written = []
     for ext in ("png", "pdf"):
         out = f"{stem}.{ext}"
@@ -317,5 +318,4 @@ def save(fig, stem):
             os.unlink(tmp)
             raise
         written.append(out)
-    plt.close(fig)
     return written

@@ -9,7 +9,8 @@ from typing import Any, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from .errors import input_error
+from .errors import InputError, input_error, integer, number
+from .scenario import graph_edges
 
 
 def _edges_of(g: Any, nodes: Optional[int]) -> Tuple[int, list]:
@@ -18,23 +19,32 @@ def _edges_of(g: Any, nodes: Optional[int]) -> Tuple[int, list]:
     entries are edges; it must be symmetric) or an edge list (N = nodes, or max id + 1)."""
     where = "rescue.graph.metrics"
     if hasattr(g, "nodes") and hasattr(g, "edges"):
-        if g.is_directed():
-            raise input_error(where, "graph", "expected an undirected graph (networkx.Graph)")
-        order = sorted(g.nodes())
-        index = {v: k for k, v in enumerate(order)}
-        return len(order), [(index[a], index[b]) for a, b in g.edges()]
+        edges, order = graph_edges(g, where, "graph")
+        return len(order), edges
     if isinstance(g, np.ndarray):
         if g.ndim != 2 or g.shape[0] != g.shape[1]:
             raise input_error(where, "graph", f"expected a square adjacency matrix, got shape {g.shape}")
-        if not np.array_equal(g != 0, (g != 0).T):
+        if g.dtype.kind not in "biuf":
+            raise input_error(where, "graph", f"expected a numeric adjacency matrix, got dtype {g.dtype}")
+        bad = np.argwhere(~((g == 0) | (g == 1)))
+        if len(bad):  # as a .npy graph file: links are on or off
+            i, j = bad[0]
+            raise input_error(where, "graph", f"entry [{i}, {j}]: {g[i, j]} (expected 0 or 1)")
+        if not np.array_equal(g, g.T):
             raise input_error(where, "graph", "expected a symmetric adjacency matrix (an undirected graph)")
-        i, j = np.nonzero(np.triu(g != 0, 1))
         if np.any(np.diag(g) != 0):
             raise input_error(where, "graph", "expected no self-loops (a zero diagonal)")
+        i, j = np.nonzero(np.triu(g != 0, 1))
         return g.shape[0], list(zip(i.tolist(), j.tolist()))
-    edges = [(int(a), int(b)) for a, b in g]
-    n = nodes if nodes is not None else (max((max(e) for e in edges), default=-1) + 1)
-    return int(n), edges
+    try:
+        edges = [(integer(a, where, "graph"), integer(b, where, "graph")) for a, b in g]
+    except (TypeError, ValueError) as e:
+        if isinstance(e, InputError):
+            raise
+        raise input_error(where, "graph", "expected a networkx graph, an (N, N) numpy adjacency, an edge list "
+                          f"of (i, j) pairs or a graph file name, got {type(g).__name__}") from None
+    n = integer(nodes, where, "nodes") if nodes is not None else (max((max(e) for e in edges), default=-1) + 1)
+    return n, edges
 
 
 def metrics(g: Any, *, nodes: Optional[int] = None, time_limit: float = 60.0) -> dict:
@@ -44,11 +54,12 @@ def metrics(g: Any, *, nodes: Optional[int] = None, time_limit: float = 60.0) ->
     (with ``nodes`` = N, default max id + 1) or a graph file name (.json, .graphml, .dot,
     .gv, .npy). Past ``time_limit`` seconds (0: none) r is given as certified bounds with
     ``exact`` false."""
+    time_limit = number(time_limit, "rescue.graph.metrics", "time_limit")
     if isinstance(g, (str, os.PathLike)):
         n, edges = _core.read_graph_file(os.fspath(g))
     else:
         n, edges = _edges_of(g, nodes)
-    return json.loads(_core.graph_metrics(n, edges, float(time_limit)))
+    return json.loads(_core.graph_metrics(n, edges, time_limit))
 
 
 def kinds() -> dict:
@@ -70,11 +81,18 @@ def generate(kind: str, *, seed: int = 0, nodes: Optional[int] = None, p: Option
     given = {"nodes": nodes, "p": p, "radius": radius, "degree": degree, "k": k, "a": a, "b": b, "r": r}
     known = kinds()
     if kind in known:
-        for name in known[kind][2]:
-            if given[name] is None:
+        takes = known[kind][2]
+        for name, v in given.items():
+            if name in takes and v is None:
                 raise input_error("rescue.graph.generate", name, f"expected {name}= for a {kind} graph")
-    if not isinstance(seed, int) or seed < 0 or seed >= 2**64:
-        raise input_error("rescue.graph.generate", "seed", "expected an integer in [0, 2^64)")
+            if name not in takes and v is not None:
+                raise input_error("rescue.graph.generate", name,
+                                  f"a {kind} graph takes {', '.join(takes) or 'no parameters'}, not {name}=")
+    w = "rescue.graph.generate"
+    seed = integer(seed, w, "seed", 0, 2**64 - 1)
+    for name, v in given.items():
+        if v is not None:
+            given[name] = number(v, w, name) if name in ("p", "radius") else integer(v, w, name)
     nodes, p, radius, degree, k, a, b, r = (0 if v is None else v for v in given.values())
     n, edges = _core.generate(kind, int(nodes), float(p), float(radius), int(degree), int(k), int(a), int(b),
                               int(r), seed)
@@ -84,7 +102,7 @@ def generate(kind: str, *, seed: int = 0, nodes: Optional[int] = None, p: Option
     return g
 
 
-def read(path: str):
+def read(path: "os.PathLike[str] | str"):
     """A graph file (.json, .graphml, .dot, .gv, .npy; docs/graphs.md) as a networkx.Graph."""
     import networkx as nx
 

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 
 from . import _core
+from .errors import flag, input_error, integer, integers, number
 from .scenario import PathLike, Scenario, as_scenario
 
 
@@ -37,22 +38,36 @@ class RunResult:
 
     def __init__(self, scenario: Scenario, raw: dict):
         self.scenario = scenario
+        self._raw = raw
         self.summary: dict = json.loads(raw["summary"])
         self._samples = raw.get("samples")
         self._residuals = raw.get("residuals")
+        for a in [self._samples] + list((self._residuals or {}).values()):
+            if a is not None:
+                a.setflags(write=False)  # the run's record: every view of it stays as the run left it
         self._trace_text = raw.get("trace")
         self._trace = None
 
+    def __getstate__(self):
+        return {"scenario": self.scenario, "raw": self._raw}
+
+    def __setstate__(self, state):
+        self.__init__(state["scenario"], state["raw"])
+
     @property
     def fingerprint(self) -> str:
+        """SHA-256 hex of the applied event sequence."""
         return self.summary["fingerprint"]
 
     @property
     def detections(self) -> pd.DataFrame:
+        """time (the test that flagged), crossing_time (when the residual reached the
+        threshold), detector, suspect: one row per detection."""
         return pd.DataFrame(self.summary["detections"], columns=["time", "crossing_time", "detector", "suspect"])
 
     @property
     def isolations(self) -> pd.DataFrame:
+        """time, i, j: one row per isolated link (i < j)."""
         rows = [(d["time"], d["link"][0], d["link"][1]) for d in self.summary["isolated_links"]]
         return pd.DataFrame(rows, columns=["time", "i", "j"])
 
@@ -63,20 +78,24 @@ class RunResult:
 
     @property
     def times(self) -> np.ndarray:
+        """Sample times, shape (K,) (read-only)."""
         return self._need(self._samples, ("samples", "samples=dt"))[:, 0]
 
     @property
     def positions(self) -> np.ndarray:
+        """Positions with the formation offsets, shape (K, N) (read-only)."""
         s, n = self._need(self._samples, ("samples", "samples=dt")), self.summary["agents"]
         return s[:, 1:1 + n]
 
     @property
     def velocities(self) -> np.ndarray:
+        """Velocities, shape (K, N) (read-only)."""
         s, n = self._need(self._samples, ("samples", "samples=dt")), self.summary["agents"]
         return s[:, 1 + n:1 + 2 * n]
 
     @property
     def samples(self) -> pd.DataFrame:
+        """Long format: time, agent, position, velocity; one row per sample and agent."""
         n = self.summary["agents"]
         t = self.times
         return pd.DataFrame({"time": np.repeat(t, n), "agent": np.tile(np.arange(n), len(t)),
@@ -84,11 +103,16 @@ class RunResult:
 
     @property
     def residuals(self) -> pd.DataFrame:
+        """time, detector, neighbour, value (the residual, signed: compare abs(value) with
+        the threshold), threshold; one row per residual test."""
         r = self._need(self._residuals, ("residuals", "residuals=True"))
-        return pd.DataFrame({k: r[k] for k in ("time", "detector", "neighbour", "value", "threshold")})
+        df = pd.DataFrame({k: r[k] for k in ("time", "detector", "neighbour", "value", "threshold")})
+        return df.astype({"detector": np.int64, "neighbour": np.int64})
 
     @property
     def trace(self) -> pd.DataFrame:
+        """The applied events (the JSONL's records as rows; t, t_ns, type, and the fields
+        each type has, NaN where an event lacks one)."""
         if self._trace is None:
             text = self._need(self._trace_text, ("trace", "trace=True"))
             self._trace = pd.DataFrame([json.loads(line) for line in text.splitlines()])
@@ -116,8 +140,8 @@ def run(scenario: Union[Scenario, PathLike, Mapping[str, Any]], *, samples: Opti
         record the state every ``samples`` seconds (a multiple of 1 ns) and at the
         horizon (``rescue run --samples --sample-dt``);
     residuals, residual_agents
-        record every residual test, of every detector or of these (``--residuals``;
-        needs an observer detector);
+        record every residual test, of every detector (None) or of these
+        (``--residuals``, ``--residual-agents``; needs an observer detector);
     trace
         record every applied event (``--trace``);
     threads
@@ -132,10 +156,17 @@ def run(scenario: Union[Scenario, PathLike, Mapping[str, Any]], *, samples: Opti
     :class:`rescue.InputError` for bad input, :class:`rescue.RunError` when the
     trajectory goes non-finite.
     """
-    sc = as_scenario(scenario)
-    sample_dt = 0.0 if samples is None else float(samples)
+    where = "rescue.run"
+    sample_dt = 0.0 if samples is None else number(samples, where, "samples")
     if samples is not None and sample_dt == 0:
         sample_dt = float("nan")  # asked for, and not positive: refused as such
-    raw = _core.run(sc._loaded, sample_dt, bool(residuals),
-                    [int(i) for i in (residual_agents or [])], bool(trace), int(threads), str(propagation))
+    agents = [] if residual_agents is None else integers(residual_agents, where, "residual_agents")
+    if residual_agents is not None and not agents:
+        raise input_error(where, "residual_agents", "expected at least one agent id (None: every detector)")
+    residuals, trace = flag(residuals, where, "residuals"), flag(trace, where, "trace")
+    threads = integer(threads, where, "threads", 1, 256)
+    if not isinstance(propagation, str):
+        raise input_error(where, "propagation", f"expected a string, got {propagation!r}")
+    sc = as_scenario(scenario)
+    raw = _core.run(sc._loaded, sample_dt, residuals, agents, trace, threads, propagation)
     return RunResult(sc, raw)

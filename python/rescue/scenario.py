@@ -9,7 +9,7 @@ import os
 from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 from . import _core
-from .errors import input_error
+from .errors import input_error, number
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -35,7 +35,7 @@ class Scenario:
         against the file's directory."""
         path = os.fspath(path)
         loaded = _core.load_scenario(path)
-        return cls(loaded, json.loads(loaded.source_json()), os.path.dirname(path) or ".")
+        return cls(loaded, json.loads(loaded.source_json()), os.path.abspath(os.path.dirname(path) or "."))
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any], *, file: str = "<dict>", base_dir: PathLike = ".") -> "Scenario":
@@ -44,16 +44,9 @@ class Scenario:
         resolve against ``base_dir``."""
         if not isinstance(d, Mapping):
             raise input_error(file, "(top level)", f"expected an object (a dict), got {type(d).__name__}")
-        bad = _first_non_finite(d, "")
-        if bad is not None:
-            raise input_error(file, bad[0] or "(top level)",
-                              f"expected a finite number (JSON has no NaN or infinity), got {bad[1]}")
-        try:
-            text = json.dumps(d, allow_nan=False)
-        except (TypeError, ValueError) as e:
-            raise input_error(file, "(top level)", f"expected JSON values only ({e})") from None
-        base_dir = os.fspath(base_dir)
-        return cls(_core.scenario_from_text(text, file, base_dir), json.loads(text), base_dir)
+        text = _json_text(d, file)
+        base_dir = os.path.abspath(os.fspath(base_dir))
+        return cls(_core.scenario_from_text(text, str(file), base_dir), json.loads(text), base_dir)
 
     @classmethod
     def from_networkx(cls, graphs, *, position: Sequence[float], velocity: Optional[Sequence[float]] = None,
@@ -68,17 +61,30 @@ class Scenario:
         keys (``network_dos``, ``network_packet_loss``: the key after "network_") pass
         through as in the JSON.
         """
-        graphs = [graphs] if hasattr(graphs, "nodes") else list(graphs)
+        where = "rescue.Scenario.from_networkx"
+        single = hasattr(graphs, "nodes")
+        graphs = [graphs] if single else list(graphs) if isinstance(graphs, (list, tuple)) else None
         if not graphs:
-            raise input_error("rescue.Scenario.from_networkx", "graphs", "expected at least one graph")
-        nodes = sorted(graphs[0].nodes())
-        index = {v: k for k, v in enumerate(nodes)}
-        modes = []
+            raise input_error(where, "graphs", "expected a networkx graph or a non-empty list of them")
+        modes, nodes = [], None
         for m, g in enumerate(graphs):
-            if sorted(g.nodes()) != nodes:
-                raise input_error("rescue.Scenario.from_networkx", f"graphs[{m}]", "expected the nodes of graphs[0]")
-            modes.append({"edges": sorted(sorted((index[a], index[b])) for a, b in g.edges() if a != b)})
-        dwells = [float(dwell)] * len(modes) if isinstance(dwell, (int, float)) else [float(x) for x in dwell]
+            name = "graphs" if single else f"graphs[{m}]"
+            edges, order = graph_edges(g, where, name)
+            if nodes is None:
+                nodes = order
+            elif order != nodes:
+                raise input_error(where, name, "expected the nodes of graphs[0]")
+            modes.append({"edges": sorted(sorted(e) for e in edges)})
+        if isinstance(dwell, (list, tuple)):
+            dwells = [number(x, where, f"dwell[{k}]") for k, x in enumerate(dwell)]
+        else:
+            dwells = [number(dwell, where, "dwell")] * len(modes)
+        for key, seq in (("position", position), ("velocity", velocity)):
+            if seq is not None and (isinstance(seq, (str, bytes)) or not hasattr(seq, "__len__")):
+                raise input_error(where, key, f"expected a list of numbers, got {seq!r}")
+        position = [number(x, where, f"position[{k}]") for k, x in enumerate(position)]
+        if velocity is not None:
+            velocity = [number(x, where, f"velocity[{k}]") for k, x in enumerate(velocity)]
         network: dict = {"modes": modes, "schedule": {"kind": "periodic", "dwell": dwells}}
         top: dict = {}
         for key, value in sections.items():
@@ -88,27 +94,39 @@ class Scenario:
                 top[key] = value
         n = len(nodes)
         d = {"name": name, "horizon": horizon,
-             "agents": {"count": n, "position": list(map(float, position)),
-                        "velocity": list(map(float, velocity)) if velocity is not None else [0.0] * n},
+             "agents": {"count": n, "position": position,
+                        "velocity": velocity if velocity is not None else [0.0] * n},
              "control": {"alpha": alpha, "gamma": gamma}, "network": network, **top}
         return cls.from_dict(d, file="rescue.Scenario.from_networkx")
 
     def with_values(self, values: Mapping[str, Any]) -> "Scenario":
-        """A copy with the values at dotted paths replaced, as a campaign sweep writes them
-        (``{"control.gamma": 25, "detector.threshold": {"kind": "theorem"}}``; list
-        indices as numbers: ``"attacks.0.signal.slope"``), validated again."""
-        d = copy.deepcopy(self._source)
+        """A copy with the values at these paths replaced, validated again. Paths are
+        those of a campaign's ``sweep`` and ``set`` (docs/campaign.md), with the same
+        rule: ``{"control.gamma": 25, "attacks[0].signal.slope": 0.4,
+        "detector.threshold": {"kind": "theorem"}}``; every step but the last must exist."""
+        where = "rescue.Scenario.with_values"
+        if not isinstance(values, Mapping):
+            raise input_error(where, "values", f"expected a dict of path: value, got {type(values).__name__}")
+        changes = []
         for path, value in values.items():
-            parts = path.split(".")
-            node = d
-            for p in parts[:-1]:
-                node = node[int(p)] if isinstance(node, list) else node.setdefault(p, {})
-            last = parts[-1]
-            if isinstance(node, list):
-                node[int(last)] = value
-            else:
-                node[last] = value
-        return Scenario.from_dict(d, file=self.file or "<dict>", base_dir=self._base_dir)
+            if not isinstance(path, str):
+                raise input_error(where, "values", f"expected paths as strings, got {path!r}")
+            changes.append((path, _json_text(value, where, path)))
+        text = _core.set_paths(_json_text(self._source, where), changes)
+        return Scenario.from_dict(json.loads(text), file=self.file or "<dict>", base_dir=self._base_dir)
+
+    # ---- pickling (multiprocessing, joblib, caches): the JSON, validated again on loading ----
+
+    def __getstate__(self):
+        return {"source": self._source, "file": self.file, "base_dir": self._base_dir, "sha256": self.sha256}
+
+    def __setstate__(self, state):
+        text = _json_text(state["source"], state["file"])
+        self._loaded = _core.scenario_from_text(text, state["file"], state["base_dir"], state["sha256"])
+        self._source, self._base_dir = json.loads(text), state["base_dir"]
+
+    def __deepcopy__(self, memo):
+        return self  # immutable
 
     # ---- what it is -------------------------------------------------------------------
 
@@ -176,3 +194,66 @@ def _first_non_finite(value, path):
             if found:
                 return found
     return None
+
+
+def _plain(value):
+    """numpy scalars and arrays as the JSON values they hold (values taken from a DataFrame)."""
+    import numpy as np
+
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating):
+        return float(value)
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"Object of type {type(value).__name__} is not JSON serializable")
+
+
+def _json_text(value, file, path=""):
+    bad = _first_non_finite(_plain_tree(value), path)
+    if bad is not None:
+        raise input_error(file, bad[0] or "(top level)",
+                          f"expected a finite number (JSON has no NaN or infinity), got {bad[1]}")
+    try:
+        return json.dumps(value, allow_nan=False, default=_plain)
+    except (TypeError, ValueError) as e:
+        raise input_error(file, path or "(top level)", f"expected JSON values only ({e})") from None
+
+
+def _plain_tree(value):
+    if isinstance(value, Mapping):
+        return {k: _plain_tree(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain_tree(v) for v in value]
+    try:
+        return _plain(value)
+    except TypeError:
+        return value
+
+
+def graph_edges(g, where, name):
+    """([(i, j), ...], sorted node labels) of an undirected networkx graph, nodes renumbered
+    0..N-1 in sorted order; refuses what a graph file refuses (docs/graphs.md)."""
+    if not (hasattr(g, "nodes") and hasattr(g, "edges")):
+        raise input_error(where, name, f"expected a networkx graph, got {type(g).__name__}")
+    if g.is_directed():
+        raise input_error(where, name, "expected an undirected graph (networkx.Graph)")
+    if g.is_multigraph():
+        raise input_error(where, name, "expected a simple graph (networkx.Graph), not a multigraph")
+    try:
+        order = sorted(g.nodes())
+    except TypeError:
+        raise input_error(where, name, "expected node labels that sort (all numbers or all strings)") from None
+    index = {v: k for k, v in enumerate(order)}
+    edges = []
+    for a, b, attributes in g.edges(data=True):
+        if a == b:
+            raise input_error(where, name, f"edge ({a!r}, {b!r}): a self-loop")
+        w = attributes.get("weight", 1)
+        if w != 1:
+            raise input_error(where, name, f"edge ({a!r}, {b!r}): weight {w!r} (expected 1: links are on or off; "
+                              "nx.Graph(G.edges()) drops the weights)")
+        edges.append((index[a], index[b]))
+    return edges, order

@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
@@ -30,6 +31,14 @@ graph::Graph graph_of(int nodes, const Pairs& edges, const char* source) {
   core::EdgeList list;
   list.reserve(edges.size());
   for (const auto& [i, j] : edges) list.emplace_back(i, j);
+  // make_graph merges repeated edges; a graph file refuses them, and so does this.
+  std::set<core::Edge> seen;
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (!seen.insert(list[k]).second)
+      throw core::InputError(source, "graph",
+                             "edges[" + std::to_string(k) + "]: repeated edge [" +
+                                 std::to_string(list[k].i) + ", " + std::to_string(list[k].j) +
+                                 "]");
   try {
     return graph::make_graph(nodes, std::move(list));
   } catch (const std::invalid_argument& e) {
@@ -66,7 +75,7 @@ std::pair<int, Pairs> generate(const std::string& kind, const graph::GeneratorPa
 
 std::string pe(const ScenarioPtr& sc, const experiments::PeRequest& request) {
   return without_gil([&](SignalPoll&) {
-    return experiments::pe_report(*sc, request, {"rescue.pe", ""}).json.dump();
+    return experiments::pe_report(*sc, request, {"rescue.pe", /*keywords=*/true}).json.dump();
   });
 }
 
@@ -121,7 +130,7 @@ void bind_analysis(py::module_& m) {
          bool dynamics) {
         experiments::CheckOptions o;
         o.window = window, o.delta = delta, o.F = F, o.time_limit = time_limit, o.beta = beta;
-        o.lambda_x = lambda_x, o.dynamics = dynamics;
+        o.lambda_x = lambda_x, o.dynamics = dynamics, o.names = {"rescue.check", /*keywords=*/true};
         return check(sc, o);
       },
       py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("F"), py::arg("time_limit"),

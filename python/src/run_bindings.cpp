@@ -3,11 +3,14 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/input_error.hpp"
 #include "core/parallel.hpp"
 #include "experiments/run/run.hpp"
+#include "experiments/scenario/json_path.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "python/src/bindings.hpp"
 
@@ -36,7 +39,7 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
         source, "propagation",
         "expected \"auto\", \"dense\", \"cascade\" or \"sparse\", got \"" + propagation + "\"");
   experiments::check_output_request(*sc, sample_dt, residuals, residual_agents,
-                                    {source, "samples", "residuals", "residual_agents"});
+                                    {source, "samples", "residuals=True", "residual_agents"});
   experiments::RunOptions options;
   options.propagation = *method;
   experiments::SampleTable samples;
@@ -101,10 +104,29 @@ void bind_runs(py::module_& m) {
       py::arg("path"));
   m.def(
       "scenario_from_text",
-      [](const std::string& text, const std::string& file, const std::string& base_dir) {
-        return std::make_shared<Scenario>(experiments::scenario_from_text(text, file, base_dir));
+      [](const std::string& text, const std::string& file, const std::string& base_dir,
+         const std::optional<std::string>& sha256) {
+        auto sc = std::make_shared<Scenario>(experiments::scenario_from_text(text, file, base_dir));
+        if (sha256) sc->sha256 = *sha256;  // an unpickled scenario keeps its file's provenance
+        return sc;
       },
-      py::arg("text"), py::arg("file"), py::arg("base_dir"));
+      py::arg("text"), py::arg("file"), py::arg("base_dir"), py::arg("sha256") = py::none());
+  m.def(
+      "set_paths",
+      [](const std::string& text, const std::vector<std::pair<std::string, std::string>>& values) {
+        // Scenario.with_values: the paths and the rule of a campaign's sweeps.
+        const char* source = "rescue.Scenario.with_values";
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+        for (const auto& [path, value] : values) {
+          try {
+            experiments::JsonPath::parse(path).set(j, nlohmann::ordered_json::parse(value));
+          } catch (const std::invalid_argument& e) {
+            throw core::InputError(source, path, e.what());
+          }
+        }
+        return j.dump();
+      },
+      py::arg("text"), py::arg("values"));
   m.def("run", &run, py::arg("scenario"), py::arg("sample_dt"), py::arg("residuals"),
         py::arg("residual_agents"), py::arg("trace"), py::arg("threads"), py::arg("propagation"));
 }

@@ -48,10 +48,27 @@ def test_check_equals_the_command_line(example, options):
     assert rescue.check(path, **kwargs) == expected
 
 
-def test_check_refuses_bad_options_as_the_command_line_does():
+@pytest.mark.parametrize("option, keyword, value", [
+    ("--beta", "beta", -1), ("--lambda-x", "lambda_x", 0), ("--window", "window", -1), ("--F", "F", -1),
+    ("--delta", "delta", 2), ("--time-limit", "time_limit", -1), ("--window", "window", 1e-12)])
+def test_check_refuses_bad_options_as_the_command_line_does_naming_its_keyword(option, keyword, value):
     path = os.path.join(PAPER, "example1.json")
-    r = cli("check", path, "--beta", -1)
-    assert r.status == 2
+    r = cli("check", path, option, value)
+    assert r.status == 2, r.err
     with pytest.raises(rescue.InputError) as e:
-        rescue.check(path, beta=-1)
-    assert str(e.value) == r.err[len("rescue: "):].rstrip()
+        rescue.check(path, **{keyword: value})
+    assert (e.value.file, e.value.path) == ("rescue.check", keyword)
+    assert r.err.rstrip() == f"rescue: command line: {option}: {e.value.expected}"
+
+
+@pytest.mark.parametrize("kwargs, keyword, expected", [
+    ({"window": 1e-12}, "window", "expected a window of at least 1 ns"),
+    ({"window": 1.0, "time_limit": -1}, "time_limit", "expected finite seconds >= 0"),
+    ({"window": 1.0, "adversaries": [4, 4]}, "adversaries", "expected distinct agent ids"),
+    ({"window": 1.0, "grid": 2**40}, "grid", "expected an integer in"),
+])
+def test_pe_refuses_bad_arguments_naming_its_keyword(kwargs, keyword, expected):
+    with pytest.raises(rescue.InputError) as e:
+        rescue.pe(os.path.join(PAPER, "example1.json"), **kwargs)
+    assert (e.value.file, e.value.path) == ("rescue.pe", keyword)
+    assert expected in e.value.expected

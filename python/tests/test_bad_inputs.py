@@ -37,7 +37,7 @@ def test_raises_input_error_with_the_command_lines_message(name, case, tmp_path)
     assert str(e.value) == r.err[len("rescue: "):].rstrip("\n")
     assert str(e.value) == f"{e.value.file}: {e.value.path}: {e.value.expected}" if e.value.path else \
         str(e.value) == f"{e.value.file}: {e.value.expected}"
-    assert e.value.file.startswith(path) or e.value.file.startswith(CATALOGUE)
+    assert e.value.file.startswith(CATALOGUE)  # the case's file, or (a graph a scenario names) one beside it
     assert case["where"] in e.value.path or case["where"] in str(e.value)
     assert not os.path.exists(tmp_path / "py"), "the campaign wrote its results folder"
 

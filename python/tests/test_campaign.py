@@ -2,6 +2,7 @@
 (apart from the wall time), reads back with typed columns, and stops on request
 leaving only what finished."""
 import csv
+import json
 import os
 import shutil
 
@@ -36,8 +37,7 @@ def test_results_have_typed_columns_and_points_a_row_per_point(tmp_path):
     df = got.results
     assert df["seed"].dtype == np.uint64 and df["run"].dtype == np.int64
     assert df["seed"].iloc[0] == int(next(csv.DictReader(open(tmp_path / "out" / "results.csv")))["seed"])
-    assert df["true_pairs"].dtype == np.int64 and df["check:prop:graph_bounds"].dtype.name == "category" \
-        if "check:prop:graph_bounds" in df else df["true_pairs"].dtype == np.int64
+    assert df["true_pairs"].dtype == np.int64
     assert df["mean_time_to_detection"].dtype == np.float64
     assert (df["error"] == "").all()
     assert sorted(df["detector.threshold.value"].unique()) == [0.3, 0.5, 1.0]
@@ -85,3 +85,18 @@ def test_bad_campaign_arguments_raise_input_error(tmp_path):
     assert not (tmp_path / "out").exists()
     with pytest.raises(FileNotFoundError, match="results.csv: missing"):
         rescue.campaign.load(tmp_path)
+
+
+def test_text_columns_checks_and_several_adversaries_read_back(tmp_path):
+    # Example 1 (adversaries "4 5" in one column), a constant threshold swept, and the graph checks.
+    campaign = tmp_path / "c.json"
+    campaign.write_text(json.dumps({
+        "name": "two-adversaries", "scenario": os.path.join(ROOT, "experiments", "paper", "example1.json"),
+        "repetitions": 2, "seed": 5, "sweep": {"detector.threshold.value": [0.8, 0.95]}, "checks": True}))
+    got = rescue.campaign.run(campaign, tmp_path / "out", jobs=2, progress=False)
+    df = got.results
+    assert list(df["adversaries"]) == ["4 5"] * 4
+    assert df["check:prop:graph_bounds"].dtype.name == "category"
+    assert set(df["check:prop:graph_bounds"]) == {"consistency"}
+    assert list(df["detector.threshold.value"]) == [0.8, 0.8, 0.95, 0.95]
+    assert got.report["ran"] == 4 and got.report["skipped"] == 0

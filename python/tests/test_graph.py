@@ -13,7 +13,7 @@ from conftest import ROOT, cli, cli_json
 
 GRAPHS = {
     "petersen": nx.petersen_graph(),
-    "karate": nx.karate_club_graph(),
+    "karate": nx.Graph(nx.karate_club_graph().edges()),  # without its interaction counts
     "gnp": nx.gnp_random_graph(25, 0.3, seed=4),
     "barbell": nx.barbell_graph(5, 2),
     "path": nx.path_graph(6),
@@ -58,6 +58,13 @@ def test_graphs_with_node_labels_are_renumbered_in_sorted_order():
     (np.eye(2), "expected no self-loops"),
     (nx.DiGraph([(0, 1)]), "expected an undirected graph"),
     ([(0, 0)], "self-loop"),
+    (np.array([[0, 0.5], [0.5, 0]]), "entry \\[0, 1\\]: 0.5 \\(expected 0 or 1\\)"),
+    (np.array([[0, np.nan], [np.nan, 0]]), "entry \\[0, 1\\]: nan"),
+    (nx.Graph([(0, 1, {"weight": 2.0})]), "weight 2.0"),
+    (nx.MultiGraph([(0, 1)]), "not a multigraph"),
+    ([(0, 1), (1, 0)], "edges\\[1\\]: repeated edge \\[0, 1\\]"),
+    (42, "expected a networkx graph, an \\(N, N\\) numpy adjacency, an edge list"),
+    ([(0, 1.5)], "expected an integer, got 1.5"),
 ])
 def test_bad_graphs_raise_input_error(bad, expected):
     with pytest.raises(rescue.InputError, match=expected) as e:
@@ -99,3 +106,19 @@ def test_generator_errors_are_the_command_lines():
         rescue.graph.generate("smallworld", nodes=4)
     with pytest.raises(rescue.InputError, match="expected radius= for a geometric graph"):
         rescue.graph.generate("geometric", nodes=4)
+
+
+def test_a_weighted_adjacency_is_refused_as_its_npy_file_is(tmp_path):
+    a = np.array([[0, 0.5, 0], [0.5, 0, 2.0], [0, 2.0, 0]])
+    np.save(tmp_path / "w.npy", a)
+    r = cli("graph", "metrics", tmp_path / "w.npy", "--json")
+    assert r.status == 2 and "(expected 0 or 1)" in r.err
+    with pytest.raises(rescue.InputError, match="expected 0 or 1"):
+        rescue.graph.metrics(a)
+
+
+def test_generate_refuses_parameters_the_kind_does_not_take():
+    with pytest.raises(rescue.InputError, match="a path graph takes nodes, not p="):
+        rescue.graph.generate("path", nodes=5, p=0.3)
+    with pytest.raises(rescue.InputError, match="takes no parameters, not nodes="):
+        rescue.graph.generate("leblanc-fig6", nodes=5)

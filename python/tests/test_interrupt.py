@@ -64,7 +64,6 @@ def test_sigint_in_a_python_process_raises_keyboard_interrupt_and_writes_nothing
 
 
 def test_other_threads_run_while_a_simulation_holds_no_gil():
-    sc = long_scenario()
     ticks = []
     done = threading.Event()
 

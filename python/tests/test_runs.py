@@ -88,7 +88,14 @@ def test_outputs_not_recorded_say_how_to_record_them():
     ({"samples": 0}, "samples", "expected a positive sampling interval in seconds"),
     ({"samples": -1.0}, "samples", "expected a positive sampling interval in seconds"),
     ({"samples": 1e-10}, "samples", "grid"),
-    ({"threads": 0}, "threads", "expected a thread count in 1..256"),
+    ({"threads": 0}, "threads", "expected an integer in 1..256, got 0"),
+    ({"threads": 2.5}, "threads", "expected an integer, got 2.5"),
+    ({"samples": "0.1"}, "samples", "expected a number, got '0.1'"),
+    ({"residuals": True, "residual_agents": [1.5]}, "residual_agents", "expected an integer, got 1.5"),
+    ({"residuals": True, "residual_agents": 6}, "residual_agents", "expected a list of integers, got 6"),
+    ({"trace": "yes"}, "trace", "expected True or False, got 'yes'"),
+    ({"residuals": True, "residual_agents": []}, "residual_agents", "expected at least one agent id"),
+    ({"residuals": True, "residual_agents": [2**40]}, "residual_agents", "expected an integer in"),
     ({"propagation": "euler"}, "propagation", 'expected "auto", "dense", "cascade" or "sparse", got "euler"'),
     ({"residuals": True, "residual_agents": [8]}, "residual_agents", "expected agent ids in 0..7"),
 ])
@@ -107,4 +114,17 @@ def test_residuals_of_a_run_without_observers_are_refused_as_the_cli_refuses_the
     with pytest.raises(rescue.InputError) as e:
         rescue.run(path, residuals=True)
     assert (e.value.file, e.value.path) == (path, "detector.kind")
-    assert str(e.value).replace("residuals needs", "--residuals needs") == r.err.strip()[len("rescue: "):]
+    # The same line, naming the argument as Python spells it.
+    assert str(e.value).replace("residuals=True needs", "--residuals needs") == r.err.strip()[len("rescue: "):]
+
+
+def test_recorded_arrays_are_read_only_and_results_pickle():
+    import pickle
+
+    r = rescue.run(os.path.join(PAPER, "example1.json"), samples=0.1, residuals=True)
+    with pytest.raises(ValueError, match="read-only"):
+        r.positions[0, 0] = 999.0
+    back = pickle.loads(pickle.dumps(r))
+    assert back.summary == r.summary and np.array_equal(back.positions, r.positions)
+    assert back.residuals.equals(r.residuals)
+    assert r.residuals["detector"].dtype == np.int64

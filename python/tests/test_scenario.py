@@ -6,7 +6,7 @@ import networkx as nx
 import pytest
 
 import rescue
-from conftest import PAPER, cli_json, without_wall_time
+from conftest import PAPER, ROOT, cli_json, without_wall_time
 
 
 def test_from_dict_runs_as_the_file_does():
@@ -21,7 +21,7 @@ def test_from_dict_runs_as_the_file_does():
 
 def test_with_values_changes_a_copy_and_validates_it(tmp_path):
     sc = rescue.Scenario.load(os.path.join(PAPER, "example1.json"))
-    changed = sc.with_values({"control.gamma": 25.0, "attacks.0.signal.slope": 0.4})
+    changed = sc.with_values({"control.gamma": 25.0, "attacks[0].signal.slope": 0.4})
     assert changed.to_dict()["control"]["gamma"] == 25.0
     assert changed.to_dict()["attacks"][0]["signal"]["slope"] == 0.4
     assert sc.to_dict()["control"]["gamma"] == 3.0
@@ -50,3 +50,44 @@ def test_from_networkx_builds_periodic_modes_in_sorted_node_order(tmp_path):
     with pytest.raises(rescue.InputError) as e:
         rescue.Scenario.from_networkx(a, position=[0, 1, 2])
     assert e.value.path == "agents.position"
+
+
+@pytest.mark.parametrize("values, path, expected", [
+    ({"attacks[9].signal.slope": 1}, "attacks[9].signal.slope", "attacks has 2 elements"),
+    ({"control.gamma.x": 1}, "control.gamma.x", "control.gamma is"),
+    ({"attacks.0.signal": 1}, "attacks.0.signal", "attacks is an array"),
+    ({"nothing.here": 1}, "nothing.here", 'has no key "nothing"'),
+    ({"control.gamma": float("nan")}, "control.gamma", "expected a finite number"),
+])
+def test_with_values_uses_the_campaign_paths_and_refuses_what_they_refuse(values, path, expected):
+    sc = rescue.Scenario.load(os.path.join(PAPER, "example1.json"))
+    with pytest.raises(rescue.InputError) as e:
+        sc.with_values(values)
+    assert e.value.path == path and expected in e.value.expected, str(e.value)
+
+
+def test_numpy_scalars_are_json_values_and_scenarios_pickle(tmp_path, monkeypatch):
+    import pickle
+
+    import numpy as np
+
+    full = rescue.Scenario.load(os.path.join(ROOT, "docs", "examples", "full.json"))
+    monkeypatch.chdir(tmp_path)  # relative graph files inside still resolve
+    changed = full.with_values({"seed": np.int64(2), "control.gamma": np.float64(4.0)})
+    assert changed.to_dict()["seed"] == 2
+    back = pickle.loads(pickle.dumps(changed))
+    assert back.to_dict() == changed.to_dict() and back.sha256 == changed.sha256
+    assert rescue.run(back).fingerprint == rescue.run(changed).fingerprint
+
+
+def test_from_networkx_refuses_what_a_graph_file_refuses():
+    with pytest.raises(rescue.InputError, match="a self-loop"):
+        rescue.Scenario.from_networkx(nx.Graph([(0, 1), (1, 1)]), position=[0, 1])
+    with pytest.raises(rescue.InputError, match="expected an undirected graph"):
+        rescue.Scenario.from_networkx(nx.DiGraph([(0, 1)]), position=[0, 1])
+    with pytest.raises(rescue.InputError, match="weight 0.5"):
+        rescue.Scenario.from_networkx(nx.Graph([(0, 1, {"weight": 0.5})]), position=[0, 1])
+    with pytest.raises(rescue.InputError, match="node labels that sort"):
+        rescue.Scenario.from_networkx(nx.Graph([(0, "a")]), position=[0, 1])
+    with pytest.raises(rescue.InputError, match="expected a list of numbers"):
+        rescue.Scenario.from_networkx(nx.path_graph(4), position="0123")
