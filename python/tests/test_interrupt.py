@@ -21,20 +21,35 @@ def long_scenario():
     return rescue.Scenario.load(os.path.join(PAPER, "example2.json")).with_values(LONG)
 
 
-def test_interrupt_main_stops_a_long_run_promptly():
+class Stop(Exception):
+    pass
+
+
+def test_a_signal_handler_that_raises_stops_a_long_run_promptly():
+    # A handler of our own (Ctrl-C's is KeyboardInterrupt: the subprocess test below), so
+    # that a run that never polled fails this test instead of interrupting pytest later.
     sc = long_scenario()
-    fired = []
+    running, fired = [True], []
+
+    def handler(signum, frame):
+        if running[0]:
+            raise Stop()
 
     def interrupt():
         fired.append(time.monotonic())
-        _thread.interrupt_main()
+        _thread.interrupt_main(signal.SIGUSR1)
 
+    previous = signal.signal(signal.SIGUSR1, handler)
     timer = threading.Timer(0.5, interrupt)
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        rescue.run(sc, samples=0.01, residuals=True, trace=True)
-    stopped = time.monotonic()
-    timer.join()
+    try:
+        timer.start()
+        with pytest.raises(Stop):
+            rescue.run(sc, samples=0.01, residuals=True, trace=True)
+        stopped = time.monotonic()
+    finally:
+        running[0] = False
+        timer.join()
+        signal.signal(signal.SIGUSR1, previous)
     # Generous: the poll runs every 50 ms; this only shows the run did not go on to its end.
     assert stopped - fired[0] < 5.0
     # The module still works after an interrupted run.
