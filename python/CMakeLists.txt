@@ -32,11 +32,17 @@ set(RESCUE_PYTHON_SITE ${default_site} CACHE PATH "Where `cmake --install --comp
 install(TARGETS _core LIBRARY DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
 install(FILES ${package_sources} DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
 
-# The Python tests (pytest) against the package in this tree and the `rescue` built beside it.
+# The Python tests (pytest) against the package in this tree and the `rescue` built beside
+# it: one ctest entry per test file, so that ctest -j spreads them over the cores.
 if(RESCUE_BUILD_TESTS)
-  add_test(NAME python_tests
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RESCUE_CLI=$<TARGET_FILE:rescue>;PYDEVD_DISABLE_FILE_VALIDATION=1"
-    TIMEOUT 900)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python.${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RESCUE_CLI=$<TARGET_FILE:rescue>;PYDEVD_DISABLE_FILE_VALIDATION=1"
+      TIMEOUT 900)
+  endforeach()
 endif()
