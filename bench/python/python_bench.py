@@ -1,16 +1,16 @@
 #!/usr/bin/python3
 """Benchmarks of the Python package, side by side with their baselines in the same run:
 
-  overhead   rescue.run(scenario) against the in-run time it reports (summary wall_time_s,
-             the time run_scenario spends) and against `rescue run` as a process, on the
-             paper's Examples 1 and 2: the median of --repeat runs each.
+  overhead   rescue.run(scenario), call by call, against the same call's own run_scenario
+             (the one function `rescue run` calls, timed in C++ around it: the in-run time
+             of the summary's wall_time_s plus freeing the run), on the paper's Examples 1
+             and 2; with `rescue run` as a process for scale. Medians over about 3 s of runs.
   threads    Example 2 once on one Python thread, then twice at once on two threads:
              with the GIL released the pair takes clearly less than twice one run.
 
 usage: PYTHONPATH=build/python bench/python/python_bench.py [--repeat K] [--cli build/tools/rescue]
 """
 import argparse
-import json
 import os
 import statistics
 import subprocess
@@ -36,19 +36,20 @@ def overhead(example, repeat, cli):
     sc = rescue.Scenario.load(path)
     first = median_time(lambda: rescue.run(sc), 3)
     repeat = max(repeat, int(3.0 / first))  # about 3 s of runs each: a fast example gets more
-    calls, in_run, cli_in_run = [], [], []
-    for _ in range(repeat):  # interleaved, so that both see the same machine
+    calls, over_call, over_in_run, in_run = [], [], [], []
+    for _ in range(repeat):  # each call against its own baseline: the same machine, the same moment
         t = time.perf_counter()
         r = rescue.run(sc)
-        calls.append(time.perf_counter() - t)
+        wall = time.perf_counter() - t
+        calls.append(wall)
+        over_call.append(wall - r._raw["run_scenario_s"])
+        over_in_run.append(wall - r.summary["wall_time_s"])
         in_run.append(r.summary["wall_time_s"])
-        out = subprocess.run([cli, "run", path], capture_output=True, text=True, check=True).stdout
-        cli_in_run.append(json.loads(out)["wall_time_s"])
-    process = median_time(lambda: subprocess.run([cli, "run", path], capture_output=True, check=True), repeat)
-    call, inner, cli_inner = map(statistics.median, (calls, in_run, cli_in_run))
-    print(f"{example:16s} ({repeat:4d} runs) rescue.run {call * 1e3:9.3f} ms   its in-run time {inner * 1e3:9.3f} ms   "
-          f"overhead {100 * (call - inner) / inner:+6.2f}%   | CLI in-run {cli_inner * 1e3:9.3f} ms, "
-          f"CLI process {process * 1e3:9.3f} ms")
+    process = median_time(lambda: subprocess.run([cli, "run", path], capture_output=True, check=True), 15)
+    call, extra, extra_in_run, inner = map(statistics.median, (calls, over_call, over_in_run, in_run))
+    print(f"{example:14s} ({repeat:4d} runs) rescue.run {call * 1e3:8.3f} ms, in-run {inner * 1e3:8.3f} ms; "
+          f"over run_scenario {extra * 1e6:6.1f} us = {100 * extra / inner:5.2f}% of the in-run time "
+          f"(over the in-run clock {100 * extra_in_run / inner:5.2f}%); `rescue run` process {process * 1e3:7.3f} ms")
 
 
 def threads(repeat):

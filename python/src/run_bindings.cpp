@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -54,13 +55,20 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
     options.residual_agents = residual_agents;
   }
   if (trace) options.trace = &trace_text;
+  double call_s = 0;
   const std::string summary = without_gil([&](SignalPoll& poll) {
     core::set_worker_threads(threads);
     options.interruption_point = [&poll] { poll(); };
-    return experiments::run_scenario(*sc, options).dump();
+    const auto start = std::chrono::steady_clock::now();
+    auto j = experiments::run_scenario(*sc, options);
+    call_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return j.dump();
   });
   py::dict out;
   out["summary"] = summary;
+  // The whole run_scenario call, as the command line makes it (its summary's wall_time_s
+  // stops before the run's state is freed): bench/python/python_bench.py's baseline.
+  out["run_scenario_s"] = call_s;
   if (sample_dt > 0) {
     const auto columns = static_cast<std::size_t>(1 + 2 * sc->simulation->agents());
     const std::size_t rows = samples.rows.size() / columns;
