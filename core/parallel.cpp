@@ -1,6 +1,9 @@
 #include "core/parallel.hpp"
 
-#include <algorithm>
+#include <algorithm>  // first: a standard header defines __GLIBC__
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace rescue::core {
 namespace {
@@ -9,6 +12,13 @@ int g_threads = 1;
 int g_parallel_rows = kDefaultParallelRows;
 
 }  // namespace
+
+void keep_freed_memory() {
+#ifdef __GLIBC__
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+#endif
+}
 
 void set_worker_threads(int threads) {
   g_threads = std::max(1, threads);

@@ -22,6 +22,15 @@ void set_parallel_rows(int rows);
 int parallel_rows();
 //@}
 
+// Runs allocate and free the same megabytes again and again. By default glibc hands the
+// top of the heap back to the kernel after each run and maps large blocks afresh, so
+// every run page-faults its memory in again (a third of Example 1's campaign time), and
+// in a process with several threads each unmapping costs every core a TLB shootdown
+// (two Example 2 runs on two Python threads took 1.4 times one run; with this, 1.03).
+// Keeps freed memory for the next run instead: process-wide, for campaigns and the
+// Python package.
+void keep_freed_memory();
+
 // Per-agent work (an agent's observer model, a batch of residual tests) goes parallel
 // from this many independent items.
 inline constexpr int kParallelItems = 512;

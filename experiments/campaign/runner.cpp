@@ -1,9 +1,5 @@
 #include "experiments/campaign/runner.hpp"
 
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +8,7 @@
 #include <thread>
 
 #include "core/output_file.hpp"
+#include "core/parallel.hpp"
 #include "experiments/campaign/checks.hpp"
 #include "experiments/campaign/cluster.hpp"
 #include "experiments/campaign/progress.hpp"
@@ -28,17 +25,6 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kCollectWait = std::chrono::milliseconds(5);
 constexpr auto kForwardInterval = std::chrono::milliseconds(250);
 constexpr auto kIdle = std::chrono::milliseconds(2);
-
-// A campaign allocates and frees the same megabytes run after run. By default glibc hands
-// the top of the heap back to the kernel after each run and large blocks are mmap'ed
-// afresh, so every run page-faults its memory in again: a third of Example 1's campaign
-// time went to those faults. Keep freed memory for the next run instead.
-void keep_freed_memory() {
-#ifdef __GLIBC__
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
-#endif
-}
 
 // After a collective check: the lowest failing rank rethrows its error, the others
 // throw PeerFailure, so exactly one line is printed.
@@ -206,7 +192,7 @@ void refuse_outputs_over_inputs(const Campaign& c, const std::filesystem::path& 
 
 CampaignRunReport run_campaign(const CampaignRunOptions& options) {
   const auto start = Clock::now();
-  keep_freed_memory();
+  core::keep_freed_memory();
   const auto cluster = Cluster::join();
   const bool root = cluster->rank() == 0;
 

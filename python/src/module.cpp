@@ -1,6 +1,7 @@
 #include <pybind11/pybind11.h>
 
 #include "core/input_error.hpp"
+#include "core/parallel.hpp"
 #include "events/simulator.hpp"
 #include "experiments/run/run.hpp"
 #include "python/src/bindings.hpp"
@@ -30,6 +31,7 @@ PYBIND11_MODULE(_core, m) {
   using namespace rescue;
   m.doc() = "Compiled core of the rescue package; use the documented API of `rescue`.";
   m.attr("version") = experiments::version();
+  core::keep_freed_memory();  // as a campaign does: runs on Python threads then scale
   m.attr("git_commit") = experiments::git_commit();
   // The Python classes live in rescue/errors.py, so that they carry attributes and
   // docstrings like any Python exception.
