@@ -23,7 +23,6 @@ def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, d
     adversaries. Needs a run with ``samples=dt``."""
     if result._samples is None:
         raise PlotError("the run recorded no samples: run it with samples=dt")
-    n = result.summary["agents"]
     t = result.times.tolist()
     pos = result.positions.T.tolist()
     vel = result.velocities.T.tolist()
@@ -32,10 +31,8 @@ def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, d
     rows = None
     if result._residuals is not None:
         r = result._residuals
-        rows = zip(r["time"], r["detector"], r["neighbour"], r["value"], r["threshold"])
-        rows = list(rows)
+        rows = list(zip(r["time"], r["detector"], r["neighbour"], r["value"], r["threshold"]))
     report = pe.report if isinstance(pe, PeResult) else pe
-    assert len(pos) == n
     return figures.run_figure(result.summary, t, pos, vel, windows, rows, agent, report)
 
 

@@ -6,7 +6,7 @@ import copy
 import json
 import math
 import os
-from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union
 
 from . import _core
 from .errors import input_error, number

@@ -1,7 +1,6 @@
 """rescue.pe and rescue.check equal `rescue graph pe --json` and `rescue check --json`."""
 import os
 
-import networkx as nx
 import pytest
 
 import rescue

@@ -4,7 +4,6 @@ leaving only what finished."""
 import csv
 import json
 import os
-import shutil
 
 import numpy as np
 import pandas as pd
@@ -74,7 +73,7 @@ def test_a_callback_that_raises_stops_the_campaign_and_resume_finishes_it(tmp_pa
     assert 3 <= stored < 15
     got = rescue.campaign.run(CAMPAIGN, out, resume=True, progress=False)
     assert got.summary["finished"] == 15
-    full = rescue.campaign.run(CAMPAIGN, tmp_path / "full", progress=False)
+    rescue.campaign.run(CAMPAIGN, tmp_path / "full", progress=False)
     assert rows_without_wall_time(out / "results.csv") == rows_without_wall_time(tmp_path / "full" / "results.csv")
 
 

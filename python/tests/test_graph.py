@@ -2,14 +2,13 @@
 edge lists equal the command line's on the same graphs written to files; generated
 graphs equal the files the command line writes."""
 import json
-import os
 
 import networkx as nx
 import numpy as np
 import pytest
 
 import rescue
-from conftest import ROOT, cli, cli_json
+from conftest import cli, cli_json
 
 GRAPHS = {
     "petersen": nx.petersen_graph(),

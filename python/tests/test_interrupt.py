@@ -12,7 +12,7 @@ import _thread
 import pytest
 
 import rescue
-from conftest import PAPER, ROOT
+from conftest import PAPER
 
 LONG = {"horizon": 5000.0}  # Example 2 (84 agents) for 5000 s instead of 150: about 15 s of simulation
 

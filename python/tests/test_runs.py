@@ -1,7 +1,5 @@
 """rescue.run against `rescue run`: the same summaries and fingerprints on every paper
 example, and the same samples, residuals and trace, bit for bit."""
-import csv
-import io
 import json
 import os
 
