@@ -54,23 +54,27 @@ class CascadePropagator final : public Propagator {
 
   void advance(const CascadeModel& model, std::uint64_t revision, double h,
                const CascadeState& from, CascadeState& to) override {
-    if (!config_ || revision != revision_) select(model, revision);
-    to.blocks.resize(model.blocks.size());
-    const std::uint64_t key = std::bit_cast<std::uint64_t>(h);
-    Step& step = config_->steps[key];
-    // A step length seen once is applied by one expm action; seen twice, it is cached.
-    if (!step.ready && ++step.uses < 2) {
+    Step* step = prepare(model, revision, h);
+    if (!step) {
       unpack(model, expmv(config_->joint, h, pack(model, from)), to);
       return;
     }
-    if (!step.ready) build(model, h, step);
-    if (follows_lookahead(revision, key, from)) {
-      ++run_;
-    } else {
-      look_ahead(model, revision, key, step, from);
+    advance_track(tracks_[0], model, revision, h, *step, from, to);
+  }
+  // Every axis takes the same path (expm action or the cached products), decided once.
+  void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                    const std::vector<CascadeState>& from,
+                    std::vector<CascadeState>& to) override {
+    to.resize(from.size());
+    for (auto& x : to) x.blocks.resize(model.blocks.size());
+    if (tracks_.size() < from.size()) tracks_.resize(from.size());
+    Step* step = prepare(model, revision, h);
+    for (std::size_t a = 0; a < from.size(); ++a) {
+      if (!step)
+        unpack(model, expmv(config_->joint, h, pack(model, from[a])), to[a]);
+      else
+        advance_track(tracks_[a], model, revision, h, *step, from[a], to[a]);
     }
-    ++ahead_.position;
-    take(model, ahead_.position, to);
   }
   void read_out(const CascadeModel& model, std::uint64_t revision, double h,
                 const CascadeState& from, CascadeState& to) override {
@@ -115,6 +119,35 @@ class CascadePropagator final : public Propagator {
     int position = 0, length = 0;
     Eigen::MatrixXd plant, blocks;  // column j: the state after j steps
   };
+  // An axis's run of same-length steps: its lookahead, the lookahead length, and the
+  // steps taken from the current lookahead.
+  struct Track {
+    Lookahead ahead;
+    int length = 1, run = 0;
+  };
+
+  // The step's cached products, or null when this step length is to be applied by one
+  // expm action (seen once: a step length seen twice is cached).
+  Step* prepare(const CascadeModel& model, std::uint64_t revision, double h) {
+    if (!config_ || revision != revision_) select(model, revision);
+    Step& step = config_->steps[std::bit_cast<std::uint64_t>(h)];
+    if (!step.ready && ++step.uses < 2) return nullptr;
+    if (!step.ready) build(model, h, step);
+    return &step;
+  }
+
+  void advance_track(Track& track, const CascadeModel& model, std::uint64_t revision, double h,
+                     const Step& step, const CascadeState& from, CascadeState& to) {
+    to.blocks.resize(model.blocks.size());
+    const std::uint64_t key = std::bit_cast<std::uint64_t>(h);
+    if (follows_lookahead(track.ahead, revision, key, from)) {
+      ++track.run;
+    } else {
+      look_ahead(track, revision, key, step, from);
+    }
+    ++track.ahead.position;
+    take(model, track.ahead, track.ahead.position, to);
+  }
 
   void select(const CascadeModel& model, std::uint64_t revision) {
     revision_ = revision;
@@ -146,9 +179,8 @@ class CascadePropagator final : public Propagator {
     bytes_ += sizeof(double) * static_cast<std::size_t>(columns.size());
   }
 
-  bool follows_lookahead(std::uint64_t revision, std::uint64_t step,
-                         const CascadeState& state) const {
-    const Lookahead& a = ahead_;
+  static bool follows_lookahead(const Lookahead& a, std::uint64_t revision, std::uint64_t step,
+                                const CascadeState& state) {
     if (a.revision != revision || a.step != step || a.position >= a.length) return false;
     if (state.plant != a.plant.col(a.position)) return false;
     int at = 0;
@@ -160,45 +192,45 @@ class CascadePropagator final : public Propagator {
     return true;
   }
 
-  void look_ahead(const CascadeModel& model, std::uint64_t revision, std::uint64_t key,
-                  const Step& step, const CascadeState& state) {
+  static void look_ahead(Track& track, std::uint64_t revision, std::uint64_t key,
+                         const Step& step, const CascadeState& state) {
     // Lookahead length: the steps a run of same-length steps lasted last time
     // (doubled when it ran past its end), so few predictions are wasted.
-    const bool consumed = ahead_.length > 0 && ahead_.position >= ahead_.length;
-    if (ahead_.length > 0)
-      length_ = consumed ? std::min(kMaxLookahead, 2 * length_) : std::max(1, run_ + 1);
-    run_ = 0;
-    Lookahead& a = ahead_;
+    Lookahead& a = track.ahead;
+    int& length = track.length;
+    const bool consumed = a.length > 0 && a.position >= a.length;
+    if (a.length > 0)
+      length = consumed ? std::min(kMaxLookahead, 2 * length) : std::max(1, track.run + 1);
+    track.run = 0;
     a.revision = revision;
     a.step = key;
     a.position = 0;
-    a.length = length_;
-    const int np = model.plant_dim(), nb = static_cast<int>(step.coupling.rows());
-    a.plant.resize(np, length_ + 1);
+    a.length = length;
+    const int np = static_cast<int>(step.plant.rows()), nb = static_cast<int>(step.coupling.rows());
+    a.plant.resize(np, length + 1);
     a.plant.col(0) = state.plant;
-    for (int j = 0; j < length_; ++j) a.plant.col(j + 1).noalias() = step.plant * a.plant.col(j);
-    a.blocks.resize(nb, length_ + 1);
-    a.blocks.rightCols(length_).noalias() = step.coupling * a.plant.leftCols(length_);
+    for (int j = 0; j < length; ++j) a.plant.col(j + 1).noalias() = step.plant * a.plant.col(j);
+    a.blocks.resize(nb, length + 1);
+    a.blocks.rightCols(length).noalias() = step.coupling * a.plant.leftCols(length);
     int at = 0, k = 0;
     for (const auto& x : state.blocks) {
       if (x.size() == 0) continue;
       const int d = static_cast<int>(x.size());
       const Eigen::MatrixXd& phi = *step.blocks[k++];
       a.blocks.col(0).segment(at, d) = x;
-      for (int j = 0; j < length_; ++j)
+      for (int j = 0; j < length; ++j)
         a.blocks.col(j + 1).segment(at, d).noalias() += phi * a.blocks.col(j).segment(at, d);
       at += d;
     }
-    (void)model;
   }
 
-  void take(const CascadeModel& model, int j, CascadeState& state) const {
-    state.plant = ahead_.plant.col(j);
+  static void take(const CascadeModel& model, const Lookahead& ahead, int j, CascadeState& state) {
+    state.plant = ahead.plant.col(j);
     int at = 0;
     for (std::size_t b = 0; b < model.blocks.size(); ++b) {
       if (!model.blocks[b]) continue;
       const int d = model.blocks[b]->dim();
-      state.blocks[b] = ahead_.blocks.col(j).segment(at, d);
+      state.blocks[b] = ahead.blocks.col(j).segment(at, d);
       at += d;
     }
   }
@@ -225,8 +257,7 @@ class CascadePropagator final : public Propagator {
       block_exp_;
   Config* config_ = nullptr;
   std::uint64_t revision_ = 0;
-  Lookahead ahead_;
-  int length_ = 1, run_ = 0;  // lookahead length; steps taken from the current lookahead
+  std::vector<Track> tracks_ = std::vector<Track>(1);  // one per axis
 };
 
 }  // namespace

@@ -76,6 +76,40 @@ double TaylorModel::magnitude(double h) const {
   return s;
 }
 
+TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb) {
+  TaylorModel f;
+  f.terms = std::max(a.terms, b.terms);
+  double magnitude = 0;
+  for (int k = 0; k < f.terms; ++k) {
+    f.coef[k] = wa * a.coef[k] + wb * b.coef[k];
+    magnitude += std::abs(wa * a.coef[k]) + std::abs(wb * b.coef[k]);
+  }
+  f.error = std::abs(wa) * a.error + std::abs(wb) * b.error + kRoundingMargin * magnitude;
+  return f;
+}
+
+TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h) {
+  TaylorModel f;
+  f.terms = std::min(kMaxTaylorOrder, std::max(1, a.terms + b.terms - 1));
+  double dropped = 0, magnitude = 0;
+  std::array<double, 2 * kMaxTaylorOrder> hk{};
+  hk[0] = 1;
+  for (int k = 1; k < 2 * kMaxTaylorOrder; ++k) hk[k] = hk[k - 1] * h;
+  for (int i = 0; i < a.terms; ++i)
+    for (int j = 0; j < b.terms; ++j) {
+      const double c = a.coef[i] * b.coef[j];
+      if (i + j < f.terms)
+        f.coef[i + j] += c;
+      else
+        dropped += std::abs(c) * hk[i + j];  // s^{i+j} <= h^{i+j} on [0, h]
+      magnitude += std::abs(c) * hk[i + j];
+    }
+  // (p + e)(q + d) - p q = p d + q e + e d, |p| <= magnitude(h) on [0, h].
+  f.error = a.magnitude(h) * b.error + b.magnitude(h) * a.error + a.error * b.error + dropped +
+            kRoundingMargin * magnitude;
+  return f;
+}
+
 LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, const LogNormScaling& scaling,
                            const Eigen::VectorXd& z0)
     : m_(m), scaling_(scaling), coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(scaling.log_norm) {

@@ -54,6 +54,12 @@ struct TaylorModel {
   double magnitude(double h) const;
 };
 
+// Taylor-model arithmetic over [0, h] (Berz & Makino 1998): a weighted sum, and a product
+// truncated to kMaxTaylorOrder terms, the terms it drops bounded over [0, h] in its error.
+// For norms of vectors (distances and residuals in R^d: sum of squares against r^2).
+TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb);
+TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h);
+
 // The Taylor coefficients of every component of z(s) = e^{M s} z0 at s = 0, and a step
 // h with an order K whose remainder bound is small.
 class LinearTaylor {

@@ -22,11 +22,18 @@ enum class AttackMode { additive, replace };
 
 // An attack that is active on the current interval: u^a = exo.output * w - kp p~_i - kv v_i
 // (kp, kv are non-zero only for own-state feedback attacks).
+// In R^d every axis shares exo.S and exo.output (so one plant matrix serves all axes) and
+// starts the exosystem from its own state: axis_initial[a] (empty: exo.initial on the one
+// axis). A law per axis is a stack of the axes' exosystems, each axis starting its own.
 struct AttackInput {
   int agent = 0;
   AttackMode mode = AttackMode::additive;
   Exosystem exo;
   double kp = 0, kv = 0;
+  std::vector<Eigen::VectorXd> axis_initial;
+  const Eigen::VectorXd& initial(int axis) const {
+    return axis_initial.empty() ? exo.initial : axis_initial[axis];
+  }
 };
 
 struct Protocol {

@@ -29,6 +29,20 @@ void check_semigroup(const Eigen::MatrixXd& m, double h, const Eigen::MatrixXd& 
   }
 }
 
+void Propagator::advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                              const std::vector<CascadeState>& from,
+                              std::vector<CascadeState>& to) {
+  to.resize(from.size());
+  for (std::size_t a = 0; a < from.size(); ++a) advance(model, revision, h, from[a], to[a]);
+}
+
+void Propagator::read_out_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                               const std::vector<CascadeState>& from,
+                               std::vector<CascadeState>& to) {
+  to.resize(from.size());
+  for (std::size_t a = 0; a < from.size(); ++a) read_out(model, revision, h, from[a], to[a]);
+}
+
 namespace {
 
 std::uint64_t content_hash(const Eigen::MatrixXd& m) {
@@ -239,6 +253,18 @@ class AutomaticPropagator final : public Propagator {
                 const CascadeState& from, CascadeState& to) override {
     choose(model, revision);
     chosen_->read_out(model, revision, h, from, to);
+  }
+  void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                    const std::vector<CascadeState>& from,
+                    std::vector<CascadeState>& to) override {
+    choose(model, revision);
+    chosen_->advance_axes(model, revision, h, from, to);
+  }
+  void read_out_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                     const std::vector<CascadeState>& from,
+                     std::vector<CascadeState>& to) override {
+    choose(model, revision);
+    chosen_->read_out_axes(model, revision, h, from, to);
   }
   std::string_view name() const override { return used_sparse_ ? "sparse" : "cascade"; }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
 
 #include "core/cascade.hpp"
 
@@ -45,6 +46,14 @@ class Propagator {
                         const CascadeState& from, CascadeState& to) {
     advance(model, revision, h, from, to);
   }
+  // The axes of agents in R^d: one state per axis under the same model (the team's
+  // system is the Kronecker product with I_d), so per-configuration work is done once and
+  // applied to every axis. With one axis these are advance() and read_out().
+  virtual void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                            const std::vector<CascadeState>& from, std::vector<CascadeState>& to);
+  virtual void read_out_axes(const CascadeModel& model, std::uint64_t revision, double h,
+                             const std::vector<CascadeState>& from,
+                             std::vector<CascadeState>& to);
   virtual std::string_view name() const = 0;
 };
 

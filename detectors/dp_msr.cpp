@@ -35,12 +35,16 @@ void DpMsrDefence::control_sample(events::Context& c) {
   const auto& spec = c.spec();
   const int n = spec.agents();
   std::vector<double> p(n);
-  for (int i = 0; i < n; ++i) p[i] = c.position(i);
-  for (int i = 0; i < n; ++i) {
-    double u = -spec.protocol.gamma * c.velocity(i);
-    for (int j : msr_kept(p[i], c.network().neighbours(i), p, detector_.F))
-      u -= spec.protocol.alpha * (p[i] - p[j]);
-    c.set_held(i, u);  // replace-mode attackers ignore it: their row has no held input
+  // In R^d each axis is trimmed on its own (the coordinate-wise MSR of LeBlanc et al. 2013,
+  // "Resilient asymptotic consensus in robust networks", applied per axis).
+  for (int a = 0; a < c.dimension(); ++a) {
+    for (int i = 0; i < n; ++i) p[i] = c.position(i, a);
+    for (int i = 0; i < n; ++i) {
+      double u = -spec.protocol.gamma * c.velocity(i, a);
+      for (int j : msr_kept(p[i], c.network().neighbours(i), p, detector_.F))
+        u -= spec.protocol.alpha * (p[i] - p[j]);
+      c.set_held(i, u, a);  // replace-mode attackers ignore it: their row has no held input
+    }
   }
   c.record({.time = c.now(), .type = "control_sample"});
   c.schedule(c.now() + detector_.period, events::Phase::sample, &DpMsrDefence::control_sample,

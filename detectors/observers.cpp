@@ -139,10 +139,13 @@ void ObserverDefence::network_changed(events::Context& c) {
     if (new_nodes) {
       // Re-initialise from the measurement: positions and own velocity, others 0.
       const int d = static_cast<int>(o.model.nodes.size());
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * d);
-      for (int q = 0; q < d; ++q) x[q] = c.position(o.model.nodes[q]);
-      x[d] = c.velocity(o.agent);
-      c.set_block(o.block, blocks[k], std::move(x));
+      std::vector<Eigen::VectorXd> axes(c.dimension());
+      for (int a = 0; a < c.dimension(); ++a) {
+        Eigen::VectorXd& x = axes[a] = Eigen::VectorXd::Zero(2 * d);
+        for (int q = 0; q < d; ++q) x[q] = c.position(o.model.nodes[q], a);
+        x[d] = c.velocity(o.agent, a);
+      }
+      c.set_block(o.block, blocks[k], std::move(axes));
       o.initialised = true;
       o.reset_time = c.now();
       reset.push_back(o.agent);
@@ -190,6 +193,7 @@ core::TaylorModel ObserverDefence::threshold_model(const Observer& o, double at,
 // however many there are.
 double ObserverDefence::crossing_time(const events::Context& c, const Observer& o, int k,
                                       events::Time t) const {
+  if (c.dimension() > 1) return crossing_time_of_norm(c, o, k, t);
   constexpr double kGrid = 1e-9;
   const int j = o.model.nodes[k];
   const events::Time previous = t - detector_.sample_period;
@@ -210,7 +214,7 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
     const core::ExpmAction advance(m);
     const std::int64_t last = seg.end - seg.start;
     std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);
-    Eigen::VectorXd z = core::pack(*seg.model, seg.state, o.block);
+    Eigen::VectorXd z = core::pack(*seg.model, seg.axes[0], o.block);
     if (at > 0) z = advance(events::to_seconds(at), z);
     const double r0 = z[residual[0].first] - z[residual[1].first];
     if (std::abs(r0) >= threshold_at(o, seg.start + at)) return events::to_seconds(seg.start + at);
@@ -242,6 +246,72 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
   return events::to_seconds(t);  // only the noisy measurement crossed
 }
 
+// crossing_time for agents in R^d: the first instant at which ||r||^2 - eps^2 reaches 0,
+// r the per-axis residuals, each axis's Taylor model on a step all axes certify.
+double ObserverDefence::crossing_time_of_norm(const events::Context& c, const Observer& o, int k,
+                                              events::Time t) const {
+  constexpr double kGrid = 1e-9;
+  const int j = o.model.nodes[k], dims = c.dimension();
+  const events::Time previous = t - detector_.sample_period;
+  const events::Time origin = detector_.threshold.kind == Threshold::Kind::theorem
+                                  ? std::max(o.reset_time, events::from_seconds(o.theorem.t_k))
+                                  : o.reset_time;
+  for (const auto& seg : c.recent_segments()) {
+    if (seg.end <= previous || seg.start < origin) continue;
+    const int np = seg.model->plant_dim();
+    const std::array<std::pair<int, double>, 2> residual{
+        {{c.layout().position(j), 1.0}, {np + k, -1.0}}};
+    const Eigen::SparseMatrix<double> m = core::joint_matrix(*seg.model, o.block);
+    const core::LogNormScaling scaling = core::balanced_log_norm(m);
+    const double widest_scale =
+        std::max(scaling.d[residual[0].first], scaling.d[residual[1].first]);
+    const core::ExpmAction advance(m);
+    const std::int64_t last = seg.end - seg.start;
+    std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);
+    std::vector<Eigen::VectorXd> z(dims);
+    double r0 = 0;
+    for (int a = 0; a < dims; ++a) {
+      z[a] = core::pack(*seg.model, seg.axes[a], o.block);
+      if (at > 0) z[a] = advance(events::to_seconds(at), z[a]);
+      const double ra = z[a][residual[0].first] - z[a][residual[1].first];
+      r0 += ra * ra;
+    }
+    if (std::sqrt(r0) >= threshold_at(o, seg.start + at))
+      return events::to_seconds(seg.start + at);
+    while (at < last) {
+      std::vector<core::LinearTaylor> taylor;
+      const double at_s = events::to_seconds(seg.start + at);
+      const double eps = std::min(threshold_at(o, seg.start + at), threshold_at(o, seg.end));
+      const double target = 0.25 * kCrossingTolerance * std::max(eps, 1e-9) / widest_scale;
+      std::int64_t steps = last - at;
+      for (int a = 0; a < dims; ++a) {
+        taylor.emplace_back(m, scaling, z[a]);
+        steps = std::min(steps, taylor.back().choose_grid_steps(target, last - at, kGrid));
+      }
+      const double h = static_cast<double>(steps) * kGrid;
+      core::TaylorModel g;  // ||r||^2 - eps^2
+      int order = 1;
+      for (int a = 0; a < dims; ++a) {
+        if (!(taylor[a].remainder(h) <= target))
+          throw events::NumericalError(
+              "crossing_time cannot be certified on the 1 ns grid at t = " + std::to_string(at_s) +
+              " s (the residual's dynamics are too fast or badly scaled)");
+        const core::TaylorModel r = taylor[a].model(residual, 0.0, h);
+        g = core::linear_combination(g, 1.0, core::product(r, r, h), 1.0);
+        order = std::max(order, taylor[a].order());
+      }
+      const core::TaylorModel e = threshold_model(o, at_s, h, order);
+      g = core::linear_combination(g, 1.0, core::product(e, e, h), -1.0);
+      if (auto n = core::first_reach(g, steps, kGrid, false))
+        return events::to_seconds(seg.start + at + *n);
+      at += steps;
+      if (at < last)
+        for (auto& x : z) x = advance(h, x);
+    }
+  }
+  return events::to_seconds(t);  // only the noisy measurement crossed
+}
+
 void ObserverDefence::sample(events::Context& c) {
   const events::Time t = c.now();
   const std::int64_t index = t / detector_.sample_period;
@@ -260,19 +330,34 @@ void ObserverDefence::sample(events::Context& c) {
   const bool shared = detector_.threshold.kind != Threshold::Kind::theorem &&
                       detector_.threshold.since != Threshold::Since::reset;
   const double common = shared && n > 0 ? threshold_at(observers_[0], t) : 0.0;
+  const int dims = c.dimension();
+  // Axis a's measured residual; axis 0's noise stream is the one-dimensional one.
+  auto axis_residual = [&](const Observer& o, int k, int a) {
+    const int j = o.model.nodes[k];
+    double r = c.position(j, a) - c.block_state(o.block, a)[k];
+    if (detector_.noise_std > 0) {
+      const auto stream = static_cast<std::uint64_t>(core::Stream::measurement_noise);
+      const auto from = static_cast<std::uint64_t>(o.agent), to = static_cast<std::uint64_t>(j);
+      const auto at = static_cast<std::uint64_t>(index);
+      core::RandomStream rng =
+          a == 0 ? core::RandomStream(seed_, {stream, from, to, at})
+                 : core::RandomStream(seed_, {stream, from, to, at, static_cast<std::uint64_t>(a)});
+      r += detector_.noise_std * rng.normal();
+    }
+    return r;
+  };
   core::parallel_for(n, workers, 64, [&](int q) {
     const Observer& o = observers_[q];
-    const Eigen::VectorXd& x = c.block_state(o.block);
     thresholds_[q] = shared ? common : threshold_at(o, t);
     for (int k = 1; k <= o.model.one_hop; ++k) {
-      const int j = o.model.nodes[k];
-      double r = c.position(j) - x[k];
-      if (detector_.noise_std > 0) {
-        core::RandomStream rng(seed_,
-                               {static_cast<std::uint64_t>(core::Stream::measurement_noise),
-                                static_cast<std::uint64_t>(o.agent), static_cast<std::uint64_t>(j),
-                                static_cast<std::uint64_t>(index)});
-        r += detector_.noise_std * rng.normal();
+      double r = axis_residual(o, k, 0);
+      if (dims > 1) {  // the Euclidean norm of the per-axis residuals (docs/detection.md)
+        double s = r * r;
+        for (int a = 1; a < dims; ++a) {
+          const double ra = axis_residual(o, k, a);
+          s += ra * ra;
+        }
+        r = std::sqrt(s);
       }
       residuals_[first_residual_[q] + k - 1] = r;
     }

@@ -50,6 +50,8 @@ class ObserverDefence final : public Defence {
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
+  double crossing_time_of_norm(const events::Context& c, const Observer& o, int k,
+                               events::Time t) const;
   core::TaylorModel threshold_model(const Observer& o, double at, double h, int terms) const;
   // crossing_time: a crossing no deeper than this fraction of eps may be passed over.
   static constexpr double kCrossingTolerance = 1e-12;

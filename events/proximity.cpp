@@ -18,14 +18,14 @@ struct Reach {
   std::vector<double> spread;  // bound on |x_i(s) - x_i(0)| over the step
 };
 
-Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h) {
+Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h, int axis = 0) {
   const int n = c.spec().agents();
   const double remainder = taylor.remainder(h);
   Reach r{std::vector<double>(n), std::vector<double>(n)};
   for (int i = 0; i < n; ++i) {
     const int p = c.layout().position(i);
     const double bound = remainder * taylor.scale(p);
-    r.x[i] = taylor.coefficient(0, p) + c.spec().formation[i];
+    r.x[i] = taylor.coefficient(0, p) + c.spec().formation[c.spec().coordinate(i, axis)];
     double moved = 0, scale = std::abs(r.x[i]), hk = 1;
     for (int k = 1; k < taylor.order(); ++k) {
       hk *= h;
@@ -78,17 +78,136 @@ std::string uncertifiable(Time at, double remainder, double target) {
 
 }  // namespace
 
+// In R^d a pair is linked while ||p_i - p_j||^2 < radius^2: the function the crossing
+// search follows (first_change_in_space), so both agree on every instant.
 core::EdgeList links_within_radius(const Context& c) {
-  const int n = c.spec().agents();
+  const int n = c.spec().agents(), dims = c.dimension();
   const double radius = c.spec().topology.radius;
+  const auto& formation = c.spec().formation;
   core::EdgeList edges;
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      if (std::abs(c.position(i) + c.spec().formation[i] - c.position(j) - c.spec().formation[j]) <
-          radius)
-        edges.emplace_back(i, j);
+    for (int j = i + 1; j < n; ++j) {
+      if (dims == 1) {
+        if (std::abs(c.position(i) + formation[i] - c.position(j) - formation[j]) < radius)
+          edges.emplace_back(i, j);
+        continue;
+      }
+      double s = 0;
+      for (int a = 0; a < dims; ++a) {
+        const double x = c.position(j, a) + formation[c.spec().coordinate(j, a)] -
+                         c.position(i, a) - formation[c.spec().coordinate(i, a)];
+        s += x * x;
+      }
+      if (s < radius * radius) edges.emplace_back(i, j);
+    }
   return edges;
 }
+
+namespace {
+
+// first_proximity_change for agents in R^d: per axis a Taylor model of each coordinate
+// difference on a step every axis certifies, and f = ||d||^2 - radius^2 of the pairs whose
+// distance can reach the radius within the step (agents swept in order of their x).
+std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
+                                                     const core::LogNormScaling& scaling) {
+  const Time t0 = c.now();
+  const TopologySpec& topology = c.spec().topology;
+  const double radius = topology.radius;
+  const int n = c.spec().agents(), dims = c.dimension();
+  const double target = topology.crossing_tolerance * radius / 4;
+  const Eigen::SparseMatrix<double>& m = *c.model().plant;
+  double widest_scale = 0;
+  for (int i = 0; i < n; ++i)
+    widest_scale = std::max(widest_scale, scaling.d[c.layout().position(i)]);
+  const double common_target = target / std::max(widest_scale, 1e-300);
+  const core::EdgeList& base = c.network().base();
+  std::optional<core::ExpmAction> advance;
+  std::vector<Eigen::VectorXd> z(dims);
+  for (int a = 0; a < dims; ++a) z[a] = c.state(a).plant;
+  std::vector<int> order(n);
+  std::vector<double> sorted(n), moved(n);
+  for (Time at = t0; at < t1;) {
+    std::vector<core::LinearTaylor> taylor;
+    Time steps = t1 - at;
+    for (int a = 0; a < dims; ++a) {
+      taylor.emplace_back(m, scaling, z[a]);
+      steps = std::min(steps, taylor.back().choose_grid_steps(common_target, t1 - at, 1e-9));
+    }
+    const double h = to_seconds(steps);
+    std::vector<Reach> reach;
+    for (int a = 0; a < dims; ++a) {
+      if (!(taylor[a].remainder(h) <= common_target))
+        throw NumericalError(uncertifiable(at, taylor[a].remainder(h) * widest_scale, target));
+      reach.push_back(agent_reach(c, taylor[a], h, a));
+    }
+    for (int i = 0; i < n; ++i) {  // a bound on ||p_i(s) - p_i(0)|| over the step
+      double s = 0;
+      for (int a = 0; a < dims; ++a) s += reach[a].spread[i] * reach[a].spread[i];
+      moved[i] = std::sqrt(s);
+    }
+    const Reach& x = reach[0];
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return x.x[a] != x.x[b] ? x.x[a] < x.x[b] : a < b;
+    });
+    for (int a = 0; a < n; ++a) sorted[a] = x.x[order[a]];
+    const double widest = n > 0 ? *std::max_element(moved.begin(), moved.end()) : 0;
+    std::optional<Time> first;
+    core::EdgeList links;
+    for (int a = 0; a < n; ++a) {
+      const int i = order[a];
+      const double slack = moved[i] + widest;  // bounds the pair's spread
+      for (int b = a + 1; b < n && sorted[b] - x.x[i] <= radius + slack; ++b) {
+        const int j = order[b];
+        double d2 = 0;
+        for (int q = 0; q < dims; ++q) {
+          const double dq = reach[q].x[j] - reach[q].x[i];
+          d2 += dq * dq;
+        }
+        if (std::abs(std::sqrt(d2) - radius) > moved[i] + moved[j]) continue;  // stays put
+        const core::Edge e(std::min(i, j), std::max(i, j));
+        const bool up = std::binary_search(base.begin(), base.end(), e);
+        const std::array<std::pair<int, double>, 2> weights{
+            {{c.layout().position(j), 1.0}, {c.layout().position(i), -1.0}}};
+        core::TaylorModel f;  // ||d||^2 - radius^2
+        for (int q = 0; q < dims; ++q) {
+          const auto& formation = c.spec().formation;
+          const core::TaylorModel dq = taylor[q].model(
+              weights,
+              formation[c.spec().coordinate(j, q)] - formation[c.spec().coordinate(i, q)], h);
+          f = core::linear_combination(f, 1.0, core::product(dq, dq, h), 1.0);
+        }
+        f.coef[0] -= radius * radius;
+        const Time limit = first ? *first - at : steps;
+        std::optional<std::int64_t> hit;
+        if (up) {
+          hit = core::first_reach(f, limit, 1e-9, /*strict=*/false);
+        } else {
+          for (int k = 0; k < f.terms; ++k) f.coef[k] = -f.coef[k];
+          hit = core::first_reach(f, limit, 1e-9, /*strict=*/true);
+        }
+        if (!hit) continue;
+        const Time when = at + *hit;
+        if (first && when > *first) continue;
+        if (!first || when < *first) links.clear();
+        first = when;
+        links.push_back(e);
+      }
+    }
+    if (first) {
+      core::normalize(links);
+      return ProximityChange{*first, std::move(links)};
+    }
+    at += steps;
+    if (at < t1) {
+      if (!advance) advance.emplace(m);
+      for (auto& za : z) za = (*advance)(h, za);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, ProximityMemo& memo) {
   const Time t0 = c.now();
@@ -105,6 +224,7 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, Proxi
     memo.valid = true;
   }
   const core::LogNormScaling& scaling = memo.scaling;
+  if (c.dimension() > 1) return first_change_in_space(c, t1, scaling);
   // The positions' remainders are scale(p) * remainder(h): the step's target is for the
   // largest of those scales.
   double widest_scale = 0;

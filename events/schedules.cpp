@@ -142,20 +142,25 @@ void PacketLossSchedule::slot_begins(Context& c) {
 
 void AttackSchedule::start(Context& c) {
   const auto& attacks = c.spec().attacks;
-  captured_position_.assign(attacks.size(), 0.0);
+  captured_position_.assign(attacks.size(), std::vector<double>(c.dimension(), 0.0));
   for (std::size_t k = 0; k < attacks.size(); ++k) {
     const AttackSpec& a = attacks[k];
     const int attack = static_cast<int>(k);
     c.schedule(a.start, Phase::attack, &AttackSchedule::activate, this, attack);
     std::vector<double> bps;
-    if (const auto* s = std::get_if<core::Signal>(&a.law)) {
-      bps = core::breakpoints(*s);
-    } else {
-      const auto& f = std::get<Feedback>(a.law);
-      for (const auto* s : {&f.position, &f.velocity, &f.feedforward}) {
+    for (const AttackLaw& law : a.laws) {
+      if (const auto* s = std::get_if<core::Signal>(&law)) {
         auto b = core::breakpoints(*s);
         bps.insert(bps.end(), b.begin(), b.end());
+      } else {
+        const auto& f = std::get<Feedback>(law);
+        for (const auto* s : {&f.position, &f.velocity, &f.feedforward}) {
+          auto b = core::breakpoints(*s);
+          bps.insert(bps.end(), b.begin(), b.end());
+        }
       }
+    }
+    if (a.laws.size() > 1 || !std::holds_alternative<core::Signal>(a.laws[0])) {
       std::sort(bps.begin(), bps.end());
       bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
     }
@@ -165,27 +170,48 @@ void AttackSchedule::start(Context& c) {
   }
 }
 
+// One axis's exosystem: the signal's, or the feedback law's reference terms.
+core::Exosystem AttackSchedule::axis_exosystem(const AttackLaw& law, double anchor,
+                                               double s) const {
+  if (const auto* sig = std::get_if<core::Signal>(&law)) return core::exosystem_at(*sig, s);
+  const auto& f = std::get<Feedback>(law);
+  const core::Signal at_start{core::Polynomial{{anchor}}};
+  return core::weighted_sum({{1.0, core::exosystem_at(f.feedforward, s)},
+                             {f.kp, core::exosystem_at(f.position, s)},
+                             {f.kv, core::exosystem_at(f.velocity, s)},
+                             {f.kp, core::exosystem_at(at_start, s)}});
+}
+
 core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) const {
   const AttackSpec& a = c.spec().attacks[k];
-  core::AttackInput in{a.agent, a.mode, {}, 0, 0};
-  if (const auto* sig = std::get_if<core::Signal>(&a.law)) {
-    in.exo = core::exosystem_at(*sig, s);
+  core::AttackInput in{a.agent, a.mode, {}, 0, 0, {}};
+  if (const auto* f = std::get_if<Feedback>(&a.laws[0])) {
+    in.kp = f->kp;
+    in.kv = f->kv;
+  }
+  if (a.laws.size() == 1) {
+    in.exo = axis_exosystem(a.laws[0], captured_position_[k][0], s);
     return in;
   }
-  const auto& f = std::get<Feedback>(a.law);
-  core::Signal anchor{core::Polynomial{{captured_position_[k]}}};
-  in.exo = core::weighted_sum({{1.0, core::exosystem_at(f.feedforward, s)},
-                               {f.kp, core::exosystem_at(f.position, s)},
-                               {f.kv, core::exosystem_at(f.velocity, s)},
-                               {f.kp, core::exosystem_at(anchor, s)}});
-  in.kp = f.kp;
-  in.kv = f.kv;
+  // In R^d: the axes' exosystems stacked, the output their sum; axis a starts its own
+  // block and leaves the others at zero, so its input is its own law's.
+  std::vector<std::pair<double, core::Exosystem>> axes;
+  for (std::size_t q = 0; q < a.laws.size(); ++q)
+    axes.emplace_back(1.0, axis_exosystem(a.laws[q], captured_position_[k][q], s));
+  in.exo = core::weighted_sum(axes);
+  for (int q = 0, at = 0; q < static_cast<int>(axes.size()); ++q) {
+    const int d = axes[q].second.dim();
+    in.axis_initial.push_back(Eigen::VectorXd::Zero(in.exo.dim()));
+    in.axis_initial.back().segment(at, d) = axes[q].second.initial;
+    at += d;
+  }
   return in;
 }
 
 void AttackSchedule::activate(Context& c, int attack) {
   const AttackSpec& a = c.spec().attacks[attack];
-  captured_position_[attack] = c.position(a.agent);
+  for (int axis = 0; axis < c.dimension(); ++axis)
+    captured_position_[attack][axis] = c.position(a.agent, axis);
   c.set_attack(attack, input_at(c, attack, to_seconds(c.now() - a.start)));
   c.record(
       {.time = c.now(), .type = "attack_start", .agents = {a.agent}, .ids = {{"attack", attack}}});

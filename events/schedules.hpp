@@ -66,7 +66,8 @@ class AttackSchedule final : public Participant {
   void next_segment(Context&, int attack);  // at a breakpoint of its signal
   //@}
   core::AttackInput input_at(const Context&, int k, double s) const;
-  std::vector<double> captured_position_;  // p~_i(start) of feedback attacks
+  core::Exosystem axis_exosystem(const AttackLaw& law, double anchor, double s) const;
+  std::vector<std::vector<double>> captured_position_;  // p~_i(start) per axis (feedback)
 };
 
 // Calls the trace sink's sample() every `dt` (record phase) and once at the horizon.

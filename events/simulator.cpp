@@ -37,10 +37,15 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec)
       attacks_(spec_->attacks.size()),
       layout_(spec_->protocol, pointers(attacks_)) {
   const int n = spec_->agents();
-  state_.plant = Eigen::VectorXd::Zero(layout_.dim());
-  for (int i = 0; i < n; ++i) {
-    state_.plant[layout_.position(i)] = spec_->position[i] - spec_->formation[i];
-    state_.plant[layout_.velocity(i)] = spec_->velocity[i];
+  state_.resize(spec_->dimension);
+  for (int a = 0; a < spec_->dimension; ++a) {
+    Eigen::VectorXd& plant = state_[a].plant;
+    plant = Eigen::VectorXd::Zero(layout_.dim());
+    for (int i = 0; i < n; ++i) {
+      const int at = spec_->coordinate(i, a);
+      plant[layout_.position(i)] = spec_->position[at] - spec_->formation[at];
+      plant[layout_.velocity(i)] = spec_->velocity[at];
+    }
   }
   digest_ = std::shared_ptr<void>(EVP_MD_CTX_new(),
                                   [](void* p) { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(p)); });
@@ -96,19 +101,28 @@ std::string Context::fingerprint() const {
 
 void Context::set_attack(int k, core::AttackInput input) {
   const core::PlantLayout old = layout_;
-  std::vector<Eigen::VectorXd> exo(attacks_.size());
-  for (std::size_t q = 0; q < attacks_.size(); ++q)
-    if (attacks_[q])
-      exo[q] = state_.plant.segment(old.exo(static_cast<int>(q)), attacks_[q]->exo.dim());
-  exo[k] = input.exo.initial;
-  attacks_[k] = std::move(input);
-  layout_ = core::PlantLayout(spec_->protocol, pointers(attacks_));
-  Eigen::VectorXd next = Eigen::VectorXd::Zero(layout_.dim());
+  const core::PlantLayout next_layout = [&] {
+    std::vector<const core::AttackInput*> after = pointers(attacks_);
+    after[k] = &input;
+    return core::PlantLayout(spec_->protocol, after);
+  }();
   const int base = (spec_->protocol.sampled ? 3 : 2) * spec_->agents();
-  next.head(base) = state_.plant.head(base);
-  for (std::size_t q = 0; q < attacks_.size(); ++q)
-    if (attacks_[q]) next.segment(layout_.exo(static_cast<int>(q)), exo[q].size()) = exo[q];
-  state_.plant = std::move(next);
+  for (int a = 0; a < dimension(); ++a) {
+    Eigen::VectorXd& plant = state_[a].plant;
+    Eigen::VectorXd next = Eigen::VectorXd::Zero(next_layout.dim());
+    next.head(base) = plant.head(base);
+    for (std::size_t q = 0; q < attacks_.size(); ++q) {
+      const int slot = static_cast<int>(q);
+      if (slot == k)
+        next.segment(next_layout.exo(slot), input.exo.dim()) = input.initial(a);
+      else if (attacks_[q])
+        next.segment(next_layout.exo(slot), attacks_[q]->exo.dim()) =
+            plant.segment(old.exo(slot), attacks_[q]->exo.dim());
+    }
+    plant = std::move(next);
+  }
+  attacks_[k] = std::move(input);
+  layout_ = next_layout;
   plant_dirty_ = true;
 }
 
@@ -118,15 +132,17 @@ const core::AttackInput* Context::attack(int k) const {
 
 int Context::add_block() {
   blocks_.emplace_back();
-  state_.blocks.emplace_back();
+  for (auto& axis : state_) axis.blocks.emplace_back();
   blocks_dirty_ = true;
   return static_cast<int>(blocks_.size()) - 1;
 }
 
 void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
-                        Eigen::VectorXd state) {
+                        std::vector<Eigen::VectorXd> axis_states) {
+  if (axis_states.size() != state_.size())
+    throw std::logic_error("set_block: expected one block state per axis");
   blocks_[id] = std::move(model);
-  state_.blocks[id] = std::move(state);
+  for (std::size_t a = 0; a < state_.size(); ++a) state_[a].blocks[id] = std::move(axis_states[a]);
   blocks_dirty_ = true;
 }
 
@@ -181,15 +197,16 @@ void Simulator::run() {
   for (Participant* p : participants_) p->finish(c);
 }
 
-void Simulator::propagate(double h, const core::CascadeState& from, core::CascadeState& to,
-                          bool readout) {
+void Simulator::propagate(double h, const std::vector<core::CascadeState>& from,
+                          std::vector<core::CascadeState>& to, bool readout) {
   Context& c = context_;
   const core::CascadeModel& model = c.model();
+  to.resize(from.size());
   try {
     if (readout)
-      propagator_->read_out(model, c.revision_, h, from, to);
+      propagator_->read_out_axes(model, c.revision_, h, from, to);
     else
-      propagator_->advance(model, c.revision_, h, from, to);
+      propagator_->advance_axes(model, c.revision_, h, from, to);
   } catch (const core::PropagationError& e) {
     char msg[128];
     std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(c.now_),
@@ -218,12 +235,15 @@ void Simulator::advance_to(Time t) {
   seg.end = t;
   if (!c.shared_model_) c.shared_model_ = std::make_shared<const core::CascadeModel>(model);
   seg.model = c.shared_model_;
-  std::swap(seg.state, c.state_);
-  propagate(to_seconds(t - c.now_), seg.state, c.state_, /*readout=*/false);
+  std::swap(seg.axes, c.state_);
+  propagate(to_seconds(t - c.now_), seg.axes, c.state_, /*readout=*/false);
   // x * 0 is 0 for finite x and NaN otherwise: one vectorised sum per vector, where
   // allFinite's early exit tests element by element (7% of the N = 1000 scale run).
-  double zero = (c.state_.plant.array() * 0.0).sum();
-  for (const auto& b : c.state_.blocks) zero += (b.array() * 0.0).sum();
+  double zero = 0;
+  for (const auto& axis : c.state_) {
+    zero += (axis.plant.array() * 0.0).sum();
+    for (const auto& b : axis.blocks) zero += (b.array() * 0.0).sum();
+  }
   if (zero != 0.0) {
     char msg[160];
     std::snprintf(msg, sizeof msg,
@@ -245,7 +265,7 @@ void Simulator::read_out_before(Time t) {
     // The readout's view: its instant and state, restored however it ends.
     struct View {
       Context& c;
-      core::CascadeState& other;
+      std::vector<core::CascadeState>& other;
       Time now;
       bool swapped;
       ~View() {
@@ -285,6 +305,7 @@ void Simulator::end_phase(Phase phase) {
   if (!c.network_.commit()) return;
   c.mark_plant_dirty();
   for (Participant* p : participants_) p->network_changed(c);
+  if (c.trace_) c.trace_->network_committed(c);
 }
 
 }  // namespace rescue::events

@@ -72,13 +72,15 @@ class TraceSink {
   virtual ~TraceSink() = default;
   virtual void applied(const AppliedEvent&, const Context&) {}
   virtual void sample(const Context&) {}  // the state on a regular grid
+  // After each committed network change (the links in use now); not an applied event.
+  virtual void network_committed(const Context&) {}
 };
 
 // A propagated interval, kept so detectors can root-find inside it.
 struct Segment {
   Time start = 0, end = 0;
   std::shared_ptr<const core::CascadeModel> model;  // shared: a segment per step copies no blocks
-  core::CascadeState state;                         // at `start`
+  std::vector<core::CascadeState> axes;             // at `start`, one state per axis
 };
 
 // A run failed numerically (non-finite state): stops the run, names time and event.
@@ -109,26 +111,36 @@ class Context {
   NetworkState& network() { return network_; }
   const NetworkState& network() const { return network_; }
 
-  // Plant state: p~ = p - p*, v, held inputs, attack exosystem states.
+  /// @name Plant state, one copy per axis (p~ = p - p*, v, held inputs, exosystem states)
+  /// Every axis follows the same model (the team's system is the Kronecker product with
+  /// I_d), so an axis is one more right-hand side of the same propagation.
+  //@{
+  int dimension() const { return static_cast<int>(state_.size()); }
   const core::PlantLayout& layout() const { return layout_; }
-  double position(int i) const { return state_.plant[layout_.position(i)]; }
-  double velocity(int i) const { return state_.plant[layout_.velocity(i)]; }
-  void set_held(int i, double u) { state_.plant[layout_.held(i)] = u; }
-  // Activates (or replaces) attack slot k; its exosystem state starts at input.exo.initial.
+  double position(int i, int axis = 0) const { return state_[axis].plant[layout_.position(i)]; }
+  double velocity(int i, int axis = 0) const { return state_[axis].plant[layout_.velocity(i)]; }
+  void set_held(int i, double u, int axis = 0) { state_[axis].plant[layout_.held(i)] = u; }
+  // Activates (or replaces) attack slot k; axis a's exosystem starts at input.initial(a).
   void set_attack(int k, core::AttackInput input);
   const core::AttackInput* attack(int k) const;
+  //@}
 
-  // Driven blocks (observers): a slot per block, its model and state.
+  /// @name Driven blocks (observers): a slot per block, its model and a state per axis
+  //@{
   int add_block();
-  void set_block(int id, std::shared_ptr<const core::DrivenBlock> model, Eigen::VectorXd state);
+  void set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
+                 std::vector<Eigen::VectorXd> axis_states);
   void set_block_model(int id, std::shared_ptr<const core::DrivenBlock> model);  // keeps state
-  const Eigen::VectorXd& block_state(int id) const { return state_.blocks[id]; }
+  const Eigen::VectorXd& block_state(int id, int axis = 0) const {
+    return state_[axis].blocks[id];
+  }
   const core::DrivenBlock* block_model(int id) const { return blocks_[id].get(); }
+  //@}
 
   // The model now (assembled when something changed) and the revision that names it.
   const core::CascadeModel& model();
   std::uint64_t revision() const { return revision_; }
-  const core::CascadeState& state() const { return state_; }
+  const core::CascadeState& state(int axis = 0) const { return state_[axis]; }
   // The most recent propagated intervals, oldest first: every one that ends less than
   // the longest keep_segments_for span before the present, or, until a reader says
   // so, the last kRecentSegments.
@@ -160,7 +172,7 @@ class Context {
   std::vector<std::optional<core::AttackInput>> attacks_;
   core::PlantLayout layout_;
   std::vector<std::shared_ptr<const core::DrivenBlock>> blocks_;
-  core::CascadeState state_;
+  std::vector<core::CascadeState> state_;  // one per axis
   core::CascadeModel model_;
   std::shared_ptr<const core::CascadeModel> shared_model_;  // model_ as of the last revision
   bool plant_dirty_ = true, blocks_dirty_ = true;
@@ -192,7 +204,8 @@ class Simulator {
   const core::Propagator& propagator() const { return *propagator_; }
 
  private:
-  void propagate(double h, const core::CascadeState& from, core::CascadeState& to, bool readout);
+  void propagate(double h, const std::vector<core::CascadeState>& from,
+                 std::vector<core::CascadeState>& to, bool readout);
   void advance_to(Time t);
   void read_out_before(Time t);
   void apply_instant(Time t);
@@ -202,7 +215,7 @@ class Simulator {
   std::unique_ptr<core::Propagator> propagator_;
   std::vector<Participant*> participants_;
   std::function<void()> interruption_point_;
-  core::CascadeState readout_state_;  // scratch: the state at a readout's instant
+  std::vector<core::CascadeState> readout_state_;  // scratch: the state at a readout's instant
 };
 
 }  // namespace rescue::events

@@ -21,11 +21,15 @@ struct Feedback {
   core::Signal position, velocity, feedforward;
 };
 
+using AttackLaw = std::variant<core::Signal, Feedback>;
+
 struct AttackSpec {
   int agent = 0;
   core::AttackMode mode = core::AttackMode::additive;
   Time start = 0;
-  std::variant<core::Signal, Feedback> law;  // evaluated at s = t - start
+  // One law per axis (SimulationSpec::dimension of them), evaluated at s = t - start. A
+  // feedback attack's gains are the same on every axis (kp, kv enter the shared matrix).
+  std::vector<AttackLaw> laws;
 };
 
 struct TopologySpec {
@@ -68,14 +72,21 @@ struct PacketLossSpec {
 struct SimulationSpec {
   Time horizon = 0;
   std::uint64_t seed = 0;
-  std::vector<double> position, velocity, formation;  // p(0), v(0), p*
-  core::Protocol protocol;                            // agents, alpha, gamma, sampled
+  // Agents move in R^dimension, each axis under the same protocol (docs/model.md,
+  // "Agents in the plane and in space").
+  int dimension = 1;
+  // p(0), v(0), p*: dimension * agents values, axis by axis (axis a of agent i at
+  // [a * agents + i]), so that with dimension 1 they are the scalar vectors.
+  std::vector<double> position, velocity, formation;
+  core::Protocol protocol;  // agents, alpha, gamma, sampled
   TopologySpec topology;
   DosSpec dos;
   PacketLossSpec packet_loss;
   std::vector<AttackSpec> attacks;
 
   int agents() const { return protocol.agents; }
+  // Index of agent i's axis a in position, velocity and formation.
+  int coordinate(int i, int axis) const { return axis * protocol.agents + i; }
   bool malicious(int i) const;
 };
 

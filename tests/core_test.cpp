@@ -131,7 +131,7 @@ TEST(Expm, ScalarAndNilpotentCasesAreExact) {
 
 TEST(Plant, MatrixHasConsensusRowsAndReplacedAttackerRows) {
   Protocol pr{3, 2.0, 5.0, false};
-  AttackInput a{2, AttackMode::replace, exosystem_at(poly({0, 1}), 0), 0, 0};
+  AttackInput a{2, AttackMode::replace, exosystem_at(poly({0, 1}), 0), 0, 0, {}};
   const Eigen::MatrixXd m(plant_matrix(pr, {Edge(0, 1), Edge(1, 2)}, {&a}));
   ASSERT_EQ(m.rows(), 8);  // 3 p + 3 v + 2 exo
   EXPECT_EQ(m(0, 3), 1.0);

@@ -93,17 +93,19 @@ namespace {
 std::optional<double> sup_attack_bound(const events::SimulationSpec& spec, std::string& why) {
   std::map<int, double> per_agent;
   const double horizon = events::to_seconds(spec.horizon);
-  for (const auto& a : spec.attacks) {
-    const auto* signal = std::get_if<core::Signal>(&a.law);
-    if (a.mode != core::AttackMode::additive || !signal) {
-      why = "agent " + std::to_string(a.agent) +
-            "'s attack is replace-mode or feedback: sup ||u_a|| is not known before the run";
-      return std::nullopt;
+  for (const auto& a : spec.attacks)
+    for (const auto& law : a.laws) {  // per axis: ||u_a||^2 is the sum over axes and agents
+      const auto* signal = std::get_if<core::Signal>(&law);
+      if (a.mode != core::AttackMode::additive || !signal) {
+        why = "agent " + std::to_string(a.agent) +
+              "'s attack is replace-mode or feedback: sup ||u_a|| is not known before the run";
+        return std::nullopt;
+      }
+      const double b = core::magnitude_bound(*signal, horizon - events::to_seconds(a.start));
+      per_agent[a.agent] += b * b;
     }
-    per_agent[a.agent] += core::magnitude_bound(*signal, horizon - events::to_seconds(a.start));
-  }
   double s = 0;
-  for (const auto& [agent, b] : per_agent) s += b * b;
+  for (const auto& [agent, b2] : per_agent) s += b2;
   return std::sqrt(s);
 }
 

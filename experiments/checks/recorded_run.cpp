@@ -46,15 +46,22 @@ class Recorder final : public events::Participant {
     if (!out_.states.empty() && out_.states.back().t == t) return;
     const auto& coop = out_.cooperative;
     const int n = static_cast<int>(coop.size());
-    Eigen::VectorXd p(n), v(n);
-    for (int k = 0; k < n; ++k) p[k] = c.position(coop[k]), v[k] = c.velocity(coop[k]);
     StateSample s;
     s.t = t;
-    s.spread = n ? p.maxCoeff() - p.minCoeff() : 0.0;
-    s.speed = n ? v.cwiseAbs().maxCoeff() : 0.0;
-    p.array() -= p.mean();
-    v.array() -= v.mean();
-    s.disagreement = std::sqrt(p.squaredNorm() + v.squaredNorm());
+    // In R^d: the widest axis's spread, the fastest agent's speed, and the disagreement
+    // over every axis (the Kronecker system's 2-norm); with one axis the scalar values.
+    Eigen::VectorXd p(n), v(n), speed2 = Eigen::VectorXd::Zero(n);
+    double disagreement2 = 0;
+    for (int a = 0; a < c.dimension(); ++a) {
+      for (int k = 0; k < n; ++k) p[k] = c.position(coop[k], a), v[k] = c.velocity(coop[k], a);
+      s.spread = std::max(s.spread, n ? p.maxCoeff() - p.minCoeff() : 0.0);
+      speed2.array() += v.array().square();
+      p.array() -= p.mean();
+      v.array() -= v.mean();
+      disagreement2 += p.squaredNorm() + v.squaredNorm();
+    }
+    s.speed = n ? std::sqrt(speed2.maxCoeff()) : 0.0;
+    s.disagreement = std::sqrt(disagreement2);
     out_.states.push_back(s);
   }
   void close_piece(events::Time t) {

@@ -81,11 +81,26 @@ ordered_json outcome(const Scenario& sc, const events::Context& c,
     if (exposed) missed.push_back(a);
   }
   double lo = INFINITY, hi = -INFINITY;
-  for (int i = 0; i < n; ++i)
-    if (!spec.malicious(i)) {
-      lo = std::min(lo, c.position(i));
-      hi = std::max(hi, c.position(i));
-    }
+  if (c.dimension() == 1) {
+    for (int i = 0; i < n; ++i)
+      if (!spec.malicious(i)) {
+        lo = std::min(lo, c.position(i));
+        hi = std::max(hi, c.position(i));
+      }
+  } else {  // in R^d: the diameter of the cooperative agents' p - p*
+    lo = 0;
+    hi = 0;
+    for (int i = 0; i < n; ++i)
+      for (int k = i + 1; k < n && !spec.malicious(i); ++k) {
+        if (spec.malicious(k)) continue;
+        double s = 0;
+        for (int a = 0; a < c.dimension(); ++a) {
+          const double x = c.position(i, a) - c.position(k, a);
+          s += x * x;
+        }
+        hi = std::max(hi, std::sqrt(s));
+      }
+  }
   j["detections"] = detections;
   j["isolated_links"] = isolated;
   j["false_alarms"] = false_alarms;
@@ -177,14 +192,29 @@ nlohmann::ordered_json run_scenario(const Scenario& sc, const RunOptions& option
   j["scenario"] = sc.name;
   j["horizon"] = events::to_seconds(spec.horizon);
   j["agents"] = n;
+  if (spec.dimension > 1) j["dimension"] = spec.dimension;
   j["detector"] = detector_name(sc.detector.kind);
   j["adversaries"] = sc.adversaries();
-  std::vector<double> p(n), v(n);
-  for (int i = 0; i < n; ++i) {
-    p[i] = c.position(i) + spec.formation[i];
-    v[i] = c.velocity(i);
+  if (spec.dimension == 1) {
+    std::vector<double> p(n), v(n);
+    for (int i = 0; i < n; ++i) {
+      p[i] = c.position(i) + spec.formation[i];
+      v[i] = c.velocity(i);
+    }
+    j["final_state"] = {{"position", p}, {"velocity", v}};
+  } else {  // [[x, y], ...]
+    ordered_json p = ordered_json::array(), v = ordered_json::array();
+    for (int i = 0; i < n; ++i) {
+      ordered_json pi = ordered_json::array(), vi = ordered_json::array();
+      for (int a = 0; a < spec.dimension; ++a) {
+        pi.push_back(c.position(i, a) + spec.formation[spec.coordinate(i, a)]);
+        vi.push_back(c.velocity(i, a));
+      }
+      p.push_back(std::move(pi));
+      v.push_back(std::move(vi));
+    }
+    j["final_state"] = {{"position", p}, {"velocity", v}};
   }
-  j["final_state"] = {{"position", p}, {"velocity", v}};
   const ordered_json result = outcome(sc, c, a.defence());
   for (const auto& [k, val] : result.items()) j[k] = val;
   ordered_json counts;

@@ -17,8 +17,10 @@ namespace rescue::experiments {
 // The samples and residuals of a run kept in memory (the Python package's DataFrames):
 // the very values the CSV files print with %.17g, so parsing either gives the same bits.
 struct SampleTable {
-  int agents = 0;
-  std::vector<double> rows;  // per sample: t, p_0..p_{N-1} (with the offsets), v_0..v_{N-1}
+  int agents = 0, dimension = 1;
+  // Per sample: t, the positions (with the offsets) agent by agent, each agent's axes in
+  // turn (p_0..p_{N-1} with one axis), then the velocities in the same order.
+  std::vector<double> rows;
 };
 struct ResidualTable {
   std::vector<double> time, residual, threshold;

@@ -60,7 +60,9 @@ double attack_free_mu(const Scenario& sc, double window) {
 
 double initial_state_norm(const events::SimulationSpec& spec) {
   double s = 0;
-  for (int i = 0; i < spec.agents(); ++i) {
+  // In R^d the 2-norm of every axis's state: the Kronecker system's bounds are the
+  // per-axis system's in that norm.
+  for (std::size_t i = 0; i < spec.position.size(); ++i) {
     const double p = spec.position[i] - spec.formation[i], v = spec.velocity[i];
     s += p * p + v * v;
   }

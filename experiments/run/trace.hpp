@@ -13,6 +13,8 @@ class TraceWriter final : public events::TraceSink {
   TraceWriter(std::ostream* jsonl, std::ostream* csv, SampleTable* table = nullptr);
   void applied(const events::AppliedEvent& e, const events::Context& c) override;
   void sample(const events::Context& c) override;
+  // In R^d (d > 1) a "network" line with the links in use (docs/outputs.md).
+  void network_committed(const events::Context& c) override;
 
  private:
   std::ostream* jsonl_;

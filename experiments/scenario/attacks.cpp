@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -148,17 +149,85 @@ core::Signal read_signal(const JsonReader& r, const std::filesystem::path& base_
   return s;
 }
 
+namespace {
+
+// signal * factor, as a signal.
+core::Signal scaled(core::Signal signal, double factor) {
+  return core::Signal{core::Product{{core::Signal{core::Polynomial{{factor}}}, std::move(signal)}}};
+}
+
+events::Feedback read_feedback(const JsonReader& sig, const std::filesystem::path& base_dir,
+                               double horizon) {
+  sig.allow_only({"kind", "kp", "kv", "position", "velocity", "feedforward"});
+  events::Feedback f;
+  f.kp = param(sig, "kp");
+  f.kv = param(sig, "kv");
+  const core::Signal zero{core::Polynomial{{0.0}}};
+  f.position = sig.has("position") ? read_signal(sig.at("position"), base_dir, horizon) : zero;
+  f.velocity = sig.has("velocity") ? read_signal(sig.at("velocity"), base_dir, horizon) : zero;
+  f.feedforward =
+      sig.has("feedforward") ? read_signal(sig.at("feedforward"), base_dir, horizon) : zero;
+  return f;
+}
+
+bool has_kind(const JsonReader& sig, const char* kind) {
+  return sig.json().is_object() && sig.has("kind") && sig.at("kind").json() == kind;
+}
+
+// The unit vector of an attack's "direction" (d numbers, not all zero).
+std::vector<double> read_direction(const JsonReader& r, int d) {
+  if (!r.json().is_array() || r.json().size() != static_cast<std::size_t>(d))
+    r.fail("expected a direction of " + std::to_string(d) + " numbers (agents.dimension is " +
+           std::to_string(d) + ")");
+  std::vector<double> u(d);
+  double norm = 0;
+  for (int a = 0; a < d; ++a) {
+    u[a] = r[a].number(-kMaxMagnitude, kMaxMagnitude);
+    norm += u[a] * u[a];
+  }
+  norm = std::sqrt(norm);
+  if (!(norm > 0)) r.fail("expected a direction of non-zero length");
+  for (double& x : u) x /= norm;
+  return u;
+}
+
+// One law (not a zda) along the unit vector u: each axis's signals scaled by u_a.
+std::vector<events::AttackLaw> along(const events::AttackLaw& law, const std::vector<double>& u) {
+  std::vector<events::AttackLaw> out;
+  for (double w : u) {
+    if (const auto* s = std::get_if<core::Signal>(&law)) {
+      out.emplace_back(scaled(*s, w));
+    } else {
+      events::Feedback f = std::get<events::Feedback>(law);
+      f.position = scaled(f.position, w);
+      f.velocity = scaled(f.velocity, w);
+      f.feedforward = scaled(f.feedforward, w);
+      out.emplace_back(std::move(f));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                                              const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec,
                                              std::vector<ZdaUse>* zda) {
   const double horizon = events::to_seconds(spec.horizon);
+  const int d = spec.dimension;
   const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
   std::vector<events::AttackSpec> out;
   std::vector<int> owner(spec.agents(), -1);
+  auto one_law = [&](const JsonReader& sig) -> events::AttackLaw {
+    if (has_kind(sig, "feedback")) return read_feedback(sig, base_dir, horizon);
+    if (has_kind(sig, "zda"))
+      sig.fail("a \"zda\" attack is one signal with a \"direction\", not one signal per axis");
+    return read_signal(sig, base_dir, horizon);
+  };
   for (std::size_t k = 0; k < n; ++k) {
     const JsonReader a = r[k];
-    a.allow_only({"agent", "mode", "start", "signal"});
+    a.allow_only({"agent", "mode", "start", "signal", "direction"});
     events::AttackSpec at;
     at.agent = static_cast<int>(a.at("agent").integer(0, spec.agents() - 1));
     if (owner[at.agent] >= 0)
@@ -171,22 +240,45 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                   : core::AttackMode::replace;
     at.start = read_time(a.at("start"), horizon);
     const JsonReader sig = a.at("signal");
-    if (sig.has("kind") && sig.at("kind").json() == "feedback") {
-      sig.allow_only({"kind", "kp", "kv", "position", "velocity", "feedforward"});
-      events::Feedback f;
-      f.kp = param(sig, "kp");
-      f.kv = param(sig, "kv");
-      const core::Signal zero{core::Polynomial{{0.0}}};
-      f.position = sig.has("position") ? read_signal(sig.at("position"), base_dir, horizon) : zero;
-      f.velocity = sig.has("velocity") ? read_signal(sig.at("velocity"), base_dir, horizon) : zero;
-      f.feedforward =
-          sig.has("feedforward") ? read_signal(sig.at("feedforward"), base_dir, horizon) : zero;
-      at.law = std::move(f);
-    } else if (sig.has("kind") && sig.at("kind").json() == "zda") {
-      zda->push_back({k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig});
-      at.law = core::Signal{core::Polynomial{{0.0}}};  // built once the detector is known
+    if (sig.json().is_array()) {  // one signal per axis
+      if (a.has("direction"))
+        a.at("direction").fail("expected no direction with one signal per axis");
+      sig.size(static_cast<std::size_t>(d), static_cast<std::size_t>(d));
+      for (int q = 0; q < d; ++q) at.laws.push_back(one_law(sig[q]));
+      const auto* f0 = std::get_if<events::Feedback>(&at.laws[0]);
+      for (int q = 1; q < d; ++q) {
+        const auto* f = std::get_if<events::Feedback>(&at.laws[q]);
+        if (!f0 != !f || (f && (f->kp != f0->kp || f->kv != f0->kv)))
+          sig[q].fail(
+              "expected the same kind of law on every axis, and for \"feedback\" the same kp "
+              "and kv as " +
+              sig[0].path());
+      }
     } else {
-      at.law = read_signal(sig, base_dir, horizon);
+      std::optional<std::vector<double>> u;
+      if (auto dir = a.find("direction")) u = read_direction(*dir, d);
+      if (!u && d > 1)
+        sig.fail("expected a list of " + std::to_string(d) +
+                 " signals (one per axis), or one signal with the attack's \"direction\" "
+                 "(agents.dimension is " +
+                 std::to_string(d) + ")");
+      if (has_kind(sig, "zda")) {
+        zda->push_back(
+            {k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig,
+             u.value_or(std::vector<double>{1.0})});
+        // built once the detector is known
+        at.laws.assign(d, core::Signal{core::Polynomial{{0.0}}});
+      } else {
+        const events::AttackLaw law = has_kind(sig, "feedback")
+                                          ? events::AttackLaw{read_feedback(sig, base_dir, horizon)}
+                                          : events::AttackLaw{read_signal(sig, base_dir, horizon)};
+        if (u && d == 1 && (*u)[0] == 1.0)
+          at.laws.push_back(law);  // [1] (or [+x]) is the signal itself
+        else if (u)
+          at.laws = along(law, *u);
+        else
+          at.laws.push_back(law);
+      }
     }
     out.push_back(std::move(at));
   }

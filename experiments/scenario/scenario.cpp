@@ -16,10 +16,26 @@ namespace {
 using detectors::DetectorSpec;
 using detectors::Threshold;
 
-std::vector<double> read_vector(const JsonReader& r, int n) {
+// n entries, each a number (d = 1) or a list of d numbers ([x, y] in the plane; [x] is
+// the number x), stored axis by axis (events::SimulationSpec::coordinate).
+std::vector<double> read_points(const JsonReader& r, int n, int d) {
   r.size(n, n);
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i) v[i] = r[i].number(-kMaxMagnitude, kMaxMagnitude);
+  std::vector<double> v(static_cast<std::size_t>(n) * d);
+  for (int i = 0; i < n; ++i) {
+    const JsonReader entry = r[i];
+    if (d == 1 && !entry.json().is_array()) {
+      v[i] = entry.number(-kMaxMagnitude, kMaxMagnitude);
+      continue;
+    }
+    if (!entry.json().is_array())
+      entry.fail("expected a list of " + std::to_string(d) + " numbers (agents.dimension is " +
+                 std::to_string(d) + ")");
+    if (entry.json().size() != static_cast<std::size_t>(d))
+      entry.fail("expected " + std::to_string(d) + " coordinates (agents.dimension is " +
+                 std::to_string(d) + "), got " + std::to_string(entry.json().size()));
+    for (int a = 0; a < d; ++a)
+      v[static_cast<std::size_t>(a) * n + i] = entry[a].number(-kMaxMagnitude, kMaxMagnitude);
+  }
   return v;
 }
 
@@ -128,15 +144,16 @@ double estimated_crossing_steps(const events::SimulationSpec& s) {
     const Eigen::MatrixXd S = core::exosystem_at(sig, 0).S;
     if (S.size() > 0) omega = std::max(omega, S.cwiseAbs().rowwise().sum().maxCoeff());
   };
-  for (const auto& a : s.attacks) {
-    if (const auto* sig = std::get_if<core::Signal>(&a.law)) {
-      fastest(*sig);
-    } else {
-      const auto& f = std::get<events::Feedback>(a.law);
-      for (const auto* sig : {&f.position, &f.velocity, &f.feedforward}) fastest(*sig);
-      omega = std::max(omega, std::abs(f.kp) + std::abs(f.kv));
+  for (const auto& a : s.attacks)
+    for (const auto& law : a.laws) {
+      if (const auto* sig = std::get_if<core::Signal>(&law)) {
+        fastest(*sig);
+      } else {
+        const auto& f = std::get<events::Feedback>(law);
+        for (const auto* sig : {&f.position, &f.velocity, &f.feedforward}) fastest(*sig);
+        omega = std::max(omega, std::abs(f.kp) + std::abs(f.kv));
+      }
     }
-  }
   return events::to_seconds(s.horizon) * omega;
 }
 
@@ -212,13 +229,16 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   if (auto s = r.find("seed")) spec->seed = s->unsigned_integer();
 
   const JsonReader agents = r.at("agents");
-  agents.allow_only({"count", "position", "velocity", "formation"});
+  agents.allow_only({"count", "dimension", "position", "velocity", "formation"});
   const int n = static_cast<int>(agents.at("count").integer(1, kMaxAgents));
+  const int d =
+      agents.has("dimension") ? static_cast<int>(agents.at("dimension").integer(1, 3)) : 1;
   spec->protocol.agents = n;
-  spec->position = read_vector(agents.at("position"), n);
-  spec->velocity = read_vector(agents.at("velocity"), n);
-  spec->formation = agents.has("formation") ? read_vector(agents.at("formation"), n)
-                                            : std::vector<double>(n, 0.0);
+  spec->dimension = d;
+  spec->position = read_points(agents.at("position"), n, d);
+  spec->velocity = read_points(agents.at("velocity"), n, d);
+  spec->formation = agents.has("formation") ? read_points(agents.at("formation"), n, d)
+                                            : std::vector<double>(static_cast<std::size_t>(n) * d);
 
   const JsonReader control = r.at("control");
   control.allow_only({"alpha", "gamma"});

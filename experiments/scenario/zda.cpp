@@ -80,6 +80,9 @@ void build_zda(const std::vector<ZdaUse>& uses, detectors::DetectorSpec::Kind de
           "every zda attack shares one signal: expected the same mode, amplitude and "
           "zero as " +
           first.where.path());
+    if (u.direction != first.direction)
+      u.where.fail("every zda attack shares one signal: expected the same direction as " +
+                   first.where.path());
     if (spec.attacks[u.attack].start != 0)
       u.where.fail("a zda attack must start at 0 (its initial-state offset is applied at t = 0)");
     attackers.push_back(spec.attacks[u.attack].agent);
@@ -115,11 +118,20 @@ void build_zda(const std::vector<ZdaUse>& uses, detectors::DetectorSpec::Kind de
       first.where.fail("the output-zeroing direction at " + show(lambda) + " would offset agent " +
                        std::to_string(i) + ", which is not a zda attacker");
   }
+  // In R^d the per-axis system's zero direction along the unit vector u (x0 u_q on axis q)
+  // zeroes the Kronecker system's outputs: one signal, scaled per axis.
+  const std::vector<double>& u = first.direction;
   for (std::size_t k = 0; k < uses.size(); ++k) {
     const int a = attackers[k];
-    spec.position[a] += x0(a).real();
-    spec.velocity[a] += x0(n + a).real();
-    spec.attacks[uses[k].attack].law = exponential_mode(u0(static_cast<Eigen::Index>(k)), lambda);
+    auto& laws = spec.attacks[uses[k].attack].laws;
+    laws.clear();
+    for (int q = 0; q < spec.dimension; ++q) {
+      const double w = u[q];
+      const int at = spec.coordinate(a, q);
+      spec.position[at] += w * x0(a).real();
+      spec.velocity[at] += w * x0(n + a).real();
+      laws.push_back(exponential_mode(w * u0(static_cast<Eigen::Index>(k)), lambda));
+    }
   }
 }
 

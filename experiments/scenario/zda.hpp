@@ -36,7 +36,8 @@ struct ZdaRequest {
 struct ZdaUse {
   std::size_t attack = 0;  // index into spec.attacks
   ZdaRequest request;
-  JsonReader where;  // the signal, for errors
+  JsonReader where;               // the signal, for errors
+  std::vector<double> direction;  // unit vector in R^d (agents.dimension): the attack's axis
 };
 
 ZdaRequest read_zda(const JsonReader& r, int modes);
