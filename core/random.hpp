@@ -30,6 +30,7 @@ enum class Stream : std::uint64_t {
   measurement_noise = 3,
   campaign = 4,
   generator = 5,
+  placement = 6,  // agents.position {"generate": "unit_cube"}
 };
 
 class RandomStream {

@@ -19,6 +19,7 @@ add_subdirectory(layout)
 add_subdirectory(docs)
 add_subdirectory(schema)
 add_subdirectory(proximity)
+add_subdirectory(planar)
 
 rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)

@@ -39,6 +39,11 @@ void add_scenario_commands(CLI::App& app) {
   gen->add_option("--events", o->network_events,
                   "About how many network events (switches + DoS ends)")
       ->capture_default_str();
+  gen->add_option("--dimension", o->dimension,
+                  "Agents in R^d, d = 1, 2 or 3: the same graphs, events and attackers at "
+                  "every d (positions in [0, 10]^d, each attacker's ramp along a random "
+                  "direction)")
+      ->capture_default_str();
   gen->add_option("--kind", o->kind, "Mode graphs: geometric or attachment")
       ->check(CLI::IsMember({"geometric", "attachment"}))
       ->capture_default_str();

@@ -56,8 +56,31 @@ namespace {
 
 // A mode generated from a seeded graph generator on the scenario's agents. The
 // expected number of links is checked against kMaxEdges before generating.
-core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed,
-                             std::size_t links_before) {
+// The pairs of agents within `radius` (<=, as graph::random_geometric links) at their
+// initial positions in R^d: sorted along the first axis, each looks only as far as radius.
+core::EdgeList geometric_on_agents(const events::SimulationSpec& spec, double radius) {
+  const int n = spec.agents(), d = spec.dimension;
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto x = [&](int i, int a) { return spec.position[spec.coordinate(i, a)]; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return x(a, 0) < x(b, 0); });
+  core::EdgeList edges;
+  for (int p = 0; p < n; ++p)
+    for (int q = p + 1; q < n && x(order[q], 0) - x(order[p], 0) <= radius; ++q) {
+      double s = 0;
+      for (int a = 0; a < d; ++a) {
+        const double dx = x(order[q], a) - x(order[p], a);
+        s += dx * dx;
+      }
+      if (s <= radius * radius) edges.emplace_back(order[p], order[q]);
+    }
+  core::normalize(edges);
+  return edges;
+}
+
+core::EdgeList generate_mode(const JsonReader& g, const events::SimulationSpec& spec,
+                             std::uint64_t seed, std::size_t links_before) {
+  const int n = spec.agents();
   const std::string kind = g.at("kind").one_of({"erdos_renyi", "random_geometric", "random_regular",
                                                 "preferential_attachment", "circulant", "complete",
                                                 "complete_bipartite", "path", "cycle", "star"});
@@ -86,9 +109,17 @@ core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed,
       return graph::erdos_renyi(n, p, seed).edges;
     }
     if (kind == "random_geometric") {
-      only({"kind", "radius", "seed"});
+      only({"kind", "radius", "seed", "points"});
       const double radius = g.at("radius").number(0, 2);
       within(std::min(1.0, 3.14159265358979 * radius * radius) * pairs);
+      // "points": "agents" links the team at its own initial positions (in R^d; with
+      // agents.position {"generate": "unit_cube"} the random geometric graph of the
+      // team); "own" (the default) draws the generator's points in the unit square.
+      if (g.has("points") && g.at("points").one_of({"own", "agents"}) == "agents") {
+        if (g.has("seed"))
+          g.at("seed").fail("expected no seed with \"points\": \"agents\" (no points are drawn)");
+        return geometric_on_agents(spec, radius);
+      }
       return graph::random_geometric(n, radius, seed).edges;
     }
     if (kind == "random_regular") {
@@ -130,8 +161,10 @@ core::EdgeList generate_mode(const JsonReader& g, int n, std::uint64_t seed,
 
 // One mode: {"edges": [...]}, {"file": graph file} or {"generate": {...}}. A generated
 // mode without its own seed draws from (scenario seed, mode index).
-core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem::path& base_dir,
-                         std::uint64_t seed, std::size_t index, std::size_t links_before) {
+core::EdgeList read_mode(const JsonReader& r, const events::SimulationSpec& spec,
+                         const std::filesystem::path& base_dir, std::uint64_t seed,
+                         std::size_t index, std::size_t links_before) {
+  const int agents = spec.agents();
   r.expect_object();
   if (r.has("edges") + r.has("file") + r.has("generate") != 1)
     r.fail("expected exactly one of \"edges\", \"file\" or \"generate\"");
@@ -139,7 +172,7 @@ core::EdgeList read_mode(const JsonReader& r, int agents, const std::filesystem:
   if (r.has("edges")) return read_edge_list(r.at("edges"), agents);
   if (r.has("generate"))
     return generate_mode(
-        r.at("generate"), agents,
+        r.at("generate"), spec,
         core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
         links_before);
   const std::string name = r.at("file").string();
@@ -297,7 +330,7 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
     std::size_t links = 0;
     for (std::size_t k = 0; k < m; ++k) {
       spec.topology.modes.push_back(
-          read_mode(modes[k], spec.agents(), base_dir, spec.seed, k, links));
+          read_mode(modes[k], spec, base_dir, spec.seed, k, links));
       links += spec.topology.modes.back().size();
       if (links > kMaxTotalLinks)
         modes[k].fail("the modes so far hold " + std::to_string(links) +

@@ -21,6 +21,7 @@ struct ScaleOptions {
   double sample_period = 0.01;
   int network_events = 1000;       // about: switches plus DoS window ends
   std::string kind = "geometric";  // or "attachment"
+  int dimension = 1;  // agents in R^d; d > 1 adds axes, leaving every d = 1 choice as it is
 };
 
 // The scenario as JSON (docs/scenario.md). Throws std::invalid_argument on bad options.

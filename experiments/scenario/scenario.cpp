@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "core/input_error.hpp"
+#include "core/random.hpp"
 #include "experiments/scenario/parts.hpp"
 
 namespace rescue::experiments {
@@ -36,6 +37,20 @@ std::vector<double> read_points(const JsonReader& r, int n, int d) {
     for (int a = 0; a < d; ++a)
       v[static_cast<std::size_t>(a) * n + i] = entry[a].number(-kMaxMagnitude, kMaxMagnitude);
   }
+  return v;
+}
+
+// {"generate": "unit_cube", "seed": k}: n points uniform in [0, 1)^d (the unit interval,
+// square or cube), axis by axis as read_points stores them; without "seed", from the
+// scenario's seed.
+std::vector<double> generated_points(const JsonReader& r, int n, int d, std::uint64_t seed) {
+  r.allow_only({"generate", "seed"});
+  r.at("generate").one_of({"unit_cube"});
+  if (auto s = r.find("seed")) seed = s->unsigned_integer();
+  core::RandomStream rng(seed, {static_cast<std::uint64_t>(core::Stream::placement)});
+  std::vector<double> v(static_cast<std::size_t>(n) * d);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < d; ++a) v[static_cast<std::size_t>(a) * n + i] = rng.uniform();
   return v;
 }
 
@@ -235,7 +250,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
       agents.has("dimension") ? static_cast<int>(agents.at("dimension").integer(1, 3)) : 1;
   spec->protocol.agents = n;
   spec->dimension = d;
-  spec->position = read_points(agents.at("position"), n, d);
+  spec->position = agents.at("position").json().is_object()
+                       ? generated_points(agents.at("position"), n, d, spec->seed)
+                       : read_points(agents.at("position"), n, d);
   spec->velocity = read_points(agents.at("velocity"), n, d);
   spec->formation = agents.has("formation") ? read_points(agents.at("formation"), n, d)
                                             : std::vector<double>(static_cast<std::size_t>(n) * d);
