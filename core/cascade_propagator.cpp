@@ -63,8 +63,7 @@ class CascadePropagator final : public Propagator {
   }
   // Every axis takes the same path (expm action or the cached products), decided once.
   void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
-                    const std::vector<CascadeState>& from,
-                    std::vector<CascadeState>& to) override {
+                    const std::vector<CascadeState>& from, std::vector<CascadeState>& to) override {
     to.resize(from.size());
     for (auto& x : to) x.blocks.resize(model.blocks.size());
     if (tracks_.size() < from.size()) tracks_.resize(from.size());
@@ -192,8 +191,8 @@ class CascadePropagator final : public Propagator {
     return true;
   }
 
-  static void look_ahead(Track& track, std::uint64_t revision, std::uint64_t key,
-                         const Step& step, const CascadeState& state) {
+  static void look_ahead(Track& track, std::uint64_t revision, std::uint64_t key, const Step& step,
+                         const CascadeState& state) {
     // Lookahead length: the steps a run of same-length steps lasted last time
     // (doubled when it ran past its end), so few predictions are wasted.
     Lookahead& a = track.ahead;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace rescue::core {
@@ -54,7 +55,7 @@ std::pair<double, double> TaylorModel::range(double a, double b) const {
   }
   // Centred form: q(t) = p(m + t), |t| <= r, by repeated synthetic division (Taylor shift).
   const double m = 0.5 * (a + b), r = 0.5 * (b - a);
-  std::array<double, kMaxTaylorOrder> q = coef;
+  std::array<double, kMaxModelTerms> q = coef;
   for (int i = 0; i < terms; ++i)
     for (int k = terms - 2; k >= i; --k) q[k] += m * q[k + 1];
   double spread = 0, rk = 1;
@@ -76,13 +77,14 @@ double TaylorModel::magnitude(double h) const {
   return s;
 }
 
-TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb) {
+TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb,
+                               double h) {
   TaylorModel f;
   f.terms = std::max(a.terms, b.terms);
-  double magnitude = 0;
-  for (int k = 0; k < f.terms; ++k) {
+  double magnitude = 0, hk = 1;  // of the terms over [0, h]
+  for (int k = 0; k < f.terms; ++k, hk *= h) {
     f.coef[k] = wa * a.coef[k] + wb * b.coef[k];
-    magnitude += std::abs(wa * a.coef[k]) + std::abs(wb * b.coef[k]);
+    magnitude += (std::abs(wa * a.coef[k]) + std::abs(wb * b.coef[k])) * hk;
   }
   f.error = std::abs(wa) * a.error + std::abs(wb) * b.error + kRoundingMargin * magnitude;
   return f;
@@ -90,22 +92,21 @@ TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorMode
 
 TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h) {
   TaylorModel f;
-  f.terms = std::min(kMaxTaylorOrder, std::max(1, a.terms + b.terms - 1));
-  double dropped = 0, magnitude = 0;
-  std::array<double, 2 * kMaxTaylorOrder> hk{};
+  if (a.terms + b.terms - 1 > kMaxModelTerms)
+    throw std::logic_error("product: more terms than a TaylorModel holds");
+  f.terms = std::max(1, a.terms + b.terms - 1);
+  double magnitude = 0;
+  std::array<double, kMaxModelTerms> hk{};
   hk[0] = 1;
-  for (int k = 1; k < 2 * kMaxTaylorOrder; ++k) hk[k] = hk[k - 1] * h;
+  for (int k = 1; k < kMaxModelTerms; ++k) hk[k] = hk[k - 1] * h;
   for (int i = 0; i < a.terms; ++i)
     for (int j = 0; j < b.terms; ++j) {
       const double c = a.coef[i] * b.coef[j];
-      if (i + j < f.terms)
-        f.coef[i + j] += c;
-      else
-        dropped += std::abs(c) * hk[i + j];  // s^{i+j} <= h^{i+j} on [0, h]
+      f.coef[i + j] += c;
       magnitude += std::abs(c) * hk[i + j];
     }
   // (p + e)(q + d) - p q = p d + q e + e d, |p| <= magnitude(h) on [0, h].
-  f.error = a.magnitude(h) * b.error + b.magnitude(h) * a.error + a.error * b.error + dropped +
+  f.error = a.magnitude(h) * b.error + b.magnitude(h) * a.error + a.error * b.error +
             kRoundingMargin * magnitude;
   return f;
 }

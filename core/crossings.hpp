@@ -40,10 +40,12 @@ LogNormScaling balanced_log_norm(const Eigen::SparseMatrix<double>& m);
 inline constexpr double kRoundingMargin = 3e-14;
 
 inline constexpr int kMaxTaylorOrder = 24;
+// A model's terms: a product of two models of kMaxTaylorOrder terms fits whole.
+inline constexpr int kMaxModelTerms = 2 * kMaxTaylorOrder - 1;
 
 // A scalar function on [0, h] known as p(s) + e with |e| <= error (coefficients ascending).
 struct TaylorModel {
-  std::array<double, kMaxTaylorOrder> coef{};
+  std::array<double, kMaxModelTerms> coef{};
   int terms = 0;  // p has degree terms - 1
   double error = 0;
 
@@ -55,9 +57,11 @@ struct TaylorModel {
 };
 
 // Taylor-model arithmetic over [0, h] (Berz & Makino 1998): a weighted sum, and a product
-// truncated to kMaxTaylorOrder terms, the terms it drops bounded over [0, h] in its error.
-// For norms of vectors (distances and residuals in R^d: sum of squares against r^2).
-TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb);
+// (kept whole: truncating it would bound terms that cancel, cos^2 + sin^2, one by one).
+// For norms of vectors (distances and residuals in R^d: sums of squares against r^2).
+// Precondition of product: a.terms + b.terms - 1 <= kMaxModelTerms.
+TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb,
+                               double h);
 TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h);
 
 // The Taylor coefficients of every component of z(s) = e^{M s} z0 at s = 0, and a step

@@ -255,8 +255,7 @@ class AutomaticPropagator final : public Propagator {
     chosen_->read_out(model, revision, h, from, to);
   }
   void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
-                    const std::vector<CascadeState>& from,
-                    std::vector<CascadeState>& to) override {
+                    const std::vector<CascadeState>& from, std::vector<CascadeState>& to) override {
     choose(model, revision);
     chosen_->advance_axes(model, revision, h, from, to);
   }

@@ -52,8 +52,7 @@ class Propagator {
   virtual void advance_axes(const CascadeModel& model, std::uint64_t revision, double h,
                             const std::vector<CascadeState>& from, std::vector<CascadeState>& to);
   virtual void read_out_axes(const CascadeModel& model, std::uint64_t revision, double h,
-                             const std::vector<CascadeState>& from,
-                             std::vector<CascadeState>& to);
+                             const std::vector<CascadeState>& from, std::vector<CascadeState>& to);
   virtual std::string_view name() const = 0;
 };
 

@@ -276,8 +276,7 @@ double ObserverDefence::crossing_time_of_norm(const events::Context& c, const Ob
       const double ra = z[a][residual[0].first] - z[a][residual[1].first];
       r0 += ra * ra;
     }
-    if (std::sqrt(r0) >= threshold_at(o, seg.start + at))
-      return events::to_seconds(seg.start + at);
+    if (std::sqrt(r0) >= threshold_at(o, seg.start + at)) return events::to_seconds(seg.start + at);
     while (at < last) {
       std::vector<core::LinearTaylor> taylor;
       const double at_s = events::to_seconds(seg.start + at);
@@ -297,11 +296,11 @@ double ObserverDefence::crossing_time_of_norm(const events::Context& c, const Ob
               "crossing_time cannot be certified on the 1 ns grid at t = " + std::to_string(at_s) +
               " s (the residual's dynamics are too fast or badly scaled)");
         const core::TaylorModel r = taylor[a].model(residual, 0.0, h);
-        g = core::linear_combination(g, 1.0, core::product(r, r, h), 1.0);
+        g = core::linear_combination(g, 1.0, core::product(r, r, h), 1.0, h);
         order = std::max(order, taylor[a].order());
       }
       const core::TaylorModel e = threshold_model(o, at_s, h, order);
-      g = core::linear_combination(g, 1.0, core::product(e, e, h), -1.0);
+      g = core::linear_combination(g, 1.0, core::product(e, e, h), -1.0, h);
       if (auto n = core::first_reach(g, steps, kGrid, false))
         return events::to_seconds(seg.start + at + *n);
       at += steps;

@@ -147,9 +147,8 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
     }
     const Reach& x = reach[0];
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return x.x[a] != x.x[b] ? x.x[a] < x.x[b] : a < b;
-    });
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return x.x[a] != x.x[b] ? x.x[a] < x.x[b] : a < b; });
     for (int a = 0; a < n; ++a) sorted[a] = x.x[order[a]];
     const double widest = n > 0 ? *std::max_element(moved.begin(), moved.end()) : 0;
     std::optional<Time> first;
@@ -173,9 +172,9 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
         for (int q = 0; q < dims; ++q) {
           const auto& formation = c.spec().formation;
           const core::TaylorModel dq = taylor[q].model(
-              weights,
-              formation[c.spec().coordinate(j, q)] - formation[c.spec().coordinate(i, q)], h);
-          f = core::linear_combination(f, 1.0, core::product(dq, dq, h), 1.0);
+              weights, formation[c.spec().coordinate(j, q)] - formation[c.spec().coordinate(i, q)],
+              h);
+          f = core::linear_combination(f, 1.0, core::product(dq, dq, h), 1.0, h);
         }
         f.coef[0] -= radius * radius;
         const Time limit = first ? *first - at : steps;

@@ -131,9 +131,7 @@ class Context {
   void set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
                  std::vector<Eigen::VectorXd> axis_states);
   void set_block_model(int id, std::shared_ptr<const core::DrivenBlock> model);  // keeps state
-  const Eigen::VectorXd& block_state(int id, int axis = 0) const {
-    return state_[axis].blocks[id];
-  }
+  const Eigen::VectorXd& block_state(int id, int axis = 0) const { return state_[axis].blocks[id]; }
   const core::DrivenBlock* block_model(int id) const { return blocks_[id].get(); }
   //@}
 

@@ -158,3 +158,49 @@ TEST(FirstReach, RangeEnclosesThePolynomialOnEverySubinterval) {
       }
     }
 }
+
+// The squared norm of the damped rotation, |z(s)|^2 = e^{-2 sigma s}, from the product and
+// sum of its components' Taylor models: the enclosure holds on the whole step, and its
+// error is of the order of the components' (a truncated product would bound the terms of
+// cos^2 and sin^2 that cancel one by one: 1e-6 at omega = 30).
+TEST(TaylorArithmetic, TheSquaredNormOfATrajectoryIsEnclosedByProductsAndSums) {
+  for (double omega : {1.0, 30.0}) {
+    const double sigma = 0.4;
+    const Eigen::SparseMatrix<double> m = damped_rotation(sigma, omega);
+    const LogNormScaling scaling = balanced_log_norm(m);
+    LinearTaylor taylor(m, scaling, Eigen::Vector2d(1.0, 0.0));
+    const double h = taylor.choose_step(1e-12, 1.0);
+    const std::array<std::pair<int, double>, 1> x{{{0, 1.0}}}, y{{{1, 1.0}}};
+    const TaylorModel zx = taylor.model(x, 0.0, h), zy = taylor.model(y, 0.0, h);
+    const TaylorModel square =
+        linear_combination(product(zx, zx, h), 1.0, product(zy, zy, h), 1.0, h);
+    EXPECT_LE(square.terms, kMaxModelTerms);
+    EXPECT_LT(square.error, 1e-10) << omega;
+    for (int q = 0; q <= 200; ++q) {
+      const double s = h * q / 200;
+      EXPECT_LE(std::abs(square.value(s) - std::exp(-2 * sigma * s)), square.error)
+          << omega << " " << s;
+    }
+  }
+}
+
+TEST(TaylorArithmetic, AProductBoundsTheFactorsErrors) {
+  // (1 + s + e1)(2 - s^2 + e2) on [0, 0.5], |e1| <= 0.01, |e2| <= 0.02: every extreme
+  // choice of the errors stays within the product's error around its polynomial.
+  const TaylorModel a = polynomial({1, 1}, 0.01), b = polynomial({2, 0, -1}, 0.02);
+  const TaylorModel p = product(a, b, 0.5);
+  ASSERT_EQ(p.terms, 4);
+  EXPECT_DOUBLE_EQ(p.coef[0], 2);
+  EXPECT_DOUBLE_EQ(p.coef[1], 2);
+  EXPECT_DOUBLE_EQ(p.coef[2], -1);
+  EXPECT_DOUBLE_EQ(p.coef[3], -1);
+  for (double s : {0.0, 0.2, 0.5})
+    for (double e1 : {-0.01, 0.01})
+      for (double e2 : {-0.02, 0.02}) {
+        const double exact = (1 + s + e1) * (2 - s * s + e2);
+        EXPECT_LE(std::abs(exact - p.value(s)), p.error) << s;
+      }
+  const TaylorModel d = linear_combination(a, 2.0, b, -1.0, 0.5);
+  EXPECT_DOUBLE_EQ(d.value(0.5), 2 * 1.5 - 1.75);
+  EXPECT_GE(d.error, 2 * 0.01 + 0.02);
+}

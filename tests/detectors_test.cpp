@@ -218,7 +218,8 @@ TEST(Observer, CrossingTimeIsTheRootOfTheClosedFormResidual) {
   // residual at the crossing, re-simulated to that instant, equals the threshold.
   Harness h{spec_for(2, {{{0, 1}}}, {3.0}, 3.0), two_hop(0.02)};
   h.spec->position = {0, 0};
-  h.spec->attacks = {{1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0, 1.0}}}}}};
+  h.spec->attacks = {
+      {1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0, 1.0}}}}}};
   h.run();
   ASSERT_EQ(h.defence->detections().size(), 1u);
   const double tc = h.defence->detections()[0].crossing_time;

@@ -150,7 +150,9 @@ TEST(Exactness, RampAttackOnTwoAgentsMatchesHandDerivedClosedForm) {
 
 TEST(Exactness, ReplaceAttackerIsAnUndampedDoubleIntegrator) {
   auto spec = spec_for(3, {{0, 1}, {1, 2}}, 5.0);
-  spec->attacks = {{2, core::AttackMode::replace, from_seconds(1.25),
+  spec->attacks = {{2,
+                    core::AttackMode::replace,
+                    from_seconds(1.25),
                     {core::Signal{core::Polynomial{{0.2, 0.5}}}}}};
   Outcome r = simulate(spec);
   // Before 1.25 s agent 2 follows consensus; after, p'' = 0.2 + 0.5 s exactly.

@@ -76,7 +76,9 @@ void TraceWriter::network_committed(const events::Context& c) {
 void TraceWriter::sample(const events::Context& c) {
   const int n = c.spec().agents(), dims = c.dimension();
   const auto& spec = c.spec();
-  auto position = [&](int i, int a) { return c.position(i, a) + spec.formation[spec.coordinate(i, a)]; };
+  auto position = [&](int i, int a) {
+    return c.position(i, a) + spec.formation[spec.coordinate(i, a)];
+  };
   if (table_) {
     table_->agents = n;
     table_->dimension = dims;

@@ -263,9 +263,8 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                  "(agents.dimension is " +
                  std::to_string(d) + ")");
       if (has_kind(sig, "zda")) {
-        zda->push_back(
-            {k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig,
-             u.value_or(std::vector<double>{1.0})});
+        zda->push_back({k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig,
+                        u.value_or(std::vector<double>{1.0})});
         // built once the detector is known
         at.laws.assign(d, core::Signal{core::Polynomial{{0.0}}});
       } else {

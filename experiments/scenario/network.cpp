@@ -329,8 +329,7 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
     const std::size_t m = modes.size(1, 100'000);
     std::size_t links = 0;
     for (std::size_t k = 0; k < m; ++k) {
-      spec.topology.modes.push_back(
-          read_mode(modes[k], spec, base_dir, spec.seed, k, links));
+      spec.topology.modes.push_back(read_mode(modes[k], spec, base_dir, spec.seed, k, links));
       links += spec.topology.modes.back().size();
       if (links > kMaxTotalLinks)
         modes[k].fail("the modes so far hold " + std::to_string(links) +

@@ -5,11 +5,14 @@ This module imports only matplotlib and the standard library, never the compiled
 package, so `tools/plot` loads it by path on a machine without the Python package.
 The functions return matplotlib figures; `save` writes one as PNG and PDF.
 """
+import bisect
+import collections
 import csv
 import json
 import math
 import os
 import tempfile
+import textwrap
 
 import matplotlib.pyplot as plt
 
@@ -57,30 +60,147 @@ def residuals_of(rows, agent):
     return out
 
 
-def read_run_dir(run_dir):
-    """summary, times, positions, velocities, DoS windows and residual rows (None without
-    residuals.csv) of `rescue run --out DIR` with the trace, samples and residuals in DIR."""
+AXES = ("x", "y", "z")
+
+
+def sample_columns(header):
+    """(agents, dimension) of samples.csv's header: t,p0,p1,...,v0,v1,... with d = 1,
+    t,p0_x,p0_y[,p0_z],p1_x,...,v0_x,... with d = 2 or 3."""
+    if not header or header[0] != "t":
+        raise PlotError("no header t,p0,... (not written by rescue run --samples)")
+    ps = [h for h in header[1:] if h.startswith("p")]
+    d = sum(1 for h in ps if h.split("_")[0] == "p0") if ps and "_" in ps[0] else 1
+    n = len(ps) // d
+    if not 1 <= d <= 3 or n * d != len(ps) or len(header) != 1 + 2 * n * d:
+        raise PlotError(f"header {','.join(header[:4])},... is not that of rescue run --samples")
+    return n, d
+
+
+class Run(collections.namedtuple("Run", "summary dimension t pos vel windows residual_rows events network")):
+    """What `read_run` gives: summary, dimension, t, pos, vel, windows, residual_rows,
+    events and network, where pos[i][k] and vel[i][k] are the series of agent i along axis
+    k (x, y, z; one axis with d = 1), windows the DoS windows cutting every link, events the
+    trace's lines (empty without trace.jsonl) and network its "network" lines as (t, links)
+    steps (`network_steps`)."""
+
+    def series(self):
+        """The 6 values of `read_run_dir`: summary, t, pos, vel, windows, residual_rows."""
+        flat = (lambda s: [a[0] for a in s]) if self.dimension == 1 else (lambda s: s)
+        return self.summary, self.t, flat(self.pos), flat(self.vel), self.windows, self.residual_rows
+
+
+def read_run(run_dir):
+    """A run directory (`rescue run --out DIR` with the trace, samples and residuals in DIR)
+    of agents on a line, in the plane or in space: a `Run`."""
     with open(_need(os.path.join(run_dir, "summary.json"), "rescue run --out")) as f:
         summary = json.load(f)
-    with open(_need(os.path.join(run_dir, "samples.csv"), "rescue run --samples")) as f:
+    samples = _need(os.path.join(run_dir, "samples.csv"), "rescue run --samples")
+    with open(samples) as f:
         rows = list(csv.reader(f))
-    header, data = rows[0], [[float(x) for x in r] for r in rows[1:] if r]
-    n = sum(1 for h in header if h.startswith("p"))
+    if not rows:
+        raise PlotError(f"{samples}: empty (rescue run --samples)")
+    try:
+        n, d = sample_columns(rows[0])
+    except PlotError as e:
+        raise PlotError(f"{samples}: {e}") from None
+    if d != summary.get("dimension", 1) or n != summary.get("agents", n):
+        raise PlotError(f"{samples}: {n} agents in {d} dimensions, but summary.json has "
+                        f"{summary.get('agents')} in {summary.get('dimension', 1)} (not the same run)")
+    data = [[float(x) for x in r] for r in rows[1:] if r]
+    if not data:
+        raise PlotError(f"{samples}: no sample (rescue run --samples)")
     t = [r[0] for r in data]
-    pos = [[r[1 + i] for r in data] for i in range(n)]
-    vel = [[r[1 + n + i] for r in data] for i in range(n)]
+    pos = [[[r[1 + d * i + k] for r in data] for k in range(d)] for i in range(n)]
+    vel = [[[r[1 + d * (n + i) + k] for r in data] for k in range(d)] for i in range(n)]
     events = []
     trace = os.path.join(run_dir, "trace.jsonl")
     if os.path.exists(trace):
         with open(trace) as f:
-            events = [json.loads(line) for line in f]
+            events = [json.loads(line) for line in f if line.strip()]
     residual_rows = None
     res_path = os.path.join(run_dir, "residuals.csv")
     if os.path.exists(res_path):
         with open(res_path) as f:
             residual_rows = [(r["t"], r["detector"], r["neighbour"], r["residual"], r["threshold"])
                              for r in csv.DictReader(f)]
-    return summary, t, pos, vel, dos_windows(events, summary["horizon"]), residual_rows
+    return Run(summary, d, t, pos, vel, dos_windows(events, summary["horizon"]), residual_rows, events,
+               network_steps(events))
+
+
+def read_run_dir(run_dir):
+    """summary, times, positions, velocities, DoS windows and residual rows (None without
+    residuals.csv) of `rescue run --out DIR` with the trace, samples and residuals in DIR.
+    With d = 1, pos[i] and vel[i] are agent i's series; with d = 2 or 3 (summary
+    "dimension"), pos[i][k] and vel[i][k] those of agent i along axis k (`read_run` gives
+    the trace's network too)."""
+    return read_run(run_dir).series()
+
+
+def network_steps(events):
+    """[(t, links), ...] from the trace's "network" lines, in time order: the links in use
+    from t on, as sorted (i, j) pairs with i < j (of lines at the same instant, the last)."""
+    steps = []
+    for e in events:
+        if e.get("type") != "network":
+            continue
+        links = sorted(tuple(sorted(map(int, l))) for l in e.get("links", []))
+        if steps and steps[-1][0] == e["t"]:
+            steps[-1] = (e["t"], links)
+        else:
+            steps.append((e["t"], links))
+    steps.sort(key=lambda s: s[0])
+    return steps
+
+
+def links_at(steps, t):
+    """The links in use at time t: those of the last network step at or before t (none
+    before the first)."""
+    k = bisect.bisect_right([s[0] for s in steps], t + 1e-9)
+    return list(steps[k - 1][1]) if k else []
+
+
+def isolations(run):
+    """[(t, (i, j), detector), ...]: the isolated links in time order, from the trace's
+    "isolation" lines (detector: the agent that cut the link), else from summary.json's
+    isolated_links (detector None)."""
+    out = []
+    for e in run.events:
+        if e.get("type") == "isolation":
+            detector = e["agents"][0] if e.get("agents") else None
+            out.extend((e["t"], tuple(sorted(map(int, l))), detector) for l in e.get("links", []))
+    if not out and not any(e.get("type") == "isolation" for e in run.events):
+        out = [(x["time"], tuple(sorted(x["link"])), None) for x in run.summary.get("isolated_links", [])]
+    return sorted(out, key=lambda x: x[0])
+
+
+def position_at(t, series, when):
+    """The value of `series` (sampled at times t) at time `when`, linearly interpolated
+    (held before the first sample and after the last)."""
+    k = bisect.bisect_right(t, when)
+    if k == 0:
+        return series[0]
+    if k == len(t):
+        return series[-1]
+    a, b = t[k - 1], t[k]
+    w = (when - a) / (b - a) if b > a else 0.0
+    return series[k - 1] + w * (series[k] - series[k - 1])
+
+
+def positions_at(run, when):
+    """[(x, y[, z]), ...]: every agent's position at time `when`."""
+    return [tuple(position_at(run.t, s, when) for s in axes) for axes in run.pos]
+
+
+def frame_indices(samples, frames):
+    """Indices of at most `frames` samples out of `samples`, evenly spread, first and last
+    included: the frames of an animation."""
+    if frames < 1:
+        raise PlotError(f"--frames {frames}: at least 1")
+    if samples <= frames:
+        return list(range(samples))
+    if frames == 1:
+        return [samples - 1]
+    return [round(k * (samples - 1) / (frames - 1)) for k in range(frames)]
 
 
 # ---- the figure of a run --------------------------------------------------------------
@@ -99,10 +219,18 @@ def _mark(ax, detections):
 def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None, pe=None):
     """Positions and velocities over time (DoS windows shaded, detections dotted), with
     residual rows the |residuals| of detector `agent` (default: the first that detected)
-    against its threshold, and with `pe` (the JSON of `rescue graph pe --json`) mu(t)."""
+    against its threshold, and with `pe` (the JSON of `rescue graph pe --json`) mu(t).
+    With agents in the plane or in space (pos[i][k]: agent i along axis k), one panel of
+    positions per axis and one of speeds |v| instead of the two."""
     adversaries = set(summary.get("adversaries", []))
     detections = summary.get("detections", [])
-    panels = 2 + (residual_rows is not None) + (pe is not None)
+    d = len(pos[0]) if pos and pos[0] and isinstance(pos[0][0], (list, tuple)) else 1
+    if d == 1:
+        strips = ((pos, "position p"), (vel, "velocity v"))
+    else:
+        speeds = [[math.sqrt(sum(v[k][j] ** 2 for k in range(d))) for j in range(len(t))] for v in vel]
+        strips = tuple(([p[k] for p in pos], f"position {AXES[k]}") for k in range(d)) + ((speeds, "speed |v|"),)
+    panels = len(strips) + (residual_rows is not None) + (pe is not None)
     fig, axes = plt.subplots(panels, 1, figsize=(7.5, 2.3 * panels), sharex=True)
     # One colour per agent in every panel: red (dashed) for adversaries only, viridis for
     # the cooperative agents in id order.
@@ -114,7 +242,7 @@ def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None,
 
     axes[0].set_title(f"{summary['scenario']}: {summary.get('detector', '')}, {len(detections)} "
                       f"detections, {summary['false_alarms']} false alarms", fontsize=10)
-    for k, (series, label) in enumerate(((pos, "position p"), (vel, "velocity v"))):
+    for k, (series, label) in enumerate(strips):
         ax = axes[k]
         _shade(ax, windows)
         _mark(ax, detections)
@@ -130,7 +258,7 @@ def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None,
             ax.set_ylim(lo - pad, hi + pad)
     if len(pos) <= 12:
         axes[0].legend(fontsize=6, ncol=4, loc="upper left")
-    row = 2
+    row = len(strips)
     if residual_rows is not None:
         ax = axes[row]
         row += 1
@@ -165,6 +293,370 @@ def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None,
         ax.legend(fontsize=6, loc="upper left")
     axes[-1].set_xlabel("time (s)")
     return fig
+
+
+# ---- the team in the plane or in space ----------------------------------------------------
+
+
+def _colours(n, adversaries):
+    """One colour per agent, as in run_figure: red for adversaries, viridis for the others."""
+    coop = [i for i in range(n) if i not in adversaries]
+    cmap = plt.get_cmap("viridis")
+    return ["tab:red" if i in adversaries else cmap(0.9 * coop.index(i) / max(1, len(coop) - 1)) for i in range(n)]
+
+
+def view_limits(run):
+    """[(lo, hi), ...] per axis: the whole team's extent over the run, cut at twice the
+    cooperative agents' extent beyond it when an adversary flies off, with a margin."""
+    adversaries = set(run.summary.get("adversaries", []))
+    coop = [i for i in range(len(run.pos)) if i not in adversaries] or list(range(len(run.pos)))
+    out = []
+    for k in range(run.dimension):
+        clo, chi = min(min(run.pos[i][k]) for i in coop), max(max(run.pos[i][k]) for i in coop)
+        alo, ahi = min(min(p[k]) for p in run.pos), max(max(p[k]) for p in run.pos)
+        span = max(chi - clo, 1e-6)
+        lo, hi = max(alo, clo - 2 * span), min(ahi, chi + 2 * span)
+        pad = 0.06 * (hi - lo) + 0.15
+        out.append((lo - pad, hi + pad))
+    return out
+
+
+def in_dos(windows, when):
+    """Whether `when` lies in one of the DoS windows [start, end)."""
+    return any(a <= when < b for a, b in windows)
+
+
+def default_instants(run):
+    """The instants of the figure's network panels: the start, the middle of the first DoS
+    window (if any), the middle of the run and its end."""
+    end = run.t[-1]
+    at = [run.t[0], end / 2, end]
+    if run.windows:
+        a, b = run.windows[0]
+        at.append((a + min(b, end)) / 2)
+    return sorted(set(round(x, 6) for x in at))
+
+
+def _axes_label(ax, d):
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    if d == 3:
+        ax.set_zlabel("z (m)")
+
+
+def _limit(ax, limits, zoom=0.9):
+    ax.set_xlim(*limits[0])
+    ax.set_ylim(*limits[1])
+    if len(limits) == 3:
+        from matplotlib.ticker import MaxNLocator
+        ax.set_zlim(*limits[2])
+        ax.set_box_aspect([hi - lo for lo, hi in limits], zoom=zoom)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(4))
+        ax.tick_params(labelsize=7)
+    else:
+        ax.set_aspect("equal", adjustable="box")
+
+
+def _draw_team(ax, run, when, colours, cut, trail=True, fontsize=6):
+    """The team at time `when` on `ax`: links in use grey, links isolated by then red
+    dashed, agents (adversaries red crosses) with their ids; returns the links in use."""
+    adversaries = set(run.summary.get("adversaries", []))
+    pts = positions_at(run, when)
+    if trail:
+        k = bisect.bisect_right(run.t, when)
+        for i, axes in enumerate(run.pos):
+            ax.plot(*[s[:k] for s in axes], color=colours[i], lw=0.6, alpha=0.35, zorder=1)
+    links = links_at(run.network, when)
+    for i, j in links:
+        ax.plot(*zip(pts[i], pts[j]), color="0.35", lw=1.0, zorder=2)
+    for t_cut, (i, j), _ in cut:
+        if t_cut <= when + 1e-9:
+            ax.plot(*zip(pts[i], pts[j]), color="tab:red", lw=1.0, ls=(0, (3, 2)), zorder=2)
+    for i, p in enumerate(pts):
+        bad = i in adversaries
+        ax.plot(*[[c] for c in p], marker="X" if bad else "o", ms=7 if bad else 5, color=colours[i],
+                mec="k", mew=0.4, ls="none", zorder=4)
+        ax.text(*p, f"  {i}", fontsize=fontsize, color="darkred" if bad else "k", va="bottom", zorder=5)
+    return links
+
+
+def team_figure(run, at=None):
+    """A run in the plane (d = 2) or in space (d = 3), from `read_run`: the agents'
+    trajectories (cooperative agents one colour each, adversaries red dashed; start circle,
+    end square or cross) and the network at the instants `at` (default, in the plane,
+    `default_instants`; in space, none but the end, drawn with the trajectories): one panel
+    per instant, links in use grey (the trace's network lines), links isolated by then red
+    dashed (the caption says when each was cut), "DoS" in the title and a red tint inside
+    a window cutting every link."""
+    d = run.dimension
+    if d not in (2, 3):
+        raise PlotError(f"the team's figure draws agents in the plane or in space (dimension 2 or 3), "
+                        f"not dimension {d}")
+    summary, horizon = run.summary, run.t[-1]
+    if at is None:
+        at = default_instants(run) if d == 2 else []
+    for when in at:
+        if not run.t[0] - 1e-9 <= when <= horizon + 1e-9:
+            raise PlotError(f"--at {when:g}: outside the samples [{run.t[0]:g}, {horizon:g}] s")
+    adversaries = set(summary.get("adversaries", []))
+    n = len(run.pos)
+    colours = _colours(n, adversaries)
+    cut = isolations(run)
+    limits = view_limits(run)
+    proj = {"projection": "3d"} if d == 3 else {}
+    # Column units of u inches: the trajectories 2 x 2 units, each instant 1 x 1 (2 x 2 when
+    # there is one), each as tall as the view's aspect makes it.
+    aspect = 1.0 if d == 3 else (limits[1][1] - limits[1][0]) / (limits[0][1] - limits[0][0])
+    aspect = min(max(aspect, 0.4), 2.5)
+    u = min(2.5, 3.4 / aspect)
+    rows = 1 if len(at) <= 1 else 2
+    cols = 0 if not at else 2 if len(at) == 1 else math.ceil(len(at) / 2)
+    fig = plt.figure(figsize=((2 + cols) * u + 0.6, 2 * u * aspect + 1.9), layout="constrained")
+    grid = fig.add_gridspec(rows, 1 + (len(at) > 0) if len(at) <= 1 else 2 + cols,
+                            width_ratios=None if len(at) <= 1 else [1, 1] + [1] * cols)
+    main = fig.add_subplot(grid[:, 0] if len(at) <= 1 else grid[:, :2], **proj)
+    for i, axes in enumerate(run.pos):
+        bad = i in adversaries
+        main.plot(*axes, color=colours[i], lw=1.3 if bad else 1.0, ls="--" if bad else "-", zorder=2)
+        main.plot(*[[s[0]] for s in axes], marker="o", ms=5, mfc="white", mec=colours[i], mew=1.0, ls="none",
+                  zorder=3)
+        main.plot(*[[s[-1]] for s in axes], marker="X" if bad else "s", ms=7 if bad else 4.5, color=colours[i],
+                  mec="k", mew=0.4, ls="none", zorder=3)
+    if d == 3:
+        _draw_team(main, run, horizon, colours, cut, trail=False, fontsize=7)
+        main.set_title(f"trajectories, {run.t[0]:g} to {horizon:g} s, and the network at the end "
+                       f"({len(links_at(run.network, horizon))} links)", fontsize=9)
+    else:
+        for i, axes in enumerate(run.pos):
+            main.text(axes[0][-1], axes[1][-1], f"  {i}", fontsize=7, va="bottom",
+                      color="darkred" if i in adversaries else "k", zorder=5)
+        main.set_title(f"trajectories, {run.t[0]:g} to {horizon:g} s (ids at the end)", fontsize=9)
+    _limit(main, limits)
+    _axes_label(main, d)
+    main.grid(alpha=0.25)
+    from matplotlib.lines import Line2D
+    keys = [Line2D([], [], marker="o", mfc="white", mec="0.3", ls="none", label="start"),
+            Line2D([], [], marker="s", color="0.3", ls="none", label="end"),
+            Line2D([], [], marker="X", color="tab:red", mec="k", mew=0.4, ls="--", label="adversary"),
+            Line2D([], [], color="0.35", lw=1.0, label="link in use"),
+            Line2D([], [], color="tab:red", ls=(0, (3, 2)), label="isolated link")]
+    main.legend(handles=keys, fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.07),
+                frameon=False)
+    for k, when in enumerate(at):
+        ax = fig.add_subplot(grid[0, 1] if len(at) == 1 else grid[k // cols, 2 + k % cols], **proj)
+        links = _draw_team(ax, run, when, colours, cut)
+        dos = in_dos(run.windows, when)
+        ax.set_title(f"t = {when:g} s: {len(links)} links" + (", DoS (every link cut)" if dos else ""),
+                     fontsize=8, color="darkred" if dos else "k")
+        if dos:
+            ax.set_facecolor("#fbe4e4")
+        _limit(ax, limits)
+        ax.tick_params(labelsize=6)
+        ax.grid(alpha=0.25)
+    if cut:
+        groups = {}
+        for t_cut, (i, j), _ in cut:
+            groups.setdefault(t_cut, []).append(f"{i}\u2013{j}")
+        parts = [f"{', '.join(links)} at {t_cut:g} s" for t_cut, links in groups.items()]
+        shown = "; ".join(parts[:8]) + (f"; and {len(parts) - 8} more instants" if len(parts) > 8 else "")
+        fig.supxlabel(f"isolated links (red dashed): {shown}", fontsize=8, color="darkred")
+    where = "in the plane" if d == 2 else "in space"
+    dos = ", ".join(f"[{a:g}, {b:g})" for a, b in run.windows)
+    fig.suptitle(f"{summary['scenario']}: {n} agents {where}, {summary.get('detector', '')}, "
+                 f"{len(summary.get('detections', []))} detections, {summary.get('false_alarms', 0)} false alarms"
+                 + (f"; DoS {dos} s" if dos else "")
+                 + ("" if run.events else " (no trace.jsonl: links unknown)"), fontsize=10)
+    return fig
+
+
+def _agents(ids):
+    """"agent 3", "agents 3 and 8", "agents 1, 4 and 7"."""
+    ids = [str(i) for i in ids]
+    if len(ids) == 1:
+        return f"agent {ids[0]}"
+    return f"agents {', '.join(ids[:-1])} and {ids[-1]}"
+
+
+def event_log(run):
+    """[(t, text), ...] in time order: attack starts, detections and isolations (the
+    detectors that cut one suspect at one instant together: "agents 3 and 8 isolate 2"),
+    DoS windows' starts and ends, from the trace (else from summary.json)."""
+    out, detected, isolated = [], {}, {}
+    if run.events:
+        for e in run.events:
+            kind, t = e.get("type"), e["t"]
+            if kind == "attack_start":
+                out += [(t, f"agent {a} starts its attack") for a in e.get("agents", [])]
+            elif kind in ("detection", "isolation") and len(e.get("agents", [])) >= 2:
+                group = isolated if kind == "isolation" else detected
+                detectors = group.setdefault((t, e["agents"][1]), [])
+                if e["agents"][0] not in detectors:
+                    detectors.append(e["agents"][0])
+            elif kind in ("dos_start", "dos_end"):
+                if e.get("links"):
+                    out.append((t, f"DoS {'on' if kind == 'dos_start' else 'ends on'} {len(e['links'])} links"))
+                else:
+                    out.append((t, "DoS: every link cut" if kind == "dos_start" else "DoS ends"))
+    else:
+        for x in run.summary.get("detections", []):
+            detected.setdefault((x["time"], x["suspect"]), []).append(x["detector"])
+    for (t, suspect), detectors in detected.items():
+        rest = [a for a in detectors if a not in isolated.get((t, suspect), [])]
+        if rest:
+            out.append((t, f"{_agents(rest)} detect{'s' if len(rest) == 1 else ''} {suspect}"))
+    for (t, suspect), detectors in isolated.items():
+        out.append((t, f"{_agents(detectors)} isolate{'s' if len(detectors) == 1 else ''} {suspect}"))
+    return sorted(out, key=lambda x: x[0])
+
+
+TeamAnimation = collections.namedtuple("TeamAnimation", "fig draw frames")
+TeamAnimation.__doc__ = """What `team_animation` gives: the figure, draw(k) drawing the team at
+sample k, and the frames (sample indices). `save_animation` writes it;
+matplotlib.animation.FuncAnimation(fig, draw, frames) shows it in a notebook."""
+
+
+def team_animation(run, frames=200, trail=1.5):
+    """A `TeamAnimation` of a run in the plane or in space, from `read_run`: the agents at
+    sample instants (at most `frames`, evenly spread) with their last `trail` seconds, the
+    links in use (the trace's network lines), isolated links red dashed (thick for 0.75 s
+    after the cut), a red tint and "DoS" inside a window cutting every link, the time and
+    the latest events ("2.93 s  agents 3 and 8 isolate 2")."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+
+    d = run.dimension
+    if d not in (2, 3):
+        raise PlotError(f"--animate: the agents of this run move on a line (dimension {d}); animations are "
+                        f"drawn for runs in the plane or in space (dimension 2 or 3)")
+    summary = run.summary
+    adversaries = set(summary.get("adversaries", []))
+    n = len(run.pos)
+    colours = _colours(n, adversaries)
+    cut = isolations(run)
+    log = event_log(run)
+    limits = view_limits(run)
+    indices = frame_indices(len(run.t), frames)
+    # In inches: the view 4.6 high (as wide as its aspect makes it), a 2.9 wide column right
+    # of it for the time, the keys and the events.
+    height, right = 5.6, 2.9
+    if d == 3:
+        from mpl_toolkits.mplot3d.art3d import Line3DCollection
+        width_ax, left = 5.2, 0.1
+    else:
+        aspect = (limits[1][1] - limits[1][0]) / (limits[0][1] - limits[0][0])
+        width_ax, left = min(max(4.6 / aspect, 3.0), 7.5), 0.65
+    width = left + width_ax + 0.35 + right
+    fig = plt.figure(figsize=(width, height))
+    if d == 3:
+        ax = fig.add_axes([left / width, 0.04, width_ax / width, 0.92], projection="3d")
+        Collection = Line3DCollection
+    else:
+        ax = fig.add_axes([left / width, 0.55 / height, width_ax / width, 4.6 / height])
+        Collection = LineCollection
+    _limit(ax, limits, zoom=0.8)
+    _axes_label(ax, d)
+    ax.grid(alpha=0.25)
+    links = Collection([], colors="0.35", linewidths=1.1, zorder=2)
+    old = Collection([], colors="tab:red", linewidths=1.0, linestyles=(0, (3, 2)), zorder=2)
+    new = Collection([], colors="tab:red", linewidths=3.5, zorder=3)
+    for c in (links, old, new):
+        ax.add_collection(c)
+    trails = [ax.plot(*[[] for _ in range(d)], color=colours[i], lw=0.8, alpha=0.5, zorder=1)[0] for i in range(n)]
+    dots = [ax.plot(*[[0.0] for _ in range(d)], marker="X" if i in adversaries else "o",
+                    ms=9 if i in adversaries else 7, color=colours[i], mec="k", mew=0.5, ls="none", zorder=4)[0]
+            for i in range(n)]
+    labels = [ax.text(*[0.0] * d, f"  {i}", fontsize=7, color="darkred" if i in adversaries else "k",
+                      va="bottom", zorder=5) for i in range(n)]
+    x0 = (left + width_ax + 0.35) / width
+    where = "in the plane" if d == 2 else "in space"
+    title = f"{summary['scenario']}: {n} agents {where}, {summary.get('detector', '')}"
+    fig.text(x0, 0.97, "\n".join(textwrap.wrap(title, 40)[:2]), fontsize=9, va="top")
+    clock = fig.text(x0, 0.87, "", fontsize=14, family="monospace", va="top")
+    dos_text = fig.text(x0, 0.785, "", fontsize=11, color="darkred", weight="bold", va="top",
+                        bbox=dict(boxstyle="round,pad=0.25", fc="#fbe4e4", ec="darkred"))
+    keys = [Line2D([], [], marker="o", color=colours[min(set(range(n)) - adversaries, default=0)], mec="k",
+                   mew=0.5, ls="none", label="cooperative agent"),
+            Line2D([], [], marker="X", ms=8, color="tab:red", mec="k", mew=0.5, ls="none", label="adversary"),
+            Line2D([], [], color="0.35", lw=1.1, label="link in use"),
+            Line2D([], [], color="tab:red", lw=1.0, ls=(0, (3, 2)), label="isolated link"),
+            Line2D([], [], color="tab:red", lw=3.5, label="just isolated")]
+    fig.legend(handles=keys, loc="upper left", bbox_to_anchor=(x0 - 0.01, 0.72), fontsize=8, frameon=False)
+    fig.text(x0, 0.47, "events", fontsize=9, weight="bold", va="top")
+    lines = [fig.text(x0, 0.43 - 0.042 * k, "", fontsize=8, va="top") for k in range(8)]
+    dos = ", ".join(f"[{a:g}, {b:g})" for a, b in run.windows)
+    fig.text(x0, 0.03, (f"DoS windows {dos} s" if dos else "no DoS window")
+             + ("" if run.events else "\n(no trace.jsonl: links unknown)"), fontsize=8, va="bottom", color="0.3")
+
+    def draw(k):
+        when = run.t[k]
+        pts = positions_at(run, when)
+        links.set_segments([(pts[i], pts[j]) for i, j in links_at(run.network, when)])
+        old.set_segments([(pts[i], pts[j]) for t_cut, (i, j), _ in cut if t_cut <= when + 1e-9])
+        fresh = [(pts[i], pts[j]) for t_cut, (i, j), _ in cut if 0 <= when - t_cut < 0.75]
+        new.set_segments(fresh)
+        first = bisect.bisect_left(run.t, when - trail)
+        for i in range(n):
+            if d == 3:
+                trails[i].set_data_3d(*[s[first:k + 1] for s in run.pos[i]])
+                dots[i].set_data_3d(*[[c] for c in pts[i]])
+                labels[i].set_position_3d(pts[i])
+            else:
+                trails[i].set_data(*[s[first:k + 1] for s in run.pos[i]])
+                dots[i].set_data(*[[c] for c in pts[i]])
+                labels[i].set_position(pts[i])
+        clock.set_text(f"t = {when:5.2f} s")
+        dos = in_dos(run.windows, when)
+        dos_text.set_text("DoS: every link cut" if dos else "")
+        dos_text.set_visible(dos)
+        ax.set_facecolor("#fbe4e4" if dos else "white")
+        past = [e for e in log if e[0] <= when + 1e-9][-len(lines):]
+        for line, k2 in zip(lines, range(len(lines))):
+            if k2 < len(past):
+                t_e, what = past[k2]
+                line.set_text(f"{t_e:5.2f} s  {what}")
+                line.set_color("darkred" if when - t_e < 1.5 else "0.35")
+            else:
+                line.set_text("")
+        return []
+
+    return TeamAnimation(fig, draw, indices)
+
+
+def save_animation(animation, path, fps=20, dpi=100):
+    """Writes a `TeamAnimation` to `path` (.gif with matplotlib's PillowWriter, .mp4 with
+    its FFMpegWriter), whole or not at all; returns [path]."""
+    from matplotlib import animation as writers
+
+    if fps <= 0:
+        raise PlotError(f"--fps {fps}: more than 0")
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".mp4":
+        if not writers.FFMpegWriter.isAvailable():
+            raise PlotError("--animation-format mp4: ffmpeg not found; use gif")
+        writer = writers.FFMpegWriter(fps=fps)
+    elif ext == ".gif":
+        writer = writers.PillowWriter(fps=fps)
+    else:
+        raise PlotError(f"{path}: an animation is a .gif or an .mp4")
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), suffix=ext)
+    os.close(fd)
+    try:
+        # Each frame drawn once (FuncAnimation.save would draw it twice: for the canvas, then
+        # for the writer).
+        with writer.saving(animation.fig, tmp, dpi):
+            for k in animation.frames:
+                animation.draw(k)
+                writer.grab_frame()
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return [path]
 
 
 # ---- the figures of a campaign --------------------------------------------------------

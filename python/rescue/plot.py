@@ -24,8 +24,9 @@ def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, d
     if result._samples is None:
         raise PlotError("the run recorded no samples: run it with samples=dt")
     t = result.times.tolist()
-    pos = result.positions.T.tolist()
-    vel = result.velocities.T.tolist()
+    # figures' series: pos[i] of agent i on a line, pos[i][k] along axis k in R^d
+    pos = result.positions.T.tolist() if result.dimension == 1 else result.positions.transpose(1, 2, 0).tolist()
+    vel = result.velocities.T.tolist() if result.dimension == 1 else result.velocities.transpose(1, 2, 0).tolist()
     windows = figures.dos_windows(result.trace_records(), result.summary["horizon"]) \
         if result._trace_text is not None else []
     rows = None
@@ -34,6 +35,37 @@ def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, d
         rows = list(zip(r["time"], r["detector"], r["neighbour"], r["value"], r["threshold"]))
     report = pe.report if isinstance(pe, PeResult) else pe
     return figures.run_figure(result.summary, t, pos, vel, windows, rows, agent, report)
+
+
+def _team_run(result: RunResult):
+    if result._samples is None or result._trace_text is None:
+        raise PlotError("the run recorded no samples or no trace: run it with samples=dt, trace=True")
+    if result.dimension == 1:
+        raise PlotError("the team's picture is for agents in the plane or in space (dimension 1 here): use plot.run")
+    events = result.trace_records()
+    pos = result.positions.transpose(1, 2, 0).tolist()
+    vel = result.velocities.transpose(1, 2, 0).tolist()
+    rows = None
+    if result._residuals is not None:
+        r = result._residuals
+        rows = list(zip(r["time"], r["detector"], r["neighbour"], r["value"], r["threshold"]))
+    return figures.Run(result.summary, result.dimension, result.times.tolist(), pos, vel,
+                       figures.dos_windows(events, result.summary["horizon"]), rows, events,
+                       figures.network_steps(events))
+
+
+def team(result: RunResult, *, at=None):
+    """Agents in the plane (or in space): trajectories, adversaries marked, and the links
+    in use at the instants ``at`` (default: a few), isolated links drawn apart -- the
+    figure of ``tools/plot run`` for d > 1. Needs ``samples=dt`` and ``trace=True``."""
+    return figures.team_figure(_team_run(result), at)
+
+
+def animation(result: RunResult, path: str, *, fps: int = 20, frames: int = 200):
+    """Writes the team's animation (``tools/plot run --animate``) to ``path`` (.gif, or .mp4
+    where ffmpeg is installed) and returns the path."""
+    figures.save_animation(figures.team_animation(_team_run(result), frames=frames), os.fspath(path), fps=fps)
+    return os.fspath(path)
 
 
 def campaign(out: Union[str, CampaignResult], x: str, y: Optional[str] = None, *, roc: bool = False):

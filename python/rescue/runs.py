@@ -20,9 +20,11 @@ class RunResult:
         fingerprint, provenance, wall time);
     samples
         with ``samples=dt``: a long DataFrame, one row per (time, agent): ``time``,
-        ``agent``, ``position`` (with the formation offset, as the CSV), ``velocity``;
-        ``times``, ``positions`` and ``velocities`` are the same numbers as numpy arrays
-        (shape (K,), (K, N), (K, N)), the CSV's rows;
+        ``agent``, ``position`` (with the formation offset, as the CSV), ``velocity``
+        (in the plane or in space ``position_x``, ``position_y``[, ``position_z``] and
+        the same for ``velocity``); ``times``, ``positions`` and ``velocities`` are the same
+        numbers as numpy arrays (shape (K,), (K, N), (K, N); (K, N, d) for d > 1), the
+        CSV's rows;
     residuals
         with ``residuals=True``: a DataFrame ``time``, ``detector``, ``neighbour``,
         ``value``, ``threshold``, one row per residual test (the CSV's rows);
@@ -82,24 +84,40 @@ class RunResult:
         return self._need(self._samples, ("samples", "samples=dt"))[:, 0]
 
     @property
+    def dimension(self) -> int:
+        """The agents move in R^dimension (1, 2 or 3)."""
+        return self.summary.get("dimension", 1)
+
+    def _state(self, which: int) -> np.ndarray:
+        s, n, d = self._need(self._samples, ("samples", "samples=dt")), self.summary["agents"], self.dimension
+        block = s[:, 1 + which * n * d:1 + (which + 1) * n * d]
+        return block if d == 1 else block.reshape(len(s), n, d)
+
+    @property
     def positions(self) -> np.ndarray:
-        """Positions with the formation offsets, shape (K, N) (read-only)."""
-        s, n = self._need(self._samples, ("samples", "samples=dt")), self.summary["agents"]
-        return s[:, 1:1 + n]
+        """Positions with the formation offsets, shape (K, N), or (K, N, d) in R^d, d > 1
+        (read-only)."""
+        return self._state(0)
 
     @property
     def velocities(self) -> np.ndarray:
-        """Velocities, shape (K, N) (read-only)."""
-        s, n = self._need(self._samples, ("samples", "samples=dt")), self.summary["agents"]
-        return s[:, 1 + n:1 + 2 * n]
+        """Velocities, shape (K, N), or (K, N, d) in R^d, d > 1 (read-only)."""
+        return self._state(1)
 
     @property
     def samples(self) -> pd.DataFrame:
-        """Long format: time, agent, position, velocity; one row per sample and agent."""
-        n = self.summary["agents"]
+        """Long format: time, agent, position, velocity (position_x, position_y, ... in R^d,
+        d > 1); one row per sample and agent."""
+        n, d = self.summary["agents"], self.dimension
         t = self.times
-        return pd.DataFrame({"time": np.repeat(t, n), "agent": np.tile(np.arange(n), len(t)),
-                             "position": self.positions.ravel(), "velocity": self.velocities.ravel()})
+        columns = {"time": np.repeat(t, n), "agent": np.tile(np.arange(n), len(t))}
+        if d == 1:
+            columns.update(position=self.positions.ravel(), velocity=self.velocities.ravel())
+        else:
+            for what, a in (("position", self.positions), ("velocity", self.velocities)):
+                for k in range(d):
+                    columns[f"{what}_{'xyz'[k]}"] = a[:, :, k].ravel()
+        return pd.DataFrame(columns)
 
     @property
     def residuals(self) -> pd.DataFrame:

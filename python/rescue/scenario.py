@@ -148,6 +148,11 @@ class Scenario:
         return self._loaded.agents
 
     @property
+    def dimension(self) -> int:
+        """The agents move in R^dimension: 1 (a line), 2 (the plane) or 3 (space)."""
+        return self._loaded.dimension
+
+    @property
     def horizon(self) -> float:
         """Seconds."""
         return self._loaded.horizon
@@ -163,7 +168,8 @@ class Scenario:
         return self._loaded.sha256
 
     def __repr__(self) -> str:
-        return (f"<rescue.Scenario {self.name!r}: {self.agents} agents, horizon {self.horizon:g} s, "
+        space = "" if self.dimension == 1 else f" in R^{self.dimension}"
+        return (f"<rescue.Scenario {self.name!r}: {self.agents} agents{space}, horizon {self.horizon:g} s, "
                 f"adversaries {self.adversaries}>")
 
 

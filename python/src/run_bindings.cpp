@@ -70,7 +70,8 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
   // stops before the run's state is freed): bench/python/python_bench.py's baseline.
   out["run_scenario_s"] = call_s;
   if (sample_dt > 0) {
-    const auto columns = static_cast<std::size_t>(1 + 2 * sc->simulation->agents());
+    const auto columns =
+        static_cast<std::size_t>(1 + 2 * sc->simulation->agents() * sc->simulation->dimension);
     const std::size_t rows = samples.rows.size() / columns;
     auto flat = to_numpy(std::move(samples.rows));
     out["samples"] = flat.reshape({rows, columns});
@@ -97,6 +98,7 @@ void bind_runs(py::module_& m) {
       .def_property_readonly("file", [](const Scenario& s) { return s.file; })
       .def_property_readonly("sha256", [](const Scenario& s) { return s.sha256; })
       .def_property_readonly("agents", [](const Scenario& s) { return s.simulation->agents(); })
+      .def_property_readonly("dimension", [](const Scenario& s) { return s.simulation->dimension; })
       .def_property_readonly(
           "horizon", [](const Scenario& s) { return events::to_seconds(s.simulation->horizon); })
       .def_property_readonly("adversaries", &Scenario::adversaries)

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -32,10 +33,11 @@ using test_support::planar::RunRecord;
 // signal per axis, a replace-mode attack along a direction, a feedback attack (in R^d it
 // tracks a d-dimensional reference), and 2-hop detectors that isolate.
 json planar_scenario(int d) {
-  const std::vector<std::vector<double>> p0 = {{0.0, 0.3, -0.2}, {1.1, -0.4, 0.5}, {2.0, 0.8, 0.1},
-                                               {2.9, -0.1, -0.6}, {4.2, 0.5, 0.9}, {5.0, -0.7, 0.3}};
-  const std::vector<std::vector<double>> v0 = {{0.2, 0.0, 0.1}, {0.0, -0.1, 0.0}, {-0.3, 0.2, 0.0},
-                                               {0.1, 0.0, -0.2}, {0.0, 0.1, 0.0}, {0.0, 0.0, 0.3}};
+  const std::vector<std::vector<double>> p0 = {{0.0, 0.3, -0.2}, {1.1, -0.4, 0.5},
+                                               {2.0, 0.8, 0.1},  {2.9, -0.1, -0.6},
+                                               {4.2, 0.5, 0.9},  {5.0, -0.7, 0.3}};
+  const std::vector<std::vector<double>> v0 = {{0.2, 0.0, 0.1},  {0.0, -0.1, 0.0}, {-0.3, 0.2, 0.0},
+                                               {0.1, 0.0, -0.2}, {0.0, 0.1, 0.0},  {0.0, 0.0, 0.3}};
   json pos = json::array(), vel = json::array(), off = json::array();
   for (int i = 0; i < 6; ++i) {
     json p = json::array(), v = json::array(), f = json::array();
@@ -64,21 +66,24 @@ json planar_scenario(int d) {
       {"name", "kronecker_" + std::to_string(d)},
       {"horizon", 4.0},
       {"seed", 3},
-      {"agents", {{"count", 6}, {"dimension", d}, {"position", pos}, {"velocity", vel},
-                  {"formation", off}}},
+      {"agents",
+       {{"count", 6}, {"dimension", d}, {"position", pos}, {"velocity", vel}, {"formation", off}}},
       {"control", {{"alpha", 1.2}, {"gamma", 1.8}}},
       {"network",
-       {{"modes", json::array({json{{"edges", {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {0, 2}, {3, 5}}}},
-                               json{{"edges", {{0, 1}, {1, 3}, {2, 3}, {2, 4}, {4, 5}, {1, 5}}}}})},
+       {{"modes",
+         json::array({json{{"edges", {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {0, 2}, {3, 5}}}},
+                      json{{"edges", {{0, 1}, {1, 3}, {2, 3}, {2, 4}, {4, 5}, {1, 5}}}}})},
         {"schedule", {{"kind", "periodic"}, {"dwell", {0.7, 0.45}}}},
         {"dos", {{"windows", json::array({json{{"start", 1.3}, {"end", 1.75}}})}}}}},
-      {"attacks", json::array({json{{"agent", 1}, {"mode", "additive"}, {"start", 0.4},
-                                    {"signal", per_axis}},
-                               json{{"agent", 4}, {"mode", "replace"}, {"start", 0.9},
-                                    {"direction", direction},
-                                    {"signal", {{"kind", "ramp"}, {"slope", 0.6}}}},
-                               json{{"agent", 5}, {"mode", "additive"}, {"start", 2.2},
-                                    {"signal", reference}}})},
+      {"attacks",
+       json::array(
+           {json{{"agent", 1}, {"mode", "additive"}, {"start", 0.4}, {"signal", per_axis}},
+            json{{"agent", 4},
+                 {"mode", "replace"},
+                 {"start", 0.9},
+                 {"direction", direction},
+                 {"signal", {{"kind", "ramp"}, {"slope", 0.6}}}},
+            json{{"agent", 5}, {"mode", "additive"}, {"start", 2.2}, {"signal", reference}}})},
       {"detector",
        {{"kind", "two_hop"},
         {"hv", 1.0},
@@ -89,7 +94,8 @@ json planar_scenario(int d) {
 
 // The Kronecker system as a one-dimensional team (agent i's axis a is agent i d + a),
 // under the network sequence the d-dimensional run used.
-json kronecker_reference(const json& planar, const std::vector<std::pair<double, core::EdgeList>>& steps) {
+json kronecker_reference(const json& planar,
+                         const std::vector<std::pair<double, core::EdgeList>>& steps) {
   const int n = planar["agents"]["count"], d = planar["agents"]["dimension"];
   json pos = json::array(), vel = json::array(), off = json::array();
   for (int i = 0; i < n; ++i)
@@ -118,8 +124,9 @@ json kronecker_reference(const json& planar, const std::vector<std::pair<double,
         double norm = 0;
         for (double u : at["direction"]) norm += u * u;
         const double u = at["direction"][a].get<double>() / std::sqrt(norm);
-        signal = {{"kind", "product"},
-                  {"factors", json::array({json{{"kind", "constant"}, {"value", u}}, at["signal"]})}};
+        signal = {
+            {"kind", "product"},
+            {"factors", json::array({json{{"kind", "constant"}, {"value", u}}, at["signal"]})}};
       } else {
         signal = at["signal"][a];
       }
@@ -132,18 +139,19 @@ json kronecker_reference(const json& planar, const std::vector<std::pair<double,
   json detector = planar["detector"];
   detector["threshold"] = {{"kind", "constant"}, {"value", 1e9}};
   detector["isolate"] = false;
-  return json{{"name", "kronecker_reference"},
-              {"horizon", planar["horizon"]},
-              {"agents", {{"count", n * d}, {"position", pos}, {"velocity", vel}, {"formation", off}}},
-              {"control", planar["control"]},
-              {"network", {{"modes", modes}, {"schedule", {{"kind", "explicit"}, {"switches", switches}}}}},
-              {"attacks", attacks},
-              {"detector", detector}};
+  return json{
+      {"name", "kronecker_reference"},
+      {"horizon", planar["horizon"]},
+      {"agents", {{"count", n * d}, {"position", pos}, {"velocity", vel}, {"formation", off}}},
+      {"control", planar["control"]},
+      {"network", {{"modes", modes}, {"schedule", {{"kind", "explicit"}, {"switches", switches}}}}},
+      {"attacks", attacks},
+      {"detector", detector}};
 }
 
 void expect_close(double got, double want, double tol, const std::string& what) {
-  EXPECT_LE(std::abs(got - want), tol * std::max(1.0, std::abs(want))) << what << ": " << got
-                                                                         << " vs " << want;
+  EXPECT_LE(std::abs(got - want), tol * std::max(1.0, std::abs(want)))
+      << what << ": " << got << " vs " << want;
 }
 
 class Kronecker : public ::testing::TestWithParam<int> {};
@@ -176,7 +184,8 @@ TEST_P(Kronecker, MatchesTheDenseKroneckerSystemWithSwitchingDosAttacksAndDetect
   // reference's agent order, so the rows compare entry by entry.
   ASSERT_EQ(run.samples.rows.size(), ref.samples.rows.size());
   for (std::size_t k = 0; k < run.samples.rows.size(); ++k)
-    expect_close(run.samples.rows[k], ref.samples.rows[k], 1e-10, "sample entry " + std::to_string(k));
+    expect_close(run.samples.rows[k], ref.samples.rows[k], 1e-10,
+                 "sample entry " + std::to_string(k));
 
   // Residual norms: the d per-axis residuals of the reference, combined. Instants at which
   // the network changed are left out: there the reference's switch comes before the tests
@@ -198,8 +207,9 @@ TEST_P(Kronecker, MatchesTheDenseKroneckerSystemWithSwitchingDosAttacksAndDetect
     const auto found = squares.find({t, i, j});
     if (changes.count(t) || found == squares.end()) continue;
     const double norm = std::sqrt(found->second);
-    expect_close(run.residuals.residual[k], norm, 1e-10,
-                 "residual " + std::to_string(i) + "->" + std::to_string(j) + " at " + std::to_string(t));
+    expect_close(
+        run.residuals.residual[k], norm, 1e-10,
+        "residual " + std::to_string(i) + "->" + std::to_string(j) + " at " + std::to_string(t));
     if (norm > run.residuals.threshold[k] && !first_over.count({i, j})) first_over[{i, j}] = t;
     ++compared;
   }
@@ -210,12 +220,51 @@ TEST_P(Kronecker, MatchesTheDenseKroneckerSystemWithSwitchingDosAttacksAndDetect
     const std::pair<int, int> pair{det["detector"], det["suspect"]};
     const double t = det["time"];
     if (changes.count(t)) {
-      EXPECT_TRUE(!first_over.count(pair) || first_over[pair] > t) << pair.first << "->" << pair.second;
+      EXPECT_TRUE(!first_over.count(pair) || first_over[pair] > t)
+          << pair.first << "->" << pair.second;
       continue;
     }
     ASSERT_TRUE(first_over.count(pair)) << pair.first << "->" << pair.second << " at " << t;
     EXPECT_DOUBLE_EQ(first_over[pair], t);
   }
+
+  // crossing_time, the first instant in the last sample period at which the norm reached
+  // the threshold: against the reference's residuals tested every 0.1 ms (the observers are
+  // continuous-time, so only the grid of their tests changes).
+  json fine = reference;
+  fine["detector"]["sample_period"] = 1e-4;
+  const RunRecord dense = test_support::planar::run(fine, 0, core::PropagationMethod::dense);
+  std::map<std::pair<int, int>, std::map<double, double>> fine_norm;  // (i, j) -> t -> |r|^2
+  for (std::size_t k = 0; k < dense.residuals.time.size(); ++k) {
+    const int i = dense.residuals.detector[k], j = dense.residuals.neighbour[k];
+    if (i % d != j % d) continue;
+    const double r = dense.residuals.residual[k];
+    fine_norm[{i / d, j / d}][dense.residuals.time[k]] += r * r;
+  }
+  const double eps = planar["detector"]["threshold"]["value"], period = 0.01;
+  int timed = 0;
+  for (const auto& det : run.summary["detections"]) {
+    const double t = det["time"], crossing = det["crossing_time"];
+    ASSERT_GT(crossing, t - period);
+    ASSERT_LE(crossing, t);
+    std::optional<double> first;  // the first fine test in (t - period, t] above eps
+    for (const auto& [when, square] : fine_norm[{det["detector"], det["suspect"]}])
+      if (when > t - period + 1e-12 && when <= t + 1e-12 && std::sqrt(square) >= eps) {
+        first = when;
+        break;
+      }
+    if (!first && changes.count(t)) {
+      // At a change instant the reference's test of t comes after its switch: the crossing
+      // must lie in the last fine interval before t.
+      EXPECT_GT(crossing, t - 1e-4 - 1e-9) << det.dump();
+      continue;
+    }
+    ASSERT_TRUE(first.has_value()) << det.dump();
+    EXPECT_LE(crossing, *first + 1e-9);
+    EXPECT_GT(crossing, *first - 1e-4 - 1e-9);
+    timed += crossing < t;
+  }
+  EXPECT_GT(timed, 0);  // some crossing fell inside a period, not on its sample
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, Kronecker, ::testing::Values(2, 3));

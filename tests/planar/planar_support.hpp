@@ -29,8 +29,10 @@ inline RunRecord run(const nlohmann::json& scenario, double sample_dt,
   experiments::RunOptions options;
   options.propagation = method;
   options.trace = &trace;
-  options.sample_table = &out.samples;
-  options.sample_dt = events::from_seconds(sample_dt);
+  if (sample_dt > 0) {
+    options.sample_table = &out.samples;
+    options.sample_dt = events::from_seconds(sample_dt);
+  }
   if (sc.detector.observers()) options.residual_table = &out.residuals;
   out.summary = nlohmann::json::parse(experiments::run_scenario(sc, options).dump());
   out.trace = trace.str();

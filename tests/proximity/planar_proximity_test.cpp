@@ -1,0 +1,173 @@
+// Proximity switching in the plane and in space (||p_i - p_j|| < radius) against the
+// independent Dormand-Prince reference (odeint_reference.hpp, extended to R^d): the same
+// link events, pairs and directions, times within 1e-6 s, final states within 1e-6, and
+// samples that change nothing. Cases: randomised teams in R^2 and R^3 with attackers
+// oscillating per axis or along a direction, and a chord across the ball whose entry is
+// known in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "experiments/run/run.hpp"
+#include "odeint_reference.hpp"
+
+using namespace rescue;
+using nlohmann::json;
+
+namespace {
+
+struct LinkEvent {
+  double time;
+  int i, j;
+  bool up;
+};
+
+std::pair<std::vector<LinkEvent>, json> simulate(const json& scenario, events::Time sample_dt = 0) {
+  const experiments::Scenario sc = experiments::parse_scenario(scenario, "<test>", ".");
+  std::ostringstream trace, samples;
+  experiments::RunOptions options;
+  options.trace = &trace;
+  if (sample_dt > 0) {
+    options.samples = &samples;
+    options.sample_dt = sample_dt;
+  }
+  const json summary = json(experiments::run_scenario(sc, options));
+  std::vector<LinkEvent> out;
+  std::istringstream lines(trace.str());
+  for (std::string line; std::getline(lines, line);) {
+    const json e = json::parse(line);
+    const std::string type = e["type"];
+    if (type != "link_up" && type != "link_down") continue;
+    for (const auto& l : e["links"])
+      out.push_back(
+          {e["t_ns"].get<double>() * 1e-9, l[0].get<int>(), l[1].get<int>(), type == "link_up"});
+  }
+  return {out, summary};
+}
+
+void expect_agree(const json& scenario) {
+  const auto [events, summary] = simulate(scenario);
+  const rescue::testing::ReferenceRun ref = rescue::testing::proximity_reference(scenario);
+  const int n = scenario["agents"]["count"], d = scenario["agents"]["dimension"];
+  ASSERT_EQ(ref.dimension, d);
+  ASSERT_EQ(events.size(), ref.events.size()) << scenario.dump();
+  ASSERT_FALSE(ref.events.empty()) << "a case without link events tests nothing";
+  for (std::size_t k = 0; k < ref.events.size(); ++k) {
+    SCOPED_TRACE("event " + std::to_string(k));
+    EXPECT_EQ(events[k].i, ref.events[k].i);
+    EXPECT_EQ(events[k].j, ref.events[k].j);
+    EXPECT_EQ(events[k].up, ref.events[k].up);
+    EXPECT_NEAR(events[k].time, ref.events[k].time, 1e-6);
+  }
+  for (events::Time dt : {700'000, 2'000'000}) {  // readouts change nothing
+    const auto sampled = simulate(scenario, dt).second;
+    EXPECT_EQ(sampled["fingerprint"], summary["fingerprint"]) << dt;
+    EXPECT_EQ(sampled["final_state"].dump(), summary["final_state"].dump()) << dt;
+  }
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < d; ++a) {
+      EXPECT_NEAR(summary["final_state"]["position"][i][a].get<double>(), ref.position[a * n + i],
+                  1e-6)
+          << "agent " << i << " axis " << a;
+      EXPECT_NEAR(summary["final_state"]["velocity"][i][a].get<double>(), ref.velocity[a * n + i],
+                  1e-6)
+          << "agent " << i << " axis " << a;
+    }
+}
+
+json sinusoid(double amplitude, double hz, double phase) {
+  return {{"kind", "sinusoid"}, {"amplitude", amplitude}, {"frequency", hz}, {"phase", phase}};
+}
+
+}  // namespace
+
+TEST(PlanarProximity, RandomTeamsInThePlaneAndInSpaceAgreeWithTheReference) {
+  int cases = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    const int d = seed <= 5 ? 2 : 3, n = 3 + static_cast<int>(seed % 5);
+    json position = json::array(), velocity = json::array();
+    for (int i = 0; i < n; ++i) {
+      json p = json::array(), v = json::array();
+      for (int a = 0; a < d; ++a) {
+        p.push_back((a == 0 ? 0.8 * i : 0.0) + 0.5 * u(rng));
+        v.push_back(0.6 * (u(rng) - 0.5));
+      }
+      position.push_back(p);
+      velocity.push_back(v);
+    }
+    json attacks = json::array();
+    const int attackers = 1 + static_cast<int>(seed % 2);
+    for (int k = 0; k < attackers; ++k) {
+      json attack = {{"agent", k == 0 ? n - 1 : 0},
+                     {"mode", u(rng) < 0.5 ? "replace" : "additive"},
+                     {"start", std::round(0.2e9 * u(rng)) * 1e-9}};
+      auto swing = [&] {
+        const double hz = 1 + 5 * u(rng), omega = 2 * M_PI * hz, amplitude = 0.1 + 0.3 * u(rng);
+        return sinusoid(amplitude * omega * omega, hz, 2 * M_PI * u(rng));
+      };
+      if (u(rng) < 0.5) {  // a signal per axis
+        json per_axis = json::array();
+        for (int a = 0; a < d; ++a) per_axis.push_back(swing());
+        attack["signal"] = per_axis;
+      } else {  // one signal along a direction
+        json direction = json::array();
+        for (int a = 0; a < d; ++a) direction.push_back(u(rng) - 0.5);
+        attack["direction"] = direction;
+        attack["signal"] = swing();
+      }
+      attacks.push_back(attack);
+    }
+    const json s = {
+        {"name", "random_planar"},
+        {"horizon", 2.0},
+        {"agents",
+         {{"count", n}, {"dimension", d}, {"position", position}, {"velocity", velocity}}},
+        {"control", {{"alpha", 0.5 + 3 * u(rng)}, {"gamma", 0.5 + 2.5 * u(rng)}}},
+        {"network", {{"schedule", {{"kind", "proximity"}, {"radius", 1.0}}}}},
+        {"attacks", attacks},
+        {"detector", {{"kind", "none"}}}};
+    expect_agree(s);
+    ++cases;
+  }
+  EXPECT_EQ(cases, 8);
+}
+
+// Agent 1 crosses the plane at speed c along y = b (b < radius) past agent 0 at the origin:
+// it enters the ball when x(t)^2 + b^2 = radius^2, x(t) = x0 + c t, before the link pulls
+// agent 0 at all.
+TEST(PlanarProximity, AChordAcrossTheBallEntersAtTheClosedFormInstant) {
+  for (double b : {0.5, 0.999}) {
+    SCOPED_TRACE("b " + std::to_string(b));
+    const double x0 = -1.5, c = 2.0;
+    const json s = {{"name", "chord"},
+                    {"horizon", 1.5},
+                    {"agents",
+                     {{"count", 2},
+                      {"dimension", 2},
+                      {"position", {{0.0, 0.0}, {x0, b}}},
+                      {"velocity", {{0.0, 0.0}, {c, 0.0}}}}},
+                    {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
+                    {"network", {{"schedule", {{"kind", "proximity"}, {"radius", 1.0}}}}},
+                    {"attacks",
+                     {{{"agent", 1},
+                       {"mode", "replace"},
+                       {"start", 0.0},
+                       {"direction", {1.0, 0.0}},
+                       {"signal", {{"kind", "constant"}, {"value", 0.0}}}}}},
+                    {"detector", {{"kind", "none"}}}};
+    expect_agree(s);
+    const auto events = simulate(s).first;
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_TRUE(events[0].up);
+    const double entry = (-std::sqrt(1.0 - b * b) - x0) / c;
+    // the first nanosecond inside: within one grid step after the exact entry
+    EXPECT_GE(events[0].time, entry - 1e-12);
+    EXPECT_LE(events[0].time, entry + 1.5e-9);
+    EXPECT_FALSE(events[1].up);
+  }
+}
