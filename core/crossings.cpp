@@ -111,6 +111,14 @@ TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h) {
   return f;
 }
 
+TaylorModel shifted(const TaylorModel& f, double s0, double h) {
+  TaylorModel g = f;
+  for (int i = 0; i < g.terms; ++i)
+    for (int k = g.terms - 2; k >= i; --k) g.coef[k] += s0 * g.coef[k + 1];
+  g.error = f.error + kRoundingMargin * (f.magnitude(s0 + h) + g.magnitude(h));
+  return g;
+}
+
 LinearTaylor::LinearTaylor(const Eigen::SparseMatrix<double>& m, const LogNormScaling& scaling,
                            const Eigen::VectorXd& z0)
     : m_(m), scaling_(scaling), coef_(z0.size(), kMaxTaylorOrder + 1), log_norm_(scaling.log_norm) {

@@ -63,6 +63,9 @@ struct TaylorModel {
 TaylorModel linear_combination(const TaylorModel& a, double wa, const TaylorModel& b, double wb,
                                double h);
 TaylorModel product(const TaylorModel& a, const TaylorModel& b, double h);
+// The model of f(s0 + t) over t in [0, h] (s0 + h within f's interval): the polynomial
+// shifted by synthetic division, the error kept and the shift's rounding added.
+TaylorModel shifted(const TaylorModel& f, double s0, double h);
 
 // The Taylor coefficients of every component of z(s) = e^{M s} z0 at s = 0, and a step
 // h with an order K whose remainder bound is small.

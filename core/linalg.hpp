@@ -33,4 +33,9 @@ SymmetricEigen symmetric_eigen(const Eigen::MatrixXd& m, bool vectors);
 Eigen::VectorXd singular_values(const Eigen::MatrixXcd& m);
 Eigen::VectorXd jacobi_singular_values(const Eigen::MatrixXcd& m);
 
+// The largest Euclidean distance between two rows of `points` (0 for fewer than two):
+// exact, with the pairs pruned by their distances to the centroid (|x_i - c| + |x_j - c|
+// bounds |x_i - x_j|), so a clustered team costs far fewer than n^2 / 2 distances.
+double diameter(const Eigen::MatrixXd& points);
+
 }  // namespace rescue::core

@@ -24,7 +24,8 @@ enum class AttackMode { additive, replace };
 // (kp, kv are non-zero only for own-state feedback attacks).
 // In R^d every axis shares exo.S and exo.output (so one plant matrix serves all axes) and
 // starts the exosystem from its own state: axis_initial[a] (empty: exo.initial on the one
-// axis). A law per axis is a stack of the axes' exosystems, each axis starting its own.
+// axis). A law along a direction u is one exosystem started at u_a times its state; a law
+// per axis is a stack of the axes' exosystems, each axis starting its own block.
 struct AttackInput {
   int agent = 0;
   AttackMode mode = AttackMode::additive;

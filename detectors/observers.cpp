@@ -350,7 +350,7 @@ void ObserverDefence::sample(events::Context& c) {
     thresholds_[q] = shared ? common : threshold_at(o, t);
     for (int k = 1; k <= o.model.one_hop; ++k) {
       double r = axis_residual(o, k, 0);
-      if (dims > 1) {  // the Euclidean norm of the per-axis residuals (docs/detection.md)
+      if (dims > 1) {  // the Euclidean norm of the per-axis residuals (docs/model.md)
         double s = r * r;
         for (int a = 1; a < dims; ++a) {
           const double ra = axis_residual(o, k, a);

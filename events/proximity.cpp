@@ -105,6 +105,51 @@ core::EdgeList links_within_radius(const Context& c) {
 
 namespace {
 
+// The first instant n in [1, n_end] at which a pair's link changes in R^d, from its
+// coordinate differences d_q over a step of `steps` ns: f = ||d||^2 - radius^2 reaches 0
+// (a link that is up goes) or -f becomes > 0 (one that is down comes). A square's
+// rounding and error scale with the distances it spans, so a piece of the step whose
+// differences span more than a few radii is first tested as a whole (its range, from the
+// centred form, plus its error on the safe side clears it) and else halved, the models
+// shifted to each half's start: near the radius f then spans about radius^2, not the
+// square of the whole step's travel, and only the pieces near the ball are refined.
+std::optional<std::int64_t> pair_change_in_space(const std::vector<core::TaylorModel>& d,
+                                                 double radius, bool up, std::int64_t n_end,
+                                                 std::int64_t begin, std::int64_t end) {
+  constexpr double kGrid = 1e-9;
+  const double h = static_cast<double>(end - begin) * kGrid;
+  core::TaylorModel f;
+  double span = 0, at_end = 0;  // at_end: ||d||^2 at the piece's last instant
+  for (const core::TaylorModel& x : d) {
+    const core::TaylorModel y =
+        begin == 0 ? x : core::shifted(x, static_cast<double>(begin) * kGrid, h);
+    span = std::max(span, y.magnitude(h));
+    at_end += y.value(h) * y.value(h);
+    f = core::linear_combination(f, 1.0, core::product(y, y, h), 1.0, h);
+  }
+  f.coef[0] -= radius * radius;
+  if (end - begin <= 1 && span > 3 * radius) {
+    // The pair moves more than the radius within this nanosecond: only its one grid
+    // instant counts (what happens between two instants is no event), decided on the
+    // distance itself, whose error is that of d and not |d| times it.
+    if (end > n_end) return std::nullopt;
+    const bool changed = up ? at_end >= radius * radius : at_end < radius * radius;
+    return changed ? std::optional<std::int64_t>(end) : std::nullopt;
+  }
+  if (!up)
+    for (int q = 0; q < f.terms; ++q) f.coef[q] = -f.coef[q];
+  if (span <= 3 * radius) {
+    const auto n = core::first_reach(f, std::min(end, n_end) - begin, kGrid, /*strict=*/!up);
+    return n ? std::optional<std::int64_t>(begin + *n) : std::nullopt;
+  }
+  const auto [lo, hi] = f.range(0.0, h);
+  if (up ? hi + f.error < 0 : hi + f.error <= 0) return std::nullopt;  // f never reaches 0
+  const std::int64_t mid = begin + (end - begin) / 2;
+  if (auto n = pair_change_in_space(d, radius, up, n_end, begin, mid)) return n;
+  if (mid >= n_end) return std::nullopt;
+  return pair_change_in_space(d, radius, up, n_end, mid, end);
+}
+
 // first_proximity_change for agents in R^d: per axis a Taylor model of each coordinate
 // difference on a step every axis certifies, and f = ||d||^2 - radius^2 of the pairs whose
 // distance can reach the radius within the step (agents swept in order of their x).
@@ -168,23 +213,16 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
         const bool up = std::binary_search(base.begin(), base.end(), e);
         const std::array<std::pair<int, double>, 2> weights{
             {{c.layout().position(j), 1.0}, {c.layout().position(i), -1.0}}};
-        core::TaylorModel f;  // ||d||^2 - radius^2
+        std::vector<core::TaylorModel> d;  // the coordinate differences over the step
         for (int q = 0; q < dims; ++q) {
           const auto& formation = c.spec().formation;
-          const core::TaylorModel dq = taylor[q].model(
+          d.push_back(taylor[q].model(
               weights, formation[c.spec().coordinate(j, q)] - formation[c.spec().coordinate(i, q)],
-              h);
-          f = core::linear_combination(f, 1.0, core::product(dq, dq, h), 1.0, h);
+              h));
         }
-        f.coef[0] -= radius * radius;
         const Time limit = first ? *first - at : steps;
-        std::optional<std::int64_t> hit;
-        if (up) {
-          hit = core::first_reach(f, limit, 1e-9, /*strict=*/false);
-        } else {
-          for (int k = 0; k < f.terms; ++k) f.coef[k] = -f.coef[k];
-          hit = core::first_reach(f, limit, 1e-9, /*strict=*/true);
-        }
+        const std::optional<std::int64_t> hit =
+            pair_change_in_space(d, radius, up, limit, 0, steps);
         if (!hit) continue;
         const Time when = at + *hit;
         if (first && when > *first) continue;

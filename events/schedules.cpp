@@ -189,6 +189,31 @@ core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) co
     in.kp = f->kp;
     in.kv = f->kv;
   }
+  if (!a.direction.empty()) {  // one law along u: its exosystem, axis a starting at u_a x0
+    const AttackLaw& law = a.laws[0];
+    if (const auto* sig = std::get_if<core::Signal>(&law)) {
+      in.exo = core::exosystem_at(*sig, s);
+      for (double u : a.direction) in.axis_initial.push_back(u * in.exo.initial);
+      return in;
+    }
+    // Feedback: the reference terms along u, the anchor (p~_i at the start) per axis.
+    const auto& f = std::get<Feedback>(law);
+    const core::Exosystem ff = core::exosystem_at(f.feedforward, s),
+                          pos = core::exosystem_at(f.position, s),
+                          vel = core::exosystem_at(f.velocity, s);
+    in.exo =
+        core::weighted_sum({{1.0, ff},
+                            {f.kp, pos},
+                            {f.kv, vel},
+                            {f.kp, core::exosystem_at(core::Signal{core::Polynomial{{0.0}}}, s)}});
+    for (std::size_t q = 0; q < a.direction.size(); ++q) {
+      Eigen::VectorXd x0(in.exo.dim());
+      x0 << a.direction[q] * ff.initial, a.direction[q] * pos.initial, a.direction[q] * vel.initial,
+          captured_position_[k][q];
+      in.axis_initial.push_back(std::move(x0));
+    }
+    return in;
+  }
   if (a.laws.size() == 1) {
     in.exo = axis_exosystem(a.laws[0], captured_position_[k][0], s);
     return in;

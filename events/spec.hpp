@@ -27,9 +27,12 @@ struct AttackSpec {
   int agent = 0;
   core::AttackMode mode = core::AttackMode::additive;
   Time start = 0;
-  // One law per axis (SimulationSpec::dimension of them), evaluated at s = t - start. A
-  // feedback attack's gains are the same on every axis (kp, kv enter the shared matrix).
+  // One law per axis (SimulationSpec::dimension of them), evaluated at s = t - start; or,
+  // with a direction (a unit vector of R^d, d > 1), one law applied along it: one
+  // exosystem whose state starts on axis a at u_a times its own. A feedback attack's
+  // gains are the same on every axis (kp, kv enter the shared matrix).
   std::vector<AttackLaw> laws;
+  std::vector<double> direction;
 };
 
 struct TopologySpec {

@@ -8,6 +8,7 @@
 
 #include "core/expm.hpp"
 #include "core/input_error.hpp"
+#include "core/linalg.hpp"
 #include "core/plant.hpp"
 #include "core/propagator.hpp"
 #include "core/random.hpp"
@@ -248,4 +249,21 @@ TEST(DensePropagator, RefusesASystemAboveItsLimitBeforeFormingTheMatrix) {
   from.plant = Eigen::VectorXd::Ones(m);
   dense->advance(model, 2, 0.1, from, to);
   EXPECT_NEAR(to.plant[0], std::exp(0.1), 1e-14);
+}
+
+// The pruned diameter against all pairs, on clouds in the plane and in space, clustered
+// and spread, and on the line (max - min, bit for bit).
+TEST(Diameter, IsTheLargestPairwiseDistanceByBruteForce) {
+  RandomStream rng(5, {1});
+  for (int d : {1, 2, 3})
+    for (int n : {0, 1, 2, 7, 300}) {
+      Eigen::MatrixXd p(n, d);
+      for (int i = 0; i < n; ++i)
+        for (int a = 0; a < d; ++a) p(i, a) = (i % 3 == 0 ? 100.0 : 1.0) * (rng.uniform() - 0.5);
+      double brute = 0;
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) brute = std::max(brute, (p.row(i) - p.row(j)).norm());
+      EXPECT_EQ(diameter(p), brute) << d << " " << n;
+      if (d == 1 && n > 0) EXPECT_EQ(diameter(p), p.maxCoeff() - p.minCoeff());
+    }
 }

@@ -81,7 +81,7 @@ struct ResidualSample {
 // The cooperative agents' state at one sample.
 struct StateSample {
   double t = 0;
-  double spread = 0;        // max_ij |p~_i - p~_j| = |p_i - p_j - p*_ij| (widest axis in R^d)
+  double spread = 0;        // max_ij |p~_i - p~_j| = |p_i - p_j - p*_ij| (Euclidean in R^d)
   double speed = 0;         // max_i |v_i| (Euclidean in R^d)
   double disagreement = 0;  // ||[p~ - mean; v - mean]||
 };

@@ -9,6 +9,7 @@
 
 #include "core/convergence_bounds.hpp"
 
+#include "core/linalg.hpp"
 #include "experiments/checks/parts.hpp"
 #include "experiments/run/assembly.hpp"
 #include "experiments/run/theorem_threshold.hpp"
@@ -48,18 +49,22 @@ class Recorder final : public events::Participant {
     const int n = static_cast<int>(coop.size());
     StateSample s;
     s.t = t;
-    // In R^d: the widest axis's spread, the fastest agent's speed, and the disagreement
-    // over every axis (the Kronecker system's 2-norm); with one axis the scalar values.
+    // In R^d: the diameter of the positions, the fastest agent's speed, and the
+    // disagreement over every axis (the Kronecker system's 2-norm); with one axis the
+    // scalar values.
     Eigen::VectorXd p(n), v(n), speed2 = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd points(n, c.dimension());
     double disagreement2 = 0;
     for (int a = 0; a < c.dimension(); ++a) {
       for (int k = 0; k < n; ++k) p[k] = c.position(coop[k], a), v[k] = c.velocity(coop[k], a);
-      s.spread = std::max(s.spread, n ? p.maxCoeff() - p.minCoeff() : 0.0);
+      if (c.dimension() == 1) s.spread = n ? p.maxCoeff() - p.minCoeff() : 0.0;
+      points.col(a) = p;
       speed2.array() += v.array().square();
       p.array() -= p.mean();
       v.array() -= v.mean();
       disagreement2 += p.squaredNorm() + v.squaredNorm();
     }
+    if (c.dimension() > 1) s.spread = core::diameter(points);
     s.speed = n ? std::sqrt(speed2.maxCoeff()) : 0.0;
     s.disagreement = std::sqrt(disagreement2);
     out_.states.push_back(s);

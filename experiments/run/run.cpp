@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/linalg.hpp"
 #include "events/schedules.hpp"
 #include "experiments/run/assembly.hpp"
 #include "experiments/run/trace.hpp"
@@ -88,18 +89,14 @@ ordered_json outcome(const Scenario& sc, const events::Context& c,
         hi = std::max(hi, c.position(i));
       }
   } else {  // in R^d: the diameter of the cooperative agents' p - p*
-    lo = 0;
-    hi = 0;
+    std::vector<int> coop;
     for (int i = 0; i < n; ++i)
-      for (int k = i + 1; k < n && !spec.malicious(i); ++k) {
-        if (spec.malicious(k)) continue;
-        double s = 0;
-        for (int a = 0; a < c.dimension(); ++a) {
-          const double x = c.position(i, a) - c.position(k, a);
-          s += x * x;
-        }
-        hi = std::max(hi, std::sqrt(s));
-      }
+      if (!spec.malicious(i)) coop.push_back(i);
+    Eigen::MatrixXd points(coop.size(), c.dimension());
+    for (std::size_t k = 0; k < coop.size(); ++k)
+      for (int a = 0; a < c.dimension(); ++a) points(k, a) = c.position(coop[k], a);
+    lo = 0;
+    hi = core::diameter(points);
   }
   j["detections"] = detections;
   j["isolated_links"] = isolated;

@@ -180,13 +180,18 @@ std::vector<double> read_direction(const JsonReader& r, int d) {
     r.fail("expected a direction of " + std::to_string(d) + " numbers (agents.dimension is " +
            std::to_string(d) + ")");
   std::vector<double> u(d);
-  double norm = 0;
+  double top = 0;
   for (int a = 0; a < d; ++a) {
     u[a] = r[a].number(-kMaxMagnitude, kMaxMagnitude);
-    norm += u[a] * u[a];
+    top = std::max(top, std::abs(u[a]));
+  }
+  if (!(top > 0)) r.fail("expected a direction of non-zero length");
+  double norm = 0;  // of u / top: no underflow for [1e-200, 0]
+  for (double& x : u) {
+    x /= top;
+    norm += x * x;
   }
   norm = std::sqrt(norm);
-  if (!(norm > 0)) r.fail("expected a direction of non-zero length");
   for (double& x : u) x /= norm;
   return u;
 }
@@ -266,17 +271,16 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
         zda->push_back({k, read_zda(sig, static_cast<int>(spec.topology.modes.size())), sig,
                         u.value_or(std::vector<double>{1.0})});
         // built once the detector is known
-        at.laws.assign(d, core::Signal{core::Polynomial{{0.0}}});
+        at.laws.assign(1, core::Signal{core::Polynomial{{0.0}}});
       } else {
         const events::AttackLaw law = has_kind(sig, "feedback")
                                           ? events::AttackLaw{read_feedback(sig, base_dir, horizon)}
                                           : events::AttackLaw{read_signal(sig, base_dir, horizon)};
-        if (u && d == 1 && (*u)[0] == 1.0)
-          at.laws.push_back(law);  // [1] (or [+x]) is the signal itself
-        else if (u)
-          at.laws = along(law, *u);
-        else
-          at.laws.push_back(law);
+        at.laws.push_back(law);
+        if (u && d > 1)
+          at.direction = *u;
+        else if (u && (*u)[0] != 1.0)
+          at.laws = along(law, *u);  // [-1] on the line; [1] is the signal itself
       }
     }
     out.push_back(std::move(at));

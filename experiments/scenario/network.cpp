@@ -1,6 +1,7 @@
 // The "network" part of a scenario: modes, schedule, DoS, packet loss.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
@@ -58,7 +59,10 @@ namespace {
 // expected number of links is checked against kMaxEdges before generating.
 // The pairs of agents within `radius` (<=, as graph::random_geometric links) at their
 // initial positions in R^d: sorted along the first axis, each looks only as far as radius.
-core::EdgeList geometric_on_agents(const events::SimulationSpec& spec, double radius) {
+// None once there are more than `cap` (checked as they are found: a clump of agents
+// cannot exhaust memory first).
+std::optional<core::EdgeList> geometric_on_agents(const events::SimulationSpec& spec, double radius,
+                                                  std::size_t cap) {
   const int n = spec.agents(), d = spec.dimension;
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
@@ -72,7 +76,10 @@ core::EdgeList geometric_on_agents(const events::SimulationSpec& spec, double ra
         const double dx = x(order[q], a) - x(order[p], a);
         s += dx * dx;
       }
-      if (s <= radius * radius) edges.emplace_back(order[p], order[q]);
+      if (s <= radius * radius) {
+        if (edges.size() >= cap) return std::nullopt;
+        edges.emplace_back(order[p], order[q]);
+      }
     }
   core::normalize(edges);
   return edges;
@@ -111,15 +118,23 @@ core::EdgeList generate_mode(const JsonReader& g, const events::SimulationSpec& 
     if (kind == "random_geometric") {
       only({"kind", "radius", "seed", "points"});
       const double radius = g.at("radius").number(0, 2);
-      within(std::min(1.0, 3.14159265358979 * radius * radius) * pairs);
       // "points": "agents" links the team at its own initial positions (in R^d; with
       // agents.position {"generate": "unit_cube"} the random geometric graph of the
       // team); "own" (the default) draws the generator's points in the unit square.
       if (g.has("points") && g.at("points").one_of({"own", "agents"}) == "agents") {
         if (g.has("seed"))
           g.at("seed").fail("expected no seed with \"points\": \"agents\" (no points are drawn)");
-        return geometric_on_agents(spec, radius);
+        // The links counted as they are found (the positions are arbitrary: no estimate).
+        const std::size_t cap = std::min<std::size_t>(
+            kMaxEdges, kMaxTotalLinks - std::min(kMaxTotalLinks, links_before));
+        auto edges = geometric_on_agents(spec, radius, cap);
+        if (!edges)
+          g.fail("links more than " + std::to_string(cap) + " pairs of agents at radius " +
+                 std::to_string(radius) + " (the limit of " + std::to_string(kMaxEdges) +
+                 " links per mode and " + std::to_string(kMaxTotalLinks) + " over all modes)");
+        return *edges;
       }
+      within(std::min(1.0, 3.14159265358979 * radius * radius) * pairs);
       return graph::random_geometric(n, radius, seed).edges;
     }
     if (kind == "random_regular") {

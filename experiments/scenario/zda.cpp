@@ -123,15 +123,14 @@ void build_zda(const std::vector<ZdaUse>& uses, detectors::DetectorSpec::Kind de
   const std::vector<double>& u = first.direction;
   for (std::size_t k = 0; k < uses.size(); ++k) {
     const int a = attackers[k];
-    auto& laws = spec.attacks[uses[k].attack].laws;
-    laws.clear();
     for (int q = 0; q < spec.dimension; ++q) {
-      const double w = u[q];
       const int at = spec.coordinate(a, q);
-      spec.position[at] += w * x0(a).real();
-      spec.velocity[at] += w * x0(n + a).real();
-      laws.push_back(exponential_mode(w * u0(static_cast<Eigen::Index>(k)), lambda));
+      spec.position[at] += u[q] * x0(a).real();
+      spec.velocity[at] += u[q] * x0(n + a).real();
     }
+    events::AttackSpec& attack = spec.attacks[uses[k].attack];
+    attack.laws = {exponential_mode(u0(static_cast<Eigen::Index>(k)), lambda)};
+    if (spec.dimension > 1) attack.direction = u;
   }
 }
 

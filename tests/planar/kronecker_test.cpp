@@ -56,12 +56,26 @@ json planar_scenario(int d) {
   per_axis.erase(per_axis.begin() + d, per_axis.end());
   json direction = json::array({1.0, -2.0, 0.5});
   direction.erase(direction.begin() + d, direction.end());
+  // The feedback attack: a reference per axis in the plane, one along a direction in space.
   json reference = json::array();
   for (int a = 0; a < d; ++a)
     reference.push_back(json{{"kind", "feedback"},
                              {"kp", 2.0},
                              {"kv", 1.5},
                              {"position", {{"kind", "ramp"}, {"slope", 0.2 * (a + 1)}}}});
+  json tracking = {{"agent", 5}, {"mode", "additive"}, {"start", 2.2}, {"signal", reference}};
+  if (d == 3)
+    tracking = {
+        {"agent", 5},
+        {"mode", "additive"},
+        {"start", 2.2},
+        {"direction", {0.3, 1.0, -0.6}},
+        {"signal",
+         {{"kind", "feedback"},
+          {"kp", 2.0},
+          {"kv", 1.5},
+          {"position", {{"kind", "ramp"}, {"slope", 0.5}}},
+          {"feedforward", {{"kind", "sinusoid"}, {"amplitude", 0.4}, {"frequency", 1.1}}}}}};
   return json{
       {"name", "kronecker_" + std::to_string(d)},
       {"horizon", 4.0},
@@ -76,14 +90,13 @@ json planar_scenario(int d) {
         {"schedule", {{"kind", "periodic"}, {"dwell", {0.7, 0.45}}}},
         {"dos", {{"windows", json::array({json{{"start", 1.3}, {"end", 1.75}}})}}}}},
       {"attacks",
-       json::array(
-           {json{{"agent", 1}, {"mode", "additive"}, {"start", 0.4}, {"signal", per_axis}},
-            json{{"agent", 4},
-                 {"mode", "replace"},
-                 {"start", 0.9},
-                 {"direction", direction},
-                 {"signal", {{"kind", "ramp"}, {"slope", 0.6}}}},
-            json{{"agent", 5}, {"mode", "additive"}, {"start", 2.2}, {"signal", reference}}})},
+       json::array({json{{"agent", 1}, {"mode", "additive"}, {"start", 0.4}, {"signal", per_axis}},
+                    json{{"agent", 4},
+                         {"mode", "replace"},
+                         {"start", 0.9},
+                         {"direction", direction},
+                         {"signal", {{"kind", "ramp"}, {"slope", 0.6}}}},
+                    tracking})},
       {"detector",
        {{"kind", "two_hop"},
         {"hv", 1.0},
@@ -124,9 +137,17 @@ json kronecker_reference(const json& planar,
         double norm = 0;
         for (double u : at["direction"]) norm += u * u;
         const double u = at["direction"][a].get<double>() / std::sqrt(norm);
-        signal = {
-            {"kind", "product"},
-            {"factors", json::array({json{{"kind", "constant"}, {"value", u}}, at["signal"]})}};
+        auto times_u = [u](const json& x) {
+          return json{{"kind", "product"},
+                      {"factors", json::array({json{{"kind", "constant"}, {"value", u}}, x})}};
+        };
+        signal = at["signal"];
+        if (signal["kind"] == "feedback") {  // the reference terms along u
+          for (const char* part : {"position", "velocity", "feedforward"})
+            if (signal.contains(part)) signal[part] = times_u(signal[part]);
+        } else {
+          signal = times_u(signal);
+        }
       } else {
         signal = at["signal"][a];
       }

@@ -171,3 +171,47 @@ TEST(PlanarProximity, AChordAcrossTheBallEntersAtTheClosedFormInstant) {
     EXPECT_FALSE(events[1].up);
   }
 }
+
+// Review cases: a pass far faster than the radius (1e6 m/s through a 1 m ball, one step
+// of the whole 2 s), a pass-by of a 1 um ball at half its radius, and a pass through a
+// 1 um ball within one nanosecond (only its grid instant counts: at t = 1 s it is inside). The
+// squared distance over such a step spans 1e12 m^2; it is followed piece by piece, so both are
+// found, at the closed-form instants (both agents drop the protocol: straight lines).
+TEST(PlanarProximity, FastPassesThroughAndBesideTheBallAreFound) {
+  auto still = [](int agent) {
+    return json{{"agent", agent},
+                {"mode", "replace"},
+                {"start", 0.0},
+                {"direction", {1.0, 0.0}},
+                {"signal", {{"kind", "constant"}, {"value", 0.0}}}};
+  };
+  auto pass = [&](double x0, double y0, double vx, double vy, double radius) {
+    return json{{"name", "pass"},
+                {"horizon", 2.0},
+                {"agents",
+                 {{"count", 3},
+                  {"dimension", 2},  // agent 2: far away, cooperative
+                  {"position", {{0.0, 0.0}, {x0, y0}, {1e9, 1e9}}},
+                  {"velocity", {{0.0, 0.0}, {vx, vy}, {0.0, 0.0}}}}},
+                {"control", {{"alpha", 1.0}, {"gamma", 2.0}}},
+                {"network", {{"schedule", {{"kind", "proximity"}, {"radius", radius}}}}},
+                {"attacks", {still(0), still(1)}},
+                {"detector", {{"kind", "none"}}}};
+  };
+  struct Case {
+    json scenario;
+    double entry, exit;
+  };
+  const double half = std::sqrt(1e-12 - 0.25e-12);  // the chord's half length at offset r/2
+  for (const Case& k : {Case{pass(-1e6, 0.0, 1e6, 0.0, 1.0), 1.0 - 1e-6, 1.0 + 1e-6},
+                        Case{pass(5e-7, -1.0, 0.0, 1.0, 1e-6), 1.0 - half, 1.0 + half},
+                        // through a 1 um ball at 1e6 m/s: inside for 2 ps, at t = 1 s exactly
+                        Case{pass(-1e6, 0.0, 1e6, 0.0, 1e-6), 1.0, 1.0 + 1e-9}}) {
+    const auto events = simulate(k.scenario).first;
+    ASSERT_EQ(events.size(), 2u) << k.scenario.dump();
+    EXPECT_TRUE(events[0].up);
+    EXPECT_FALSE(events[1].up);
+    EXPECT_NEAR(events[0].time, k.entry, 2e-9);
+    EXPECT_NEAR(events[1].time, k.exit, 2e-9);
+  }
+}
