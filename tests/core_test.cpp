@@ -264,6 +264,8 @@ TEST(Diameter, IsTheLargestPairwiseDistanceByBruteForce) {
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) brute = std::max(brute, (p.row(i) - p.row(j)).norm());
       EXPECT_EQ(diameter(p), brute) << d << " " << n;
-      if (d == 1 && n > 0) EXPECT_EQ(diameter(p), p.maxCoeff() - p.minCoeff());
+      if (d == 1 && n > 0) {
+        EXPECT_EQ(diameter(p), p.maxCoeff() - p.minCoeff());
+      }
     }
 }

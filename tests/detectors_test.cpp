@@ -199,7 +199,8 @@ TEST(Observer, AllSamplesOfAnInstantAreTestedBeforeAnyIsolation) {
   // its residual zeroed, hiding the attack at that instant.
   Harness h{spec_for(3, {{{0, 1}, {1, 2}}}, {4.0}, 4.0), two_hop(0.05)};
   h.spec->position = {0, 0, 0};
-  h.spec->attacks = {{1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{1.0}}}}}};
+  h.spec->attacks = {
+      {1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{1.0}}}}, {}}};
   h.run();
   const auto& d = h.defence->detections();
   ASSERT_EQ(d.size(), 2u);
@@ -219,7 +220,7 @@ TEST(Observer, CrossingTimeIsTheRootOfTheClosedFormResidual) {
   Harness h{spec_for(2, {{{0, 1}}}, {3.0}, 3.0), two_hop(0.02)};
   h.spec->position = {0, 0};
   h.spec->attacks = {
-      {1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0, 1.0}}}}}};
+      {1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0, 1.0}}}}, {}}};
   h.run();
   ASSERT_EQ(h.defence->detections().size(), 1u);
   const double tc = h.defence->detections()[0].crossing_time;
@@ -277,7 +278,8 @@ TEST(Observer, IncrementalReconfigurationMatchesRecomputingEveryModel) {
     auto spec = spec_for(12, modes, {0.3, 0.2, 0.25, 0.4}, 6.0);
     spec->dos.windows = {{from_seconds(1.0), from_seconds(1.7), {modes[0][0], modes[1][1]}},
                          {from_seconds(3.05), from_seconds(3.5), {}}};
-    spec->attacks = {{11, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0}}}}}};
+    spec->attacks = {
+        {11, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{0.0}}}}, {}}};
     DetectorSpec d = two_hop();
     d.kind = kind;
     Harness h{spec, d};

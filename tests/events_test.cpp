@@ -135,7 +135,8 @@ TEST(Exactness, RampAttackOnTwoAgentsMatchesHandDerivedClosedForm) {
   auto spec = spec_for(2, {{0, 1}}, T);
   spec->position = {1.0, -0.5};
   spec->velocity = {0.3, 0.1};
-  spec->attacks = {{1, core::AttackMode::additive, 0, {core::Signal{core::Polynomial{{0.0, a}}}}}};
+  spec->attacks = {
+      {1, core::AttackMode::additive, 0, {core::Signal{core::Polynomial{{0.0, a}}}}, {}}};
   Outcome r = simulate(spec);
   const double S0 = 0.5, V0 = 0.4, D0 = 1.5, W0 = 0.2;
   const double C2 = -(V0 + a / (g * g)) / g, C1 = S0 - C2;
@@ -153,7 +154,8 @@ TEST(Exactness, ReplaceAttackerIsAnUndampedDoubleIntegrator) {
   spec->attacks = {{2,
                     core::AttackMode::replace,
                     from_seconds(1.25),
-                    {core::Signal{core::Polynomial{{0.2, 0.5}}}}}};
+                    {core::Signal{core::Polynomial{{0.2, 0.5}}}},
+                    {}}};
   Outcome r = simulate(spec);
   // Before 1.25 s agent 2 follows consensus; after, p'' = 0.2 + 0.5 s exactly.
   Recorder::Row at_start;
@@ -174,7 +176,7 @@ TEST(Exactness, FeedbackAttackTracksItsReferenceExactly) {
   events::Feedback fb{1.5, 0.7, core::Signal{core::Sinusoid{A, f, 0}},
                       core::Signal{core::Sinusoid{A * w, f, std::numbers::pi / 2}},
                       core::Signal{core::Sinusoid{-A * w * w, f, 0}}};
-  spec->attacks = {{1, core::AttackMode::replace, 0, {fb}}};
+  spec->attacks = {{1, core::AttackMode::replace, 0, {fb}, {}}};
   Outcome r = simulate(spec);
   EXPECT_NEAR(r.p[1], 2.0 + A * std::sin(w * 9.0), 1e-11);
   EXPECT_NEAR(r.v[1], A * w * std::cos(w * 9.0), 1e-11);
@@ -183,7 +185,7 @@ TEST(Exactness, FeedbackAttackTracksItsReferenceExactly) {
 TEST(Exactness, SampledSignalIsPiecewiseLinearWithAnEventPerSample) {
   auto spec = spec_for(1, {}, 3.0);
   core::Samples s{{0.0, 1.0, 2.0}, {1.0, -1.0, 0.5}};
-  spec->attacks = {{0, core::AttackMode::replace, 0, {core::Signal{s}}}};
+  spec->attacks = {{0, core::AttackMode::replace, 0, {core::Signal{s}}, {}}};
   Outcome r = simulate(spec);
   // Integrate u twice by hand: segments u = 1 - 2s on [0,1), u = -1 + 1.5 (s-1) on [1,2), 0.5
   // after.
@@ -303,7 +305,7 @@ TEST(Schedules, ProximityCrossingIsFoundOnTheClosedFormTrajectory) {
   auto spec = spec_for(2, {}, 4.0);
   spec->topology = {events::TopologySpec::Kind::proximity, {}, {}, {}, 1.0};
   spec->position = {0.0, 3.0};
-  spec->attacks = {{1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{-0.5}}}}}};
+  spec->attacks = {{1, core::AttackMode::replace, 0, {core::Signal{core::Polynomial{{-0.5}}}}, {}}};
   Outcome r = simulate(spec);
   ASSERT_EQ(r.counts["link_up"], 1);
   double t_up = -1;
