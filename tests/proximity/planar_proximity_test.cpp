@@ -12,40 +12,14 @@
 
 #include "experiments/run/run.hpp"
 #include "odeint_reference.hpp"
+#include "simulated_links.hpp"
 
 using namespace rescue;
 using nlohmann::json;
 
 namespace {
 
-struct LinkEvent {
-  double time;
-  int i, j;
-  bool up;
-};
-
-std::pair<std::vector<LinkEvent>, json> simulate(const json& scenario, events::Time sample_dt = 0) {
-  const experiments::Scenario sc = experiments::parse_scenario(scenario, "<test>", ".");
-  std::ostringstream trace, samples;
-  experiments::RunOptions options;
-  options.trace = &trace;
-  if (sample_dt > 0) {
-    options.samples = &samples;
-    options.sample_dt = sample_dt;
-  }
-  const json summary = json(experiments::run_scenario(sc, options));
-  std::vector<LinkEvent> out;
-  std::istringstream lines(trace.str());
-  for (std::string line; std::getline(lines, line);) {
-    const json e = json::parse(line);
-    const std::string type = e["type"];
-    if (type != "link_up" && type != "link_down") continue;
-    for (const auto& l : e["links"])
-      out.push_back(
-          {e["t_ns"].get<double>() * 1e-9, l[0].get<int>(), l[1].get<int>(), type == "link_up"});
-  }
-  return {out, summary};
-}
+using rescue::testing::simulate;
 
 void expect_agree(const json& scenario) {
   const auto [events, summary] = simulate(scenario);
@@ -62,7 +36,7 @@ void expect_agree(const json& scenario) {
     EXPECT_NEAR(events[k].time, ref.events[k].time, 1e-6);
   }
   for (events::Time dt : {700'000, 2'000'000}) {  // readouts change nothing
-    const auto sampled = simulate(scenario, dt).second;
+    const auto sampled = simulate(scenario, dt).summary;
     EXPECT_EQ(sampled["fingerprint"], summary["fingerprint"]) << dt;
     EXPECT_EQ(sampled["final_state"].dump(), summary["final_state"].dump()) << dt;
   }
@@ -161,7 +135,7 @@ TEST(PlanarProximity, AChordAcrossTheBallEntersAtTheClosedFormInstant) {
                        {"signal", {{"kind", "constant"}, {"value", 0.0}}}}}},
                     {"detector", {{"kind", "none"}}}};
     expect_agree(s);
-    const auto events = simulate(s).first;
+    const auto events = simulate(s).events;
     ASSERT_EQ(events.size(), 2u);
     EXPECT_TRUE(events[0].up);
     const double entry = (-std::sqrt(1.0 - b * b) - x0) / c;
@@ -207,7 +181,7 @@ TEST(PlanarProximity, FastPassesThroughAndBesideTheBallAreFound) {
                         Case{pass(5e-7, -1.0, 0.0, 1.0, 1e-6), 1.0 - half, 1.0 + half},
                         // through a 1 um ball at 1e6 m/s: inside for 2 ps, at t = 1 s exactly
                         Case{pass(-1e6, 0.0, 1e6, 0.0, 1e-6), 1.0, 1.0 + 1e-9}}) {
-    const auto events = simulate(k.scenario).first;
+    const auto events = simulate(k.scenario).events;
     ASSERT_EQ(events.size(), 2u) << k.scenario.dump();
     EXPECT_TRUE(events[0].up);
     EXPECT_FALSE(events[1].up);

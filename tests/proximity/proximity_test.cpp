@@ -14,47 +14,15 @@
 
 #include "experiments/run/run.hpp"
 #include "odeint_reference.hpp"
+#include "simulated_links.hpp"
 #include "support.hpp"
 
 using namespace rescue;
 using nlohmann::json;
+using rescue::testing::simulate;
+using rescue::testing::Simulated;
 
 namespace {
-
-struct LinkEvent {
-  double time;
-  int i, j;
-  bool up;
-};
-
-struct Simulated {
-  std::vector<LinkEvent> events;
-  json summary;
-};
-
-// With `sample_dt` > 0 the run also writes samples (readouts, which change nothing).
-Simulated simulate(const json& scenario, events::Time sample_dt = 0) {
-  const experiments::Scenario sc =
-      experiments::parse_scenario(scenario, "<test>", std::filesystem::current_path());
-  std::ostringstream trace, samples;
-  experiments::RunOptions options;
-  options.trace = &trace;
-  if (sample_dt > 0) {
-    options.samples = &samples;
-    options.sample_dt = sample_dt;
-  }
-  Simulated out{{}, json(experiments::run_scenario(sc, options))};
-  std::istringstream lines(trace.str());
-  for (std::string line; std::getline(lines, line);) {
-    const json e = json::parse(line);
-    const std::string type = e["type"];
-    if (type != "link_up" && type != "link_down") continue;
-    for (const auto& l : e["links"])
-      out.events.push_back(
-          {e["t_ns"].get<double>() * 1e-9, l[0].get<int>(), l[1].get<int>(), type == "link_up"});
-  }
-  return out;
-}
 
 void expect_agree(const json& scenario, double time_tol = 1e-6, double state_tol = 1e-6) {
   const Simulated sim = simulate(scenario);
