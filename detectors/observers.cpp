@@ -188,6 +188,25 @@ core::TaylorModel ObserverDefence::threshold_model(const Observer& o, double at,
   return f;
 }
 
+// Only segments since the last re-initialisation share the current node order; the
+// theorem's threshold holds its current form only since the last model change.
+events::Time ObserverDefence::crossing_origin(const Observer& o) const {
+  return detector_.threshold.kind == Threshold::Kind::theorem
+             ? std::max(o.reset_time, events::from_seconds(o.theorem.t_k))
+             : o.reset_time;
+}
+
+ObserverDefence::ResidualView ObserverDefence::residual_view(const events::Context& c,
+                                                             const events::Segment& seg,
+                                                             const Observer& o, int k) const {
+  ResidualView v;
+  v.m = core::joint_matrix(*seg.model, o.block);
+  v.scaling = core::balanced_log_norm(v.m);
+  v.residual = {{{c.layout().position(o.model.nodes[k]), 1.0}, {seg.model->plant_dim() + k, -1.0}}};
+  v.widest_scale = std::max(v.scaling.d[v.residual[0].first], v.scaling.d[v.residual[1].first]);
+  return v;
+}
+
 // The first instant in (t - period, t], after the last reset, at which the noise-free
 // |r| reaches eps: certified on each segment of the period in turn (core/crossings.hpp),
 // however many there are.
@@ -195,22 +214,11 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
                                       events::Time t) const {
   if (c.dimension() > 1) return crossing_time_of_norm(c, o, k, t);
   constexpr double kGrid = 1e-9;
-  const int j = o.model.nodes[k];
-  const events::Time previous = t - detector_.sample_period;
-  // Only segments since the last re-initialisation share the current node order; the
-  // theorem's threshold holds its current form only since the last model change.
-  const events::Time origin = detector_.threshold.kind == Threshold::Kind::theorem
-                                  ? std::max(o.reset_time, events::from_seconds(o.theorem.t_k))
-                                  : o.reset_time;
+  const events::Time previous = t - detector_.sample_period, origin = crossing_origin(o);
   for (const auto& seg : c.recent_segments()) {
     if (seg.end <= previous || seg.start < origin) continue;
-    const int np = seg.model->plant_dim();
-    const std::array<std::pair<int, double>, 2> residual{
-        {{c.layout().position(j), 1.0}, {np + k, -1.0}}};
-    const Eigen::SparseMatrix<double> m = core::joint_matrix(*seg.model, o.block);
-    const core::LogNormScaling scaling = core::balanced_log_norm(m);
-    const double widest_scale =
-        std::max(scaling.d[residual[0].first], scaling.d[residual[1].first]);
+    const ResidualView view = residual_view(c, seg, o, k);
+    const auto& [m, scaling, residual, widest_scale] = view;
     const core::ExpmAction advance(m);
     const std::int64_t last = seg.end - seg.start;
     std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);
@@ -251,20 +259,12 @@ double ObserverDefence::crossing_time(const events::Context& c, const Observer& 
 double ObserverDefence::crossing_time_of_norm(const events::Context& c, const Observer& o, int k,
                                               events::Time t) const {
   constexpr double kGrid = 1e-9;
-  const int j = o.model.nodes[k], dims = c.dimension();
-  const events::Time previous = t - detector_.sample_period;
-  const events::Time origin = detector_.threshold.kind == Threshold::Kind::theorem
-                                  ? std::max(o.reset_time, events::from_seconds(o.theorem.t_k))
-                                  : o.reset_time;
+  const int dims = c.dimension();
+  const events::Time previous = t - detector_.sample_period, origin = crossing_origin(o);
   for (const auto& seg : c.recent_segments()) {
     if (seg.end <= previous || seg.start < origin) continue;
-    const int np = seg.model->plant_dim();
-    const std::array<std::pair<int, double>, 2> residual{
-        {{c.layout().position(j), 1.0}, {np + k, -1.0}}};
-    const Eigen::SparseMatrix<double> m = core::joint_matrix(*seg.model, o.block);
-    const core::LogNormScaling scaling = core::balanced_log_norm(m);
-    const double widest_scale =
-        std::max(scaling.d[residual[0].first], scaling.d[residual[1].first]);
+    const ResidualView view = residual_view(c, seg, o, k);
+    const auto& [m, scaling, residual, widest_scale] = view;
     const core::ExpmAction advance(m);
     const std::int64_t last = seg.end - seg.start;
     std::int64_t at = std::max<events::Time>(0, previous + 1 - seg.start);

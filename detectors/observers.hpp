@@ -2,6 +2,7 @@
 // Algorithm 1: every cooperative agent runs a local observer (2-hop or 1-hop),
 // tests the residual of each 1-hop neighbour against a threshold at its sample
 // instants, and cuts the link to any neighbour it flags.
+#include <array>
 #include <functional>
 #include <map>
 #include <set>
@@ -49,6 +50,18 @@ class ObserverDefence final : public Defence {
 
   std::vector<int> affected_agents(const core::EdgeList& before, const core::EdgeList& after,
                                    const std::vector<std::vector<int>>& adjacency) const;
+  // What crossing_time needs of a propagated segment for neighbour k's residual: the
+  // observer's joint view, its balanced scaling, the residual's two entries and the
+  // larger of their scales.
+  struct ResidualView {
+    Eigen::SparseMatrix<double> m;
+    core::LogNormScaling scaling;
+    std::array<std::pair<int, double>, 2> residual;
+    double widest_scale = 0;
+  };
+  ResidualView residual_view(const events::Context& c, const events::Segment& seg,
+                             const Observer& o, int k) const;
+  events::Time crossing_origin(const Observer& o) const;  // crossings are looked for after it
   double crossing_time(const events::Context& c, const Observer& o, int k, events::Time t) const;
   double crossing_time_of_norm(const events::Context& c, const Observer& o, int k,
                                events::Time t) const;

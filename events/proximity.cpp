@@ -65,6 +65,32 @@ std::optional<std::int64_t> pair_change(const core::TaylorModel& d, double d0, d
   return out_above ? out_above : out_below;
 }
 
+// The earliest link change found so far in a step and every pair changing then; only
+// instants up to it can matter to the pairs still to be examined.
+struct EarliestChange {
+  std::optional<Time> first;
+  core::EdgeList links;
+  Time limit(Time at, Time steps) const { return first ? *first - at : steps; }
+  void offer(Time when, const core::Edge& e) {
+    if (first && when > *first) return;
+    if (!first || when < *first) links.clear();
+    first = when;
+    links.push_back(e);
+  }
+  ProximityChange change() {
+    core::normalize(links);
+    return ProximityChange{*first, std::move(links)};
+  }
+};
+
+// The largest scale of the positions in the balanced norm: the step's target is for it.
+double widest_position_scale(const Context& c, const core::LogNormScaling& scaling) {
+  double widest = 0;
+  for (int i = 0; i < c.spec().agents(); ++i)
+    widest = std::max(widest, scaling.d[c.layout().position(i)]);
+  return widest;
+}
+
 std::string uncertifiable(Time at, double remainder, double target) {
   char msg[320];
   std::snprintf(msg, sizeof msg,
@@ -161,9 +187,7 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
   const int n = c.spec().agents(), dims = c.dimension();
   const double target = topology.crossing_tolerance * radius / 4;
   const Eigen::SparseMatrix<double>& m = *c.model().plant;
-  double widest_scale = 0;
-  for (int i = 0; i < n; ++i)
-    widest_scale = std::max(widest_scale, scaling.d[c.layout().position(i)]);
+  const double widest_scale = widest_position_scale(c, scaling);
   const double common_target = target / std::max(widest_scale, 1e-300);
   const core::EdgeList& base = c.network().base();
   std::optional<core::ExpmAction> advance;
@@ -196,8 +220,7 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
               [&](int a, int b) { return x.x[a] != x.x[b] ? x.x[a] < x.x[b] : a < b; });
     for (int a = 0; a < n; ++a) sorted[a] = x.x[order[a]];
     const double widest = n > 0 ? *std::max_element(moved.begin(), moved.end()) : 0;
-    std::optional<Time> first;
-    core::EdgeList links;
+    EarliestChange earliest;
     for (int a = 0; a < n; ++a) {
       const int i = order[a];
       const double slack = moved[i] + widest;  // bounds the pair's spread
@@ -220,21 +243,11 @@ std::optional<ProximityChange> first_change_in_space(Context& c, Time t1,
               weights, formation[c.spec().coordinate(j, q)] - formation[c.spec().coordinate(i, q)],
               h));
         }
-        const Time limit = first ? *first - at : steps;
-        const std::optional<std::int64_t> hit =
-            pair_change_in_space(d, radius, up, limit, 0, steps);
-        if (!hit) continue;
-        const Time when = at + *hit;
-        if (first && when > *first) continue;
-        if (!first || when < *first) links.clear();
-        first = when;
-        links.push_back(e);
+        const auto hit = pair_change_in_space(d, radius, up, earliest.limit(at, steps), 0, steps);
+        if (hit) earliest.offer(at + *hit, e);
       }
     }
-    if (first) {
-      core::normalize(links);
-      return ProximityChange{*first, std::move(links)};
-    }
+    if (earliest.first) return earliest.change();
     at += steps;
     if (at < t1) {
       if (!advance) advance.emplace(m);
@@ -264,9 +277,7 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, Proxi
   if (c.dimension() > 1) return first_change_in_space(c, t1, scaling);
   // The positions' remainders are scale(p) * remainder(h): the step's target is for the
   // largest of those scales.
-  double widest_scale = 0;
-  for (int i = 0; i < c.spec().agents(); ++i)
-    widest_scale = std::max(widest_scale, scaling.d[c.layout().position(i)]);
+  const double widest_scale = widest_position_scale(c, scaling);
   const double common_target = target / std::max(widest_scale, 1e-300);
   const int n = c.spec().agents();
   const core::EdgeList& base = c.network().base();
@@ -291,8 +302,7 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, Proxi
     });
     for (int a = 0; a < n; ++a) sorted[a] = reach.x[order[a]];
     const double widest = n > 0 ? *std::max_element(reach.spread.begin(), reach.spread.end()) : 0;
-    std::optional<Time> first;
-    core::EdgeList links;
+    EarliestChange earliest;
     for (int a = 0; a < n; ++a) {
       const int i = order[a];
       const double slack = reach.spread[i] + widest;  // bounds the pair's spread
@@ -314,19 +324,11 @@ std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, Proxi
         const core::TaylorModel d =
             taylor.model(weights, c.spec().formation[j] - c.spec().formation[i], h);
         // Only instants up to the earliest change found so far can matter.
-        const auto hit = pair_change(d, d0, radius, up, first ? *first - at : steps);
-        if (!hit) continue;
-        const Time when = at + *hit;
-        if (first && when > *first) continue;
-        if (!first || when < *first) links.clear();
-        first = when;
-        links.push_back(e);
+        const auto hit = pair_change(d, d0, radius, up, earliest.limit(at, steps));
+        if (hit) earliest.offer(at + *hit, e);
       }
     }
-    if (first) {
-      core::normalize(links);
-      return ProximityChange{*first, std::move(links)};
-    }
+    if (earliest.first) return earliest.change();
     at += steps;
     if (at < t1) {
       if (!advance) advance.emplace(m);
