@@ -39,9 +39,10 @@ void DpMsrDefence::control(const events::Context& c, int i, const std::vector<in
   }
 }
 
-void DpMsrParameters::describe(ParameterVisitor& v) {
+void declare_trim_and_period(ParameterVisitor& v, int& F, events::Time& period,
+                             const char* trim_doc) {
   v.integer("F", F,
-            {.doc = "neighbours trimmed above and below",
+            {.doc = trim_doc,
              .required = true,
              .lo = 0,
              .hi_bound = core::Bound::agents,
@@ -49,6 +50,10 @@ void DpMsrParameters::describe(ParameterVisitor& v) {
   v.duration(
       "period", period,
       {.doc = "the control sample period", .unit = "s", .required = true, .example = "0.01"});
+}
+
+void DpMsrParameters::describe(ParameterVisitor& v) {
+  declare_trim_and_period(v, F, period, "neighbours trimmed above and below");
 }
 
 DefenceKind dp_msr_kind() {

@@ -27,6 +27,11 @@ class DpMsrDefence final : public SampledProtocol {
   core::Protocol protocol_;
 };
 
+// Declares the keys every MSR law shares: F (values trimmed above and below, `trim_doc`)
+// and the control sample period.
+void declare_trim_and_period(ParameterVisitor& v, int& F, events::Time& period,
+                             const char* trim_doc);
+
 // The neighbours agent i keeps after trimming (W-MSR with parameter F), ascending.
 std::vector<int> msr_kept(double own, const std::vector<int>& neighbours,
                           const std::vector<double>& value, int F);

@@ -19,15 +19,7 @@ struct SwMsrParameters : Parameters<SwMsrParameters> {
   events::Time period = 10'000'000;
   events::Time window = 0;
   void describe(ParameterVisitor& v) override {
-    v.integer("F", F,
-              {.doc = "values trimmed above and below",
-               .required = true,
-               .lo = 0,
-               .hi_bound = core::Bound::agents,
-               .example = "1"});
-    v.duration(
-        "period", period,
-        {.doc = "the control sample period", .unit = "s", .required = true, .example = "0.01"});
+    declare_trim_and_period(v, F, period, "values trimmed above and below");
     v.duration("window", window,
                {.doc = "how long a neighbour's last received value is kept (0: present "
                        "neighbours only, DP-MSR)",

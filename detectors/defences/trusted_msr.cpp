@@ -19,15 +19,8 @@ struct TrustedMsrParameters : Parameters<TrustedMsrParameters> {
   events::Time period = 10'000'000;
   std::vector<int> trusted;
   void describe(ParameterVisitor& v) override {
-    v.integer("F", F,
-              {.doc = "values trimmed above and below by an agent without trusted neighbours",
-               .required = true,
-               .lo = 0,
-               .hi_bound = core::Bound::agents,
-               .example = "1"});
-    v.duration(
-        "period", period,
-        {.doc = "the control sample period", .unit = "s", .required = true, .example = "0.01"});
+    declare_trim_and_period(
+        v, F, period, "values trimmed above and below by an agent without trusted neighbours");
     v.agent_ids("trusted", trusted,
                 {.doc = "the trusted agents (none of them may attack)",
                  .required = true,
