@@ -46,13 +46,18 @@ Graph erdos_renyi(int n, double p, std::uint64_t seed) {
   if (p == 1.0) return complete(n);
   auto rng = stream(seed, Kind::erdos_renyi);
   // Pairs (w, v) with w < v in lexicographic order of (v, w); skip Geometric(p) pairs.
+  // The skip is taken in double and the walk ends once it passes the last pair: for a
+  // tiny p a skip can exceed every integer type (and all n(n-1)/2 pairs).
   const double log_q = std::log1p(-p);
   long long v = 1, w = -1;
   while (v < n) {
     const double u = 1.0 - rng.uniform();  // (0, 1]
-    w += 1 + static_cast<long long>(std::floor(std::log(u) / log_q));
-    while (w >= v && v < n) w -= v, ++v;
-    if (v < n) g.edges.emplace_back(static_cast<int>(w), static_cast<int>(v));
+    const double step = 1.0 + std::floor(std::log(u) / log_q);
+    const double left = static_cast<double>(v - 1 - w) + pairs(n) - pairs(static_cast<int>(v) + 1);
+    if (!(step <= left)) break;
+    w += static_cast<long long>(step);
+    while (w >= v) w -= v, ++v;
+    g.edges.emplace_back(static_cast<int>(w), static_cast<int>(v));
   }
   core::normalize(g.edges);
   return g;
@@ -66,7 +71,7 @@ Graph random_geometric(int n, double radius, std::uint64_t seed) {
   std::vector<double> x(n), y(n);
   for (int i = 0; i < n; ++i) x[i] = rng.uniform(), y[i] = rng.uniform();
   // Bucket grid with cells of side >= radius: neighbours lie in adjacent cells.
-  const int cells = radius > 0 ? std::max(1, std::min(1024, static_cast<int>(1.0 / radius))) : 1;
+  const int cells = radius > 0 ? std::max(1, static_cast<int>(std::min(1024.0, 1.0 / radius))) : 1;
   std::vector<std::vector<int>> bucket(static_cast<std::size_t>(cells) * cells);
   auto cell = [&](double c) { return std::min(cells - 1, static_cast<int>(c * cells)); };
   for (int i = 0; i < n; ++i) bucket[cell(x[i]) * cells + cell(y[i])].push_back(i);
@@ -104,7 +109,7 @@ Graph random_geometric_torus(int n, double radius, std::uint64_t seed) {
   Graph g{n, {}};
   // Bucket grid with cells of side >= radius, wrapping; below 3 cells a side every
   // pair is tested (neighbouring cells would repeat).
-  const int cells = radius > 0 ? std::min(1024, static_cast<int>(1.0 / radius)) : 1;
+  const int cells = radius > 0 ? static_cast<int>(std::min(1024.0, 1.0 / radius)) : 1;
   if (cells < 3) {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
@@ -171,7 +176,7 @@ Graph random_regular(int n, int k, std::uint64_t seed) {
 
 Graph preferential_attachment_robust(int n, int r, std::uint64_t seed) {
   require(r >= 1, "preferential_attachment_robust: r must be >= 1");
-  require(n >= 2 * r - 1, "preferential_attachment_robust: need n >= 2r - 1");
+  require(n >= 2LL * r - 1, "preferential_attachment_robust: need n >= 2r - 1");
   bounded(std::min(pairs(n), pairs(2 * r - 1) + static_cast<double>(n) * r), n);
   auto rng = stream(seed, Kind::attachment);
   Graph g = complete(2 * r - 1);
@@ -192,7 +197,7 @@ Graph preferential_attachment_robust(int n, int r, std::uint64_t seed) {
 }
 
 Graph circulant(int n, int k) {
-  require(k >= 1 && 2 * k < n, "circulant: need 1 <= k and 2k < n");
+  require(k >= 1 && 2LL * k < n, "circulant: need 1 <= k and 2k < n");
   bounded(static_cast<double>(n) * k, n);
   Graph g{n, {}};
   for (int i = 0; i < n; ++i)
@@ -212,6 +217,8 @@ Graph complete(int n) {
 
 Graph complete_bipartite(int a, int b) {
   require(a >= 0 && b >= 0, "complete_bipartite: part sizes must be >= 0");
+  require(static_cast<long long>(a) + b <= kMaxGeneratedNodes,
+          "complete_bipartite: more than the node limit");
   bounded(static_cast<double>(a) * b, a + b);
   Graph g{a + b, {}};
   for (int i = 0; i < a; ++i)

@@ -3,6 +3,7 @@ rescue_test(graph_tests
   robustness_test.cpp
   milp_test.cpp
   generators_test.cpp
+  generators_property_test.cpp
   io_test.cpp
   pe_test.cpp
   cli_test.cpp
