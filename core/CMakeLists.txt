@@ -5,6 +5,7 @@ add_library(rescue_core
   expm.cpp
   cascade.cpp
   propagator.cpp
+  piecewise_propagator.cpp
   cascade_propagator.cpp
   cascade_operator.cpp
   parallel.cpp

@@ -1,5 +1,8 @@
 #include "core/cascade.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/expm.hpp"
 
 namespace rescue::core {
@@ -55,6 +58,24 @@ int CascadeModel::dim() const {
   for (const auto& b : blocks)
     if (b) n += b->dim();
   return n;
+}
+
+double norm1(const CascadeModel& model) {
+  Eigen::VectorXd column = Eigen::VectorXd::Zero(model.plant_dim());
+  for (int k = 0; k < model.plant->outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(*model.plant, k); it; ++it)
+      column[it.col()] += std::abs(it.value());
+  double block_norm = 0;
+  for (const auto& blk : model.blocks) {
+    if (!blk) continue;
+    for (const auto& g : blk->input) column[g.col()] += std::abs(g.value());
+    Eigen::VectorXd own = Eigen::VectorXd::Zero(blk->dim());
+    for (int r = 0; r < blk->F.outerSize(); ++r)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(blk->F, r); it; ++it)
+        own[it.col()] += std::abs(it.value());
+    if (own.size()) block_norm = std::max(block_norm, own.maxCoeff());
+  }
+  return std::max(column.size() ? column.maxCoeff() : 0.0, block_norm);
 }
 
 Eigen::SparseMatrix<double> joint_matrix(const CascadeModel& model, int select) {

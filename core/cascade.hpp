@@ -36,6 +36,9 @@ struct CascadeState {
 // configuration costs an allocation only for the sizes it lacks.
 void fit_blocks(CascadeState& state, const std::vector<int>& sizes);
 
+// ||M||_1 of the joint matrix (the largest column sum of |M|), without assembling it.
+double norm1(const CascadeModel& model);
+
 // Which part of the system a joint view holds: every block, the plant alone, or
 // the plant and one block (a block index >= 0).
 inline constexpr int kAllBlocks = -1;

@@ -305,15 +305,15 @@ class AutomaticPropagator final : public Propagator {
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method, ExecutionSettings execution) {
   switch (method) {
     case PropagationMethod::dense:
-      return make_dense_propagator();
+      return make_piecewise(make_dense_propagator());
     case PropagationMethod::sparse:
-      return make_sparse_propagator(execution);
+      return make_piecewise(make_sparse_propagator(execution));
     case PropagationMethod::cascade:
-      return make_cascade_propagator();
+      return make_piecewise(make_cascade_propagator());
     case PropagationMethod::automatic:
       break;
   }
-  return std::make_unique<AutomaticPropagator>(execution);
+  return make_piecewise(std::make_unique<AutomaticPropagator>(execution));
 }
 
 }  // namespace rescue::core

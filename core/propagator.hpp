@@ -85,7 +85,19 @@ inline std::optional<PropagationMethod> propagation_method(std::string_view name
   return std::nullopt;
 }
 inline constexpr int kCascadeLimit = 400;
+// The propagator of `method`, advancing long event-free intervals in pieces
+// (make_piecewise).
 std::unique_ptr<Propagator> make_propagator(PropagationMethod method,
                                             ExecutionSettings execution = {});
+
+// `inner`, with a step of ||h M||_1 above kPieceNorm taken as the fewest equal pieces
+// within it: a quiet interval of any length (1e6 s of consensus) is advanced by steps
+// every method takes accurately (rounding then grows with the pieces, as u ||h M||_1:
+// about 1e-10 relative over 1e6 s at ||M||_1 = 4). A step that would need more than
+// kMaxPieces pieces (a system far too stiff for its events: ||M||_1 ~ 1e12 over 0.1 s)
+// throws PropagationError, whatever the method.
+inline constexpr double kPieceNorm = 100;
+inline constexpr double kMaxPieces = 1e7;
+std::unique_ptr<Propagator> make_piecewise(std::unique_ptr<Propagator> inner);
 
 }  // namespace rescue::core

@@ -4,6 +4,7 @@ add_library(rescue_events
   simulator.cpp
   schedules.cpp
   proximity.cpp
+  pair_crossings.cpp
   crossing_search.cpp
   geofence.cpp
 )

@@ -9,6 +9,7 @@
 
 #include "core/crossings.hpp"
 #include "events/crossing_search.hpp"
+#include "events/pair_crossings.hpp"
 
 namespace rescue::events {
 namespace {
@@ -37,33 +38,6 @@ Reach agent_reach(const Context& c, const core::LinearTaylor& taylor, double h, 
     r.spread[i] = moved + bound + core::kRoundingMargin * scale;
   }
   return r;
-}
-
-// The first instant n in [1, steps] at which the pair's link state changes: a link that
-// is up goes when |d| >= radius, one that is down comes when |d| < radius (strict).
-std::optional<std::int64_t> pair_change(const core::TaylorModel& d, double d0, double radius,
-                                        bool up, std::int64_t steps) {
-  constexpr double kGrid = 1e-9;
-  auto shifted = [&](double sign) {  // sign * d - radius
-    core::TaylorModel f = d;
-    for (int k = 0; k < f.terms; ++k) f.coef[k] *= sign;
-    f.coef[0] -= radius;
-    return f;
-  };
-  if (!up) {
-    const double side = d0 >= 0 ? 1.0 : -1.0;
-    core::TaylorModel f = shifted(side);  // radius - side d: entered from d0's side
-    for (int k = 0; k < f.terms; ++k) f.coef[k] = -f.coef[k];
-    const auto in = core::first_reach(f, steps, kGrid, /*strict=*/true);
-    // A pair that went past the whole ball between two nanoseconds was never inside it
-    // at a grid instant: no link (its side is taken afresh at the next step).
-    if (in && !(side * d.value(static_cast<double>(*in) * kGrid) > -radius)) return std::nullopt;
-    return in;
-  }
-  auto out_above = core::first_reach(shifted(1.0), steps, kGrid, false);
-  auto out_below = core::first_reach(shifted(-1.0), steps, kGrid, false);
-  if (out_above && out_below) return std::min(*out_above, *out_below);
-  return out_above ? out_above : out_below;
 }
 
 // The earliest link change found so far in a step and every pair changing then; only
@@ -121,51 +95,6 @@ core::EdgeList links_within_radius(const Context& c) {
 
 namespace {
 
-// The first instant n in [1, n_end] at which a pair's link changes in R^d, from its
-// coordinate differences d_q over a step of `steps` ns: f = ||d||^2 - radius^2 reaches 0
-// (a link that is up goes) or -f becomes > 0 (one that is down comes). A square's
-// rounding and error scale with the distances it spans, so a piece of the step whose
-// differences span more than a few radii is first tested as a whole (its range, from the
-// centred form, plus its error on the safe side clears it) and else halved, the models
-// shifted to each half's start: near the radius f then spans about radius^2, not the
-// square of the whole step's travel, and only the pieces near the ball are refined.
-std::optional<std::int64_t> pair_change_in_space(const std::vector<core::TaylorModel>& d,
-                                                 double radius, bool up, std::int64_t n_end,
-                                                 std::int64_t begin, std::int64_t end) {
-  constexpr double kGrid = 1e-9;
-  const double h = static_cast<double>(end - begin) * kGrid;
-  core::TaylorModel f;
-  double span = 0, at_end = 0;  // at_end: ||d||^2 at the piece's last instant
-  for (const core::TaylorModel& x : d) {
-    const core::TaylorModel y =
-        begin == 0 ? x : core::shifted(x, static_cast<double>(begin) * kGrid, h);
-    span = std::max(span, y.magnitude(h));
-    at_end += y.value(h) * y.value(h);
-    f = core::linear_combination(f, 1.0, core::product(y, y, h), 1.0, h);
-  }
-  f.coef[0] -= radius * radius;
-  if (end - begin <= 1 && span > 3 * radius) {
-    // The pair moves more than the radius within this nanosecond: only its one grid
-    // instant counts (what happens between two instants is no event), decided on the
-    // distance itself, whose error is that of d and not |d| times it.
-    if (end > n_end) return std::nullopt;
-    const bool changed = up ? at_end >= radius * radius : at_end < radius * radius;
-    return changed ? std::optional<std::int64_t>(end) : std::nullopt;
-  }
-  if (!up)
-    for (int q = 0; q < f.terms; ++q) f.coef[q] = -f.coef[q];
-  if (span <= 3 * radius) {
-    const auto n = core::first_reach(f, std::min(end, n_end) - begin, kGrid, /*strict=*/!up);
-    return n ? std::optional<std::int64_t>(begin + *n) : std::nullopt;
-  }
-  const auto [lo, hi] = f.range(0.0, h);
-  if (up ? hi + f.error < 0 : hi + f.error <= 0) return std::nullopt;  // f never reaches 0
-  const std::int64_t mid = begin + (end - begin) / 2;
-  if (auto n = pair_change_in_space(d, radius, up, n_end, begin, mid)) return n;
-  if (mid >= n_end) return std::nullopt;
-  return pair_change_in_space(d, radius, up, n_end, mid, end);
-}
-
 // Proximity's witness on one step: every pair whose distance can reach the radius within
 // the step (by a bound on how far each agent can move), and the first instant at which one
 // of them changes its link; on a line the signed difference against +-radius, in R^d the
@@ -173,8 +102,10 @@ std::optional<std::int64_t> pair_change_in_space(const std::vector<core::TaylorM
 // kept for the caller.
 class ProximityWitness final : public CrossingWitness {
  public:
-  ProximityWitness(const Context& c, const core::LogNormScaling& scaling)
+  ProximityWitness(const Context& c, const core::LogNormScaling& scaling,
+                   const core::EdgeList& just_changed)
       : c_(c),
+        just_changed_(just_changed),
         radius_(c.spec().topology.radius),
         // Each agent's remainder is a quarter of the tolerance: a pair's is then half of it,
         // and an excursion deeper than twice a pair's error is found.
@@ -241,7 +172,8 @@ class ProximityWitness final : public CrossingWitness {
         const core::TaylorModel d =
             taylor.model(weights, c_.spec().formation[j] - c_.spec().formation[i], h);
         // Only instants up to the earliest change found so far can matter.
-        const auto hit = pair_change(d, d0, radius_, up, earliest_.limit(at, steps));
+        const auto hit =
+            pair_change(d, d0, radius_, up, earliest_.limit(at, steps), just_changed(e));
         if (hit) earliest_.offer(at + *hit, e);
       }
     }
@@ -285,13 +217,19 @@ class ProximityWitness final : public CrossingWitness {
           d.push_back(taylor[q].model(
               weights,
               formation[c_.spec().coordinate(j, q)] - formation[c_.spec().coordinate(i, q)], h));
-        const auto hit = pair_change_in_space(d, radius_, up, earliest_.limit(at, steps), 0, steps);
+        const auto hit = pair_change_in_space(d, radius_, up, earliest_.limit(at, steps), 0, steps,
+                                              just_changed(e));
         if (hit) earliest_.offer(at + *hit, e);
       }
     }
   }
 
+  bool just_changed(const core::Edge& e) const {
+    return std::binary_search(just_changed_.begin(), just_changed_.end(), e);
+  }
+
   const Context& c_;
+  const core::EdgeList& just_changed_;  // sorted
   double radius_, tolerance_target_, widest_scale_, target_;
   int n_;
   EarliestChange earliest_;
@@ -301,17 +239,51 @@ class ProximityWitness final : public CrossingWitness {
 
 }  // namespace
 
+namespace {
+
+// M e_p == 0 exactly: every row's entries in the position columns sum to zero.
+bool translation_invariant(const Context& c, const Eigen::SparseMatrix<double>& m) {
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(m.cols());
+  for (int i = 0; i < c.spec().agents(); ++i) e[c.layout().position(i)] = 1.0;
+  return (m * e).cwiseAbs().maxCoeff() == 0.0;
+}
+
+// The midpoint of the positions' range on one axis, where the team is farther from the
+// origin than twice its extent (there following relative positions gains a factor of 4
+// or more in precision), else 0 (an empty team too).
+double far_centre(const Context& c, const Eigen::VectorXd& z) {
+  double lo = 0, hi = 0;
+  for (int i = 0; i < c.spec().agents(); ++i) {
+    const double x = z[c.layout().position(i)];
+    lo = i == 0 ? x : std::min(lo, x);
+    hi = i == 0 ? x : std::max(hi, x);
+  }
+  const double mid = lo + (hi - lo) / 2;
+  return std::abs(mid) > 2 * (hi - lo) ? mid : 0.0;
+}
+
+}  // namespace
+
 std::optional<ProximityChange> first_proximity_change(Context& c, Time t1, ProximityMemo& memo) {
   const core::CascadeModel& model = c.model();
   const Eigen::SparseMatrix<double>& m = *model.plant;
   if (!memo.valid || memo.revision != c.revision()) {
     memo.scaling = core::balanced_log_norm(m);
+    memo.translation_invariant = translation_invariant(c, m);
     memo.revision = c.revision();
     memo.valid = true;
   }
-  ProximityWitness witness(c, memo.scaling);
+  static const core::EdgeList none;
+  ProximityWitness witness(c, memo.scaling, memo.changed_at == c.now() ? memo.changed : none);
   std::vector<Eigen::VectorXd> z;
-  for (int a = 0; a < c.dimension(); ++a) z.push_back(c.state(a).plant);
+  for (int a = 0; a < c.dimension(); ++a) {
+    z.push_back(c.state(a).plant);
+    // Relative to the team's centre: the Taylor coefficients and their rounding margin
+    // then scale with the team's extent (a pair 1e3 from the origin keeps the precision
+    // of a pair at it). The trajectory is the same, translated, since M e_p = 0.
+    if (const double shift = memo.translation_invariant ? far_centre(c, z.back()) : 0.0)
+      for (int i = 0; i < c.spec().agents(); ++i) z.back()[c.layout().position(i)] -= shift;
+  }
   if (!first_crossing(m, memo.scaling, std::move(z), c.now(), t1, witness)) return std::nullopt;
   return witness.change();
 }

@@ -42,6 +42,8 @@ void TopologySchedule::schedule_next(Context& c, Time now, std::size_t index) {
 }
 
 void TopologySchedule::toggle_links(Context& c, const core::EdgeList& links) {
+  proximity_.changed_at = c.now();
+  proximity_.changed = links;
   for (const core::Edge& link : links) {
     const auto& base = c.network().base();
     const bool on = !std::binary_search(base.begin(), base.end(), link);

@@ -49,16 +49,60 @@ void expect_numerical_stop(const std::string& name, const json& scenario,
 }  // namespace
 
 TEST(Guards, StepTooStiffStopsNamingIntervalAndEventWhateverThePropagation) {
-  // alpha = 1e12: modes oscillate at ~1e6 rad/s, ||h M|| ~ 1e12 over a 0.5 s dwell.
-  // Taylor series (sparse, cascade) would need millions of terms and refuse; the
-  // dense exponential comes out wrong, which its a-posteriori check finds.
+  // alpha = 1e12: modes oscillate at ~1e6 rad/s, ||h M||_1 ~ 1e11 over the first 0.1 s
+  // (--sample-dt 0.1): more than core::kMaxPieces pieces of core::kPieceNorm, so every
+  // method refuses alike (before the pieces, the dense exponential came out wrong and
+  // only its a-posteriori check found it).
   json s = three_agents();
   s["control"]["alpha"] = 1e12;
-  for (const auto& [method, what] : {std::pair{"sparse", "step too stiff"},
-                                     {"cascade", "step too stiff"},
-                                     {"dense", "lost accuracy"}})
+  for (const char* method : {"sparse", "cascade", "dense", "auto"})
     expect_numerical_stop(std::string("stiff_") + method, s, std::string("--propagation ") + method,
-                          {what, "on [0, 0.1] s", "after event 'mode_switch'"});  // --sample-dt 0.1
+                          {"step too stiff", "on [0, 0.1] s", "after event 'mode_switch'"});
+}
+
+// A run the loader accepts completes: 1e6 s without an event (allowed, and once refused
+// as too stiff past ~5e4 s by the Taylor methods) is advanced in pieces by every method,
+// in R^1 and R^2, against the modal solution (eigenvectors of L, no exponential). The
+// pieces' rounding grows as u T ||M||_1 (||M||_1 = 4 here: a 5-cycle, alpha = 1,
+// gamma = 3), so the tolerance is 10 u T ||M||_1 times the positions' scale, ~1e-8.
+TEST(Guards, AMillionQuietSecondsMatchTheModalSolutionWithEveryPropagator) {
+  const double horizon = 1e6, tolerance = 10 * 1.1e-16 * horizon * 4 * 6;
+  const std::vector<std::pair<int, int>> ring = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}};
+  const std::vector<std::vector<double>> p0 = {{1, -2}, {2, 0.5}, {3, 4}, {4, -1}, {5.5, 2}},
+                                         v0 = {{0, 1}, {0.1, 0}, {0, -0.2}, {-0.3, 0}, {0, 0.4}};
+  for (int d : {1, 2}) {
+    json s = json::parse(R"({"name": "quiet", "horizon": 1e6, "seed": 1,
+      "control": {"alpha": 1.0, "gamma": 3.0},
+      "network": {"modes": [{"edges": [[0, 1], [1, 2], [2, 3], [3, 4], [0, 4]]}],
+                  "schedule": {"kind": "periodic", "dwell": [1e6]}}})");
+    s["agents"] = {{"count", 5}, {"position", json::array()}, {"velocity", json::array()}};
+    if (d == 2) s["agents"]["dimension"] = 2;
+    for (int i = 0; i < 5; ++i) {
+      s["agents"]["position"].push_back(d == 1 ? json(p0[i][0]) : json({p0[i][0], p0[i][1]}));
+      s["agents"]["velocity"].push_back(d == 1 ? json(v0[i][0]) : json({v0[i][0], v0[i][1]}));
+    }
+    const fs::path dir = scratch("quiet_" + std::to_string(d));
+    std::ofstream(dir / "quiet.json") << s.dump();
+    for (const char* method : {"sparse", "cascade", "dense", "auto"}) {
+      SCOPED_TRACE(std::string(method) + " in R^" + std::to_string(d));
+      const Command r =
+          run_rescue("run " + (dir / "quiet.json").string() + " --propagation " + method);
+      ASSERT_EQ(r.status, 0) << r.err;
+      const json final_state = json::parse(r.out)["final_state"];
+      for (int axis = 0; axis < d; ++axis) {
+        Eigen::VectorXd p(5), v(5);
+        for (int i = 0; i < 5; ++i) p[i] = p0[i][axis], v[i] = v0[i][axis];
+        modal_step(laplacian(5, ring), 1.0, 3.0, horizon, p, v);
+        for (int i = 0; i < 5; ++i) {
+          const json& pi = final_state["position"][i];
+          const json& vi = final_state["velocity"][i];
+          EXPECT_NEAR((d == 1 ? pi : pi[axis]).get<double>(), p[i], tolerance) << i;
+          EXPECT_NEAR((d == 1 ? vi : vi[axis]).get<double>(), v[i], tolerance) << i;
+        }
+      }
+    }
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Guards, OverflowingStateStopsNamingTimeAndEvent) {

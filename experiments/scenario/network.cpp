@@ -1,11 +1,14 @@
 // The "network" part of a scenario: modes, schedule, DoS, packet loss.
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
 #include "core/random.hpp"
+#include "events/proximity.hpp"
 #include "experiments/scenario/parts.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "graph/generators.hpp"
@@ -353,6 +356,21 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
     }
   }
   read_schedule(schedule, horizon, spec.topology);
+  if (proximity) {
+    double reach = 0;  // the largest coordinate of a position (formation offsets included)
+    for (std::size_t k = 0; k < spec.position.size(); ++k)
+      reach = std::max(reach, std::abs(spec.position[k] + spec.formation[k]));
+    const double ulp = std::nextafter(reach, INFINITY) - reach;
+    const double least = events::kRadiusInUlps * ulp;
+    if (spec.topology.radius < least) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg,
+                    "expected a radius of at least %.3g: the positions reach %.3g, where a "
+                    "distance is resolved to %.3g (a unit in the last place)",
+                    least, reach, ulp);
+      schedule.at("radius").fail(msg);
+    }
+  }
   if (auto d = r.find("dos")) read_dos(*d, spec, spec.dos);
   if (auto p = r.find("packet_loss")) read_packet_loss(*p, horizon, spec.packet_loss);
 }

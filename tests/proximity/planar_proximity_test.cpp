@@ -189,3 +189,50 @@ TEST(PlanarProximity, FastPassesThroughAndBesideTheBallAreFound) {
     EXPECT_NEAR(events[1].time, k.exit, 2e-9);
   }
 }
+
+// A pass 1e-10 deep (100 times the tolerance, ~28 us inside a 1 m ball) by a pair 1000 m
+// from the origin: once missed by every propagator, the rounding margin being taken on
+// |p| ~ 1e3 (3e-14 x 2000 = 6e-11 on the distance); the search follows positions relative
+// to the team's centre, so the margin is that of the team's extent (a few metres). The
+// entry and exit are the closed-form chord's (agent 1 moves at 1 m/s along y, 1 - 1e-10
+// from agent 0 along x, the axis on which both are 1000 from the origin).
+TEST(PlanarProximity, AShallowPassFarFromTheOriginIsFoundByEveryPropagator) {
+  const double far = 1000, depth = 1e-10, y0 = -3;
+  const json still = {{"kind", "constant"}, {"value", 0.0}};
+  const json s = {{"name", "far-pass"},
+                  {"horizon", 6.0},
+                  {"agents",
+                   {{"count", 3},
+                    {"dimension", 2},  // agent 2: cooperative, out of everyone's reach
+                    {"position", {{far, 0.0}, {far + 1.0 - depth, y0}, {far, 50.0}}},
+                    {"velocity", {{0.0, 0.0}, {0.0, 1.0}, {0.0, 0.0}}}}},
+                  {"control", {{"alpha", 1.0}, {"gamma", 1.0}}},
+                  {"network", {{"schedule", {{"kind", "proximity"}, {"radius", 1.0}}}}},
+                  {"attacks",
+                   {{{"agent", 0},
+                     {"mode", "replace"},
+                     {"start", 0.0},
+                     {"direction", {1.0, 0.0}},
+                     {"signal", still}},
+                    {{"agent", 1},
+                     {"mode", "replace"},
+                     {"start", 0.0},
+                     {"direction", {1.0, 0.0}},
+                     {"signal", still}}}},
+                  {"detector", {{"kind", "none"}}}};
+  // The chord of the offset as stored (1001 - 1e-10 is rounded to 1.1e-13); at its ends the
+  // distance grows at only half/1 x 1 m/s = 1.4e-5 m/s, so the tolerance of 1e-12 m on the
+  // distance is ~7e-8 s on the instant: twice that is allowed.
+  const double offset = (far + 1.0 - depth) - far;  // exact (Sterbenz)
+  const double half = std::sqrt(1.0 - offset * offset), within = 2 * 1e-12 / half;
+  for (const auto method : {core::PropagationMethod::dense, core::PropagationMethod::sparse,
+                            core::PropagationMethod::cascade}) {
+    SCOPED_TRACE(static_cast<int>(method));
+    const auto events = simulate(s, 0, method).events;
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_TRUE(events[0].up);
+    EXPECT_FALSE(events[1].up);
+    EXPECT_NEAR(events[0].time, -half - y0, within);
+    EXPECT_NEAR(events[1].time, half - y0, within);
+  }
+}

@@ -26,12 +26,14 @@ struct Simulated {
 };
 
 // With `sample_dt` > 0 the run also writes samples (readouts, which change nothing).
-inline Simulated simulate(const json& scenario, events::Time sample_dt = 0) {
+inline Simulated simulate(const json& scenario, events::Time sample_dt = 0,
+                          core::PropagationMethod method = core::PropagationMethod::automatic) {
   const experiments::Scenario sc =
       experiments::parse_scenario(scenario, "<test>", std::filesystem::current_path());
   std::ostringstream trace, samples;
   experiments::RunOptions options;
   options.trace = &trace;
+  options.propagation = method;
   if (sample_dt > 0) {
     options.samples = &samples;
     options.sample_dt = sample_dt;
