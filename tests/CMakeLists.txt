@@ -45,6 +45,10 @@ rescue_test(e2e_tests e2e_test.cpp output_paths_test.cpp)
 target_link_libraries(e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(e2e_tests rescue)
 
+rescue_test(cli_numbers_tests cli_numbers_test.cpp)
+target_link_libraries(cli_numbers_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_numbers_tests rescue)
+
 rescue_test(bad_inputs_tests bad_inputs_test.cpp)
 target_link_libraries(bad_inputs_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(bad_inputs_tests rescue)

@@ -134,7 +134,7 @@ TEST(Cli, SampleIntervalsOffTheGridOrTooFineAreRefusedBeforeTheRun) {
   for (const auto& [dt, message] :
        {std::pair<const char*, const char*>{"1.5e-9", "on the nanosecond grid"},
         {"1e-9", "more than the limit of 10000000"},
-        {"nan", "expected a positive sampling interval"}}) {
+        {"nan", "expected a finite decimal number"}}) {
     const auto r = run_rescue("run " + paper("example1_free.json") + " --samples " +
                               samples.string() + " --sample-dt " + dt);
     EXPECT_EQ(r.status, 2) << dt << ": " << r.err;

@@ -1,5 +1,6 @@
 add_executable(rescue
   main.cpp
+  option_values.cpp
   run_command.cpp
   graph_command.cpp
   pe_command.cpp

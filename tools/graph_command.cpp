@@ -1,5 +1,7 @@
 // `rescue graph ...`: parse, call graph/, print.
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -73,6 +75,38 @@ void add_metrics(CLI::App& graph) {
   });
 }
 
+// The bytes of g in the format of `path`'s extension, refused (InputError naming
+// --output) unless `graph metrics` would read them back: read_graph_file's size limit
+// (for .npy decided before the N^2 bytes exist) and its parser, before the file exists.
+std::string readable_graph_file(const std::string& path, const graph::Graph& g) {
+  const auto refuse = [](const std::string& expected) {
+    throw core::InputError(core::kCommandLine, "--output", expected);
+  };
+  const std::string limit = std::to_string(graph::kMaxGraphFileBytes);
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".npy" && static_cast<double>(g.nodes) * g.nodes > graph::kMaxGraphFileBytes)
+    refuse("a .npy adjacency of " + std::to_string(g.nodes) +
+           " nodes is nodes^2 bytes, more than the " + limit + " a graph file may have; use .json");
+  const std::string bytes = graph::format_graph_file(path, g);
+  if (bytes.size() > graph::kMaxGraphFileBytes)
+    refuse("the file would be " + std::to_string(bytes.size()) + " bytes, more than the " + limit +
+           " a graph file may have");
+  try {
+    if (ext == ".json")
+      graph::parse_graph_json(bytes, path);
+    else if (ext == ".npy")
+      graph::parse_graph_npy(bytes, path);
+    else if (ext == ".graphml")
+      graph::parse_graphml(bytes, path);
+    else
+      graph::parse_dot(bytes, path);
+  } catch (const core::InputError& e) {
+    refuse(std::string("the generated graph would not read back (") + e.what() + ")");
+  }
+  return bytes;
+}
+
 void add_generate(CLI::App& graph) {
   auto* gen = graph.add_subcommand(
       "generate", "Write a generated graph; the output format follows the extension of -o");
@@ -112,7 +146,7 @@ void add_generate(CLI::App& graph) {
       } catch (const std::invalid_argument& e) {
         throw core::InputError(core::kCommandLine, "graph generate " + kind.name, e.what());
       }
-      file.stream() << graph::format_graph_file(*out, g);
+      file.stream() << readable_graph_file(*out, g);
       file.commit();
       std::printf("wrote %s: %d nodes, %zu edges\n", out->c_str(), g.nodes, g.edges.size());
     });

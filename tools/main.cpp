@@ -9,6 +9,7 @@
 #include "core/output_file.hpp"
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
+#include "tools/option_values.hpp"
 
 int main(int argc, char** argv) {
   rescue::core::remove_temporaries_on_signal();  // no .tmp.PID left behind by Ctrl-C or kill
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   rescue::tools::add_check_command(app);
   rescue::tools::add_reference_command(app);
   try {
+    rescue::tools::read_values_strictly(app);  // every option declared above
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {  // a status passed on (plot script, MPI peer)
     return e.get_exit_code();

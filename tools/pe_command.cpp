@@ -7,6 +7,7 @@
 #include "core/input_error.hpp"
 #include "experiments/run/pe_report.hpp"
 #include "tools/commands.hpp"
+#include "tools/option_values.hpp"
 
 namespace rescue::tools {
 namespace {
@@ -78,9 +79,8 @@ void add_pe_command(CLI::App& graph) {
       ->capture_default_str();
   cmd->add_flag("--isolations", args->isolations,
                 "Run the scenario's detector so its isolations enter the signal");
-  cmd->add_option("--adversaries", args->adversaries,
-                  "Adversary set A (default: the scenario's attackers)")
-      ->delimiter(',')
+  add_id_list_option(*cmd, "--adversaries", args->adversaries,
+                     "Adversary set A, comma-separated ids (default: the scenario's attackers)")
       ->each([args](const std::string&) { args->adversaries_given = true; });
   cmd->add_flag("--json", args->json, "Print JSON (keys: docs/graphs.md)");
   cmd->callback([args] { run_pe(*args); });

@@ -11,6 +11,7 @@
 #include "core/parallel.hpp"
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
+#include "tools/option_values.hpp"
 
 namespace rescue::tools {
 namespace {
@@ -18,6 +19,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out_dir, trace, samples, residuals, propagation = "auto";
   double sample_dt = 0;
+  bool sample_dt_given = false;
   int threads = 1;
   std::vector<int> residual_agents;
 };
@@ -46,13 +48,13 @@ class OutDirectory {
 };
 
 void run_scenario_file(const RunArgs& a) {
-  const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   if (!a.samples.empty() && !(a.sample_dt > 0))
     throw core::InputError(core::kCommandLine, "--sample-dt",
                            "expected a positive sampling interval in seconds with --samples");
-  if (a.samples.empty() && a.sample_dt > 0)
+  if (a.samples.empty() && a.sample_dt_given)  // whatever its value: it would be ignored
     throw core::InputError(core::kCommandLine, "--samples",
                            "expected a CSV file name with --sample-dt");
+  const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   experiments::check_output_request(sc, a.samples.empty() ? 0.0 : a.sample_dt, !a.residuals.empty(),
                                     a.residual_agents);
   experiments::RunOptions options;
@@ -116,7 +118,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--samples", args->samples,
                   "Write the state every --sample-dt seconds to FILE.csv")
       ->check(kOutputName);
-  cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds");
+  cmd->add_option("--sample-dt", args->sample_dt, "Sampling interval of --samples, in seconds")
+      ->each([args](const std::string&) { args->sample_dt_given = true; });
   cmd->add_option(
          "--threads", args->threads,
          "Threads for the per-agent work of large systems (results are identical for any count)")
@@ -125,9 +128,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--residuals", args->residuals,
                   "Write every residual test to FILE.csv: t,detector,neighbour,residual,threshold")
       ->check(kOutputName);
-  cmd->add_option("--residual-agents", args->residual_agents,
-                  "Only these detectors' residuals (comma-separated ids; default all)")
-      ->delimiter(',');
+  add_id_list_option(*cmd, "--residual-agents", args->residual_agents,
+                     "Only these detectors' residuals (comma-separated ids; default all)");
   cmd->add_option("--propagation", args->propagation,
                   "Closed-form propagation: dense (cached joint expm), cascade (plant-to-observer "
                   "blocks), sparse (Taylor expm action, no matrix formed), auto (per network "

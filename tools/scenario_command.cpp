@@ -1,4 +1,5 @@
 // `rescue scenario generate`: write a reproducible large switching scenario.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -6,6 +7,7 @@
 #include "core/input_error.hpp"
 #include "core/output_file.hpp"
 #include "experiments/scenario/scale_scenario.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "tools/commands.hpp"
 
 namespace rescue::tools {
@@ -53,10 +55,19 @@ void add_scenario_commands(CLI::App& app) {
     nlohmann::ordered_json sc;
     try {
       sc = experiments::scale_scenario(*o);
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::invalid_argument& e) {  // from a graph generator
       throw core::InputError(core::kCommandLine, "rescue scenario generate", e.what());
     }
-    file.stream() << sc.dump(1) << "\n";
+    const std::string text = sc.dump(1) + "\n";
+    // What we write, `rescue run` loads: the same loader, before the file exists.
+    try {
+      experiments::scenario_from_text(text, *out, std::filesystem::path(*out).parent_path());
+    } catch (const core::InputError& e) {
+      throw core::InputError(core::kCommandLine, experiments::scale_option_at(*o, e.where()),
+                             "the scenario these options make would not load (" + e.where() + ": " +
+                                 e.expected() + ")");
+    }
+    file.stream() << text;
     file.commit();
   });
 }

@@ -118,8 +118,11 @@ void check_output_request(const Scenario& sc, double sample_dt, bool residuals,
                              "expected a positive sampling interval in seconds");
     if (const char* problem = events::off_grid(sample_dt))
       throw core::InputError(names.source, names.sample_dt, problem);
-    const double rows = static_cast<double>(sc.simulation->horizon) /
-                        static_cast<double>(events::from_seconds(sample_dt));
+    const events::Time step = events::from_seconds(sample_dt);
+    if (step < 1)  // 1e-300 s is on the grid, as 0 ns: no interval at all
+      throw core::InputError(names.source, names.sample_dt,
+                             "expected a sampling interval of at least 1e-09 s (one nanosecond)");
+    const double rows = static_cast<double>(sc.simulation->horizon) / static_cast<double>(step);
     if (rows > kMaxSampleRows)
       throw core::InputError(names.source, names.sample_dt,
                              "would write " + std::to_string(static_cast<long long>(rows)) +

@@ -4,7 +4,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/input_error.hpp"
 #include "core/random.hpp"
+#include "experiments/scenario/scenario.hpp"
 #include "graph/connectivity.hpp"
 #include "graph/generators.hpp"
 
@@ -32,17 +34,33 @@ ordered_json edges_json(const graph::Graph& g) {
   return e;
 }
 
+void require(bool ok, const char* option, const std::string& expected) {
+  if (!ok) throw core::InputError(core::kCommandLine, option, expected);
+}
+
 }  // namespace
 
 ordered_json scale_scenario(const ScaleOptions& o) {
-  if (o.agents < 4 || o.modes < 1 || o.degree < 1 || o.degree >= o.agents || o.adversaries < 0 ||
-      o.adversaries >= o.agents || o.dos_p < 0 || o.dos_p > 1 || o.horizon <= 0 ||
-      o.sample_period <= 0 || o.network_events < 2 || o.dimension < 1 || o.dimension > 3)
-    throw std::invalid_argument(
-        "expected agents >= 4, 1 <= degree < agents, modes >= 1, 0 <= adversaries < agents, "
-        "dos-p in [0, 1], positive horizon and sample period, dimension 1, 2 or 3");
-  if (o.kind != "geometric" && o.kind != "attachment")
-    throw std::invalid_argument("expected --kind geometric or attachment");
+  // Each rule as !(x >= a) where it can: a NaN breaks it.
+  require(o.agents >= 4 && o.agents <= kMaxAgents, "--agents",
+          "expected 4.." + std::to_string(kMaxAgents) + " agents, got " + std::to_string(o.agents));
+  require(o.degree >= 1 && o.degree < o.agents, "--degree",
+          "expected a mean degree of at least 1 and less than --agents");
+  require(o.modes >= 1, "--modes", "expected at least 1 mode");
+  // The loader's limit on links over all modes, decided before drawing them.
+  require(0.5 * o.modes * o.agents * o.degree <= static_cast<double>(kMaxTotalLinks), "--modes",
+          "expected at most about " + std::to_string(kMaxTotalLinks) +
+              " links over all modes (modes * agents * degree / 2)");
+  require(o.adversaries >= 0 && o.adversaries < o.agents, "--adversaries",
+          "expected 0 <= adversaries < agents");
+  require(o.dos_p >= 0 && o.dos_p <= 1, "--dos-p", "expected a probability in [0, 1]");
+  require(o.horizon > 0, "--horizon", "expected a positive horizon in seconds");
+  require(o.sample_period > 0, "--sample-period", "expected a positive sample period in seconds");
+  require(o.network_events >= 2, "--events",
+          "expected at least 2 network events (half of them switches, half DoS window ends)");
+  require(o.dimension >= 1 && o.dimension <= 3, "--dimension", "expected 1, 2 or 3");
+  require(o.kind == "geometric" || o.kind == "attachment", "--kind",
+          "expected geometric or attachment");
   core::RandomStream rng(o.seed, {static_cast<std::uint64_t>(core::Stream::generator), 0});
   ordered_json modes = ordered_json::array();
   for (int m = 0; m < o.modes; ++m) {
@@ -118,6 +136,25 @@ ordered_json scale_scenario(const ScaleOptions& o) {
        {{"kind", "exponential"}, {"k", 10.0}, {"rate", 1.0}, {"floor", 0.95}, {"since", "start"}}},
       {"isolate", true}};
   return sc;
+}
+
+std::string scale_option_at(const ScaleOptions& o, const std::string& where) {
+  // Longest first: network.dos.bernoulli.p before network.dos.
+  static const std::pair<const char*, const char*> kParts[] = {
+      {"network.dos.bernoulli.p", "--dos-p"},
+      {"network.dos", "--events"},
+      {"network.schedule", "--events"},
+      {"network.modes", "--degree"},
+      {"detector", "--sample-period"},
+      {"horizon", "--horizon"},
+      {"seed", "--seed"},
+      {"agents", "--agents"},
+      {"attacks", "--adversaries"}};
+  for (const auto& [path, option] : kParts)
+    if (where.rfind(path, 0) == 0) return option;
+  // The scenario as a whole (its count of scheduled events): detector samples or
+  // network events, whichever it has more of.
+  return o.horizon / o.sample_period >= o.network_events / 2.0 ? "--sample-period" : "--events";
 }
 
 }  // namespace rescue::experiments

@@ -24,7 +24,12 @@ struct ScaleOptions {
   int dimension = 1;  // agents in R^d; d > 1 adds axes, leaving every d = 1 choice as it is
 };
 
-// The scenario as JSON (docs/scenario.md). Throws std::invalid_argument on bad options.
+// The scenario as JSON (docs/scenario.md). Throws core::InputError naming the option
+// as `rescue scenario generate` spells it ("--events") for a bad one.
 nlohmann::ordered_json scale_scenario(const ScaleOptions& options);
+
+// The option that set the part of the scenario at JSON path `where` (the place of the
+// loader's error when it refuses the scenario), as the command line spells it.
+std::string scale_option_at(const ScaleOptions& options, const std::string& where);
 
 }  // namespace rescue::experiments
