@@ -18,6 +18,12 @@ inline constexpr int kDefaultParallelRows = 16384;
 // from this many independent items.
 inline constexpr int kParallelItems = 512;
 
+// The worker threads a loop may start in this process: `threads`, or 1 in a child
+// forked (Python multiprocessing's "fork") after this process could have started an
+// OpenMP team. GNU libgomp's thread pool does not survive fork(): a team in the child
+// would wait forever for the parent's threads. One thread gives the same bits (above).
+int usable_threads(int threads);
+
 struct ExecutionSettings {
   int threads = 1;  // worker threads of one run (the command line's --threads)
   // Systems of more rows than this split their steps over the threads; 0 splits every
@@ -25,11 +31,15 @@ struct ExecutionSettings {
   int parallel_rows = kDefaultParallelRows;
 
   // The threads a step over `rows` rows should use.
-  int workers_for_rows(int rows) const { return rows > parallel_rows ? threads : 1; }
+  int workers_for_rows(int rows) const {
+    return rows > parallel_rows ? usable_threads(threads) : 1;
+  }
   // The threads a loop over `items` independent per-agent items should use: `threads`
   // from kParallelItems items (or from any number when parallel_rows is 0), else 1.
   int workers_for_items(int items) const {
-    return items >= (parallel_rows < kParallelItems ? parallel_rows : kParallelItems) ? threads : 1;
+    return items >= (parallel_rows < kParallelItems ? parallel_rows : kParallelItems)
+               ? usable_threads(threads)
+               : 1;
   }
 };
 
