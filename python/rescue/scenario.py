@@ -3,8 +3,10 @@ graphs."""
 from __future__ import annotations
 
 import copy
+import hashlib
 import json
 import math
+import numbers
 import os
 from typing import Any, Mapping, Optional, Sequence, Union
 
@@ -26,6 +28,7 @@ class Scenario:
         self._loaded = loaded
         self._source = source
         self._base_dir = base_dir
+        self._inputs = _input_hashes(loaded)  # the files it read, as it read them
 
     # ---- construction ---------------------------------------------------------------
 
@@ -115,15 +118,22 @@ class Scenario:
         text = _core.set_paths(_json_text(self._source, where), changes)
         return Scenario.from_dict(json.loads(text), file=self.file or "<dict>", base_dir=self._base_dir)
 
-    # ---- pickling (multiprocessing, joblib, caches): the JSON, validated again on loading ----
+    # ---- pickling (multiprocessing, joblib, caches): the JSON, validated again on loading,
+    # ---- and the SHA-256 of every file it names, so that a changed file is refused ----
 
     def __getstate__(self):
-        return {"source": self._source, "file": self.file, "base_dir": self._base_dir, "sha256": self.sha256}
+        return {"source": self._source, "file": self.file, "base_dir": self._base_dir, "sha256": self.sha256,
+                "inputs": self._inputs}
 
     def __setstate__(self, state):
         text = _json_text(state["source"], state["file"])
-        self._loaded = _core.scenario_from_text(text, state["file"], state["base_dir"], state["sha256"])
-        self._source, self._base_dir = json.loads(text), state["base_dir"]
+        loaded = _core.scenario_from_text(text, state["file"], state["base_dir"], state["sha256"])
+        self.__init__(loaded, json.loads(text), state["base_dir"])
+        for (path, then), (_, now) in zip(state.get("inputs", self._inputs), self._inputs):
+            if then != now:
+                raise input_error(state["file"] or "<dict>", path,
+                                  f"changed since the scenario was pickled (SHA-256 {then[:12]}... then, "
+                                  f"{now[:12]}... now): the copy would run another network; load it again")
 
     def __deepcopy__(self, memo):
         return self  # immutable
@@ -173,6 +183,21 @@ class Scenario:
                 f"adversaries {self.adversaries}>")
 
 
+def _input_hashes(loaded) -> tuple:
+    """((path, SHA-256 of its bytes), ...) of the files a scenario names (graph files, samples)."""
+    out = []
+    for path in loaded.input_files:
+        h = hashlib.sha256()
+        try:
+            with open(path, "rb") as f:
+                for block in iter(lambda: f.read(1 << 20), b""):
+                    h.update(block)
+        except OSError as e:
+            raise input_error(path, "", f"cannot read: {e.strerror}") from None
+        out.append((path, h.hexdigest()))
+    return tuple(out)
+
+
 def as_scenario(scenario: Union[Scenario, PathLike, Mapping[str, Any]]) -> Scenario:
     """A Scenario from a Scenario, a file name or a dict."""
     if isinstance(scenario, Scenario):
@@ -184,26 +209,66 @@ def as_scenario(scenario: Union[Scenario, PathLike, Mapping[str, Any]]) -> Scena
     raise TypeError(f"expected a rescue.Scenario, a file name or a dict, got {type(scenario).__name__}")
 
 
-def _first_non_finite(value, path):
-    """(JSON path, value) of the first NaN or infinity in a dict's values, in the paths
-    the C++ reader names (a.b[2].c), or None."""
+# The loader's limit (experiments/scenario/json_reader.hpp, kMaxJsonDepth): deeper values
+# are refused here, with their path, before any recursion could run out of stack.
+_MAX_DEPTH = _core.max_json_depth
+
+
+def _json_text(value, file, path=""):
+    """The JSON text of a dict's values (numpy values as the plain ones they hold), or
+    rescue.InputError naming the JSON path (a.b[2].c) of the first value JSON cannot hold."""
+    plain = _json_value(value, file, path, 0, set())
+    return json.dumps(plain, allow_nan=False)
+
+
+def _json_value(value, file, path, depth, ancestors):
+    """value as plain JSON values, checked: NaN or infinity, a lone surrogate in a string,
+    a non-JSON object, a container holding itself or nested deeper than the loader reads
+    are InputErrors at their path. Recursion is bounded by _MAX_DEPTH."""
+    where = path or "(top level)"
+    value = _plain(value)
+    if isinstance(value, str):
+        return _text(value, file, where)
     if isinstance(value, float) and not math.isfinite(value):
-        return path, value
-    if isinstance(value, Mapping):
-        for k, v in value.items():
-            found = _first_non_finite(v, f"{path}.{k}" if path else str(k))
-            if found:
-                return found
-    elif isinstance(value, (list, tuple)):
-        for i, v in enumerate(value):
-            found = _first_non_finite(v, f"{path}[{i}]")
-            if found:
-                return found
-    return None
+        raise input_error(file, where, f"expected a finite number (JSON has no NaN or infinity), got {value}")
+    if value is None or isinstance(value, (bool, int, float)):
+        return value
+    if not isinstance(value, (Mapping, list, tuple)):
+        raise input_error(file, where, f"expected JSON values only (numbers, strings, booleans, None, lists, dicts), "
+                          f"got a {type(value).__name__}")
+    if id(value) in ancestors:
+        raise input_error(file, where, "expected JSON values, but this container contains itself")
+    if depth > _MAX_DEPTH:
+        raise input_error(file, where, f"nesting deeper than {_MAX_DEPTH} levels")
+    ancestors.add(id(value))
+    try:
+        if isinstance(value, Mapping):
+            out = {}
+            for k, v in value.items():
+                if isinstance(k, str):
+                    k = _text(k, file, where, " in a key")
+                elif not (k is None or isinstance(k, (bool, int, float))):
+                    raise input_error(file, where, f"expected keys that are strings, got {k!r}")
+                out[k] = _json_value(v, file, f"{path}.{k}" if path else str(k), depth + 1, ancestors)
+            return out
+        return [_json_value(v, file, f"{path}[{i}]", depth + 1, ancestors) for i, v in enumerate(value)]
+    finally:
+        ancestors.discard(id(value))
+
+
+def _text(s, file, where, in_what=""):
+    """s if it is Unicode text (UTF-8 can hold it): a lone surrogate (from a bad decode) is not."""
+    try:
+        s.encode("utf-8")
+    except UnicodeEncodeError as e:
+        raise input_error(file, where, f"expected Unicode text, got a lone surrogate U+{ord(s[e.start]):04X} "
+                          f"at character {e.start}{in_what}") from None
+    return s
 
 
 def _plain(value):
-    """numpy scalars and arrays as the JSON values they hold (values taken from a DataFrame)."""
+    """numpy scalars and arrays as the JSON values they hold (values taken from a DataFrame);
+    anything else as it is."""
     import numpy as np
 
     if isinstance(value, np.bool_):
@@ -214,29 +279,7 @@ def _plain(value):
         return float(value)
     if isinstance(value, np.ndarray):
         return value.tolist()
-    raise TypeError(f"Object of type {type(value).__name__} is not JSON serializable")
-
-
-def _json_text(value, file, path=""):
-    bad = _first_non_finite(_plain_tree(value), path)
-    if bad is not None:
-        raise input_error(file, bad[0] or "(top level)",
-                          f"expected a finite number (JSON has no NaN or infinity), got {bad[1]}")
-    try:
-        return json.dumps(value, allow_nan=False, default=_plain)
-    except (TypeError, ValueError) as e:
-        raise input_error(file, path or "(top level)", f"expected JSON values only ({e})") from None
-
-
-def _plain_tree(value):
-    if isinstance(value, Mapping):
-        return {k: _plain_tree(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain_tree(v) for v in value]
-    try:
-        return _plain(value)
-    except TypeError:
-        return value
+    return value
 
 
 def graph_edges(g, where, name):
@@ -258,7 +301,8 @@ def graph_edges(g, where, name):
         if a == b:
             raise input_error(where, name, f"edge ({a!r}, {b!r}): a self-loop")
         w = attributes.get("weight", 1)
-        if w != 1:
+        # A number equal to 1; anything else (an array, whose == is elementwise) is refused.
+        if isinstance(w, bool) or not isinstance(w, numbers.Real) or w != 1:
             raise input_error(where, name, f"edge ({a!r}, {b!r}): weight {w!r} (expected 1: links are on or off; "
                               "nx.Graph(G.edges()) drops the weights)")
         edges.append((index[a], index[b]))

@@ -4,6 +4,7 @@
 #include "core/parallel.hpp"
 #include "events/simulator.hpp"
 #include "experiments/run/run.hpp"
+#include "experiments/scenario/json_reader.hpp"
 #include "python/src/bindings.hpp"
 
 namespace rescue::python {
@@ -33,6 +34,8 @@ PYBIND11_MODULE(_core, m) {
   m.attr("version") = experiments::version();
   core::keep_freed_memory();  // as a campaign does: runs on Python threads then scale
   m.attr("git_commit") = experiments::git_commit();
+  // Scenario.from_dict refuses deeper dicts itself, naming their path (rescue/scenario.py).
+  m.attr("max_json_depth") = experiments::kMaxJsonDepth;
   // The Python classes live in rescue/errors.py, so that they carry attributes and
   // docstrings like any Python exception.
   py::register_exception_translator([](std::exception_ptr p) {

@@ -126,6 +126,7 @@ void bind_runs(py::module_& m) {
           "horizon", [](const Scenario& s) { return events::to_seconds(s.simulation->horizon); })
       .def_property_readonly("adversaries", &Scenario::adversaries)
       .def_property_readonly("observers", [](const Scenario& s) { return s.detector.observers(); })
+      .def_property_readonly("input_files", [](const Scenario& s) { return s.input_files; })
       .def("source_json", [](const Scenario& s) { return s.source.dump(); });
   m.def(
       "load_scenario",
