@@ -9,13 +9,13 @@ machine without the Python package.
 """
 from .drawing import (TeamAnimation, metric_figure, roc_figure, run_figure, save, save_animation,
                       team_animation, team_figure, view_limits)
-from .files import read_campaign_dir, read_run, read_run_dir, sample_columns
+from .files import read_campaign_dir, read_json, read_run, read_run_dir, sample_columns
 from .model import (AXES, EVENT_TYPES, Event, PlotError, Run, default_instants, dos_windows, event_log,
                     events, frame_indices, in_dos, isolations, links_at, network_steps, position_at,
                     positions_at, residuals_of)
 
 __all__ = ["AXES", "EVENT_TYPES", "Event", "PlotError", "Run", "TeamAnimation", "default_instants",
            "dos_windows", "event_log", "events", "frame_indices", "in_dos", "isolations", "links_at",
-           "metric_figure", "network_steps", "position_at", "positions_at", "read_campaign_dir",
+           "metric_figure", "network_steps", "position_at", "positions_at", "read_campaign_dir", "read_json",
            "read_run", "read_run_dir", "residuals_of", "roc_figure", "run_figure", "sample_columns",
            "save", "save_animation", "team_animation", "team_figure", "view_limits"]
