@@ -43,6 +43,7 @@ TEST(CliNumbers, ListsRefuseEmptyListsAndItems) {
            {pe + "1,x", "--adversaries", "item 2"},
            {run + "''", "--residual-agents", "got \"\""},
            {run + "1,,3", "--residual-agents", "item 2 of \"1,,3\""},
+           {"run " + kScenario + " --residual-agents 1", "--residuals", "with --residual-agents"},
        })
     expect_refused(c, dir);
   // A well-formed list is read as written.

@@ -54,6 +54,9 @@ void run_scenario_file(const RunArgs& a) {
   if (a.samples.empty() && a.sample_dt_given)  // whatever its value: it would be ignored
     throw core::InputError(core::kCommandLine, "--samples",
                            "expected a CSV file name with --sample-dt");
+  if (a.residuals.empty() && !a.residual_agents.empty())  // never empty when given
+    throw core::InputError(core::kCommandLine, "--residuals",
+                           "expected a CSV file name with --residual-agents");
   const experiments::Scenario sc = experiments::load_scenario(a.scenario);
   experiments::check_output_request(sc, a.samples.empty() ? 0.0 : a.sample_dt, !a.residuals.empty(),
                                     a.residual_agents);
