@@ -144,7 +144,7 @@ TEST(CampaignFile, BadFilesNameTheKeyAndWhatWasExpected) {
       {{{"sweep", {{"agents.position", {1}}}},
         {"randomize", {{"agents.position", {{"uniform", {0, 1}}}}}}},
        "randomize[\"agents.position\"]",
-       "also swept"},
+       "overlaps sweep[\"agents.position\"]"},
   };
   for (const auto& c : cases) {
     const std::string e = load_error("bad", c.extra);
@@ -155,8 +155,79 @@ TEST(CampaignFile, BadFilesNameTheKeyAndWhatWasExpected) {
   }
 }
 
+// Writes into each run's scenario whose paths overlap would overwrite each other in every
+// run (issue 28: a draw of "control" over a sweep of "control.alpha" ran every run with
+// the drawn alpha while results.csv showed 1 and 2): refused, naming both paths.
+TEST(CampaignFile, OverlappingPathsAreRefusedNamingBoth) {
+  const ordered_json control = {{"alpha", 1.0}, {"gamma", 3.0}};
+  struct Case {
+    ordered_json extra;
+    const char* where;
+    const char* other;
+  };
+  const std::vector<Case> cases = {
+      {{{"sweep", {{"control.alpha", {1, 2}}}},
+        {"randomize", {{"control", {{"choice", {control}}}}}}},
+       "randomize[\"control\"]",
+       "sweep[\"control.alpha\"]"},
+      {{{"sweep", {{"control.alpha", {1, 2}}, {"control", {control}}}}},
+       "sweep[\"control\"]",
+       "sweep[\"control.alpha\"]"},
+      {{{"sweep", {{"control", {control}}, {"control.alpha", {1, 2}}}}},
+       "sweep[\"control.alpha\"]",
+       "sweep[\"control\"]"},
+      {{{"set", {{"control.alpha", 2}, {"control", control}}}},
+       "set[\"control\"]",
+       "set[\"control.alpha\"]"},
+      {{{"set", {{"control.alpha", 2}}}, {"sweep", {{"control", {control}}}}},
+       "sweep[\"control\"]",
+       "set[\"control.alpha\"]"},
+      {{{"set", {{"control.alpha", 2}}}, {"sweep", {{"control.alpha", {1}}}}},
+       "sweep[\"control.alpha\"]",
+       "set[\"control.alpha\"]"},
+      {{{"randomize",
+         {{"agents.position", {{"uniform", {0, 1}}}},
+          {"agents.position[1]", {{"uniform", {0, 1}}}}}}},
+       "randomize[\"agents.position[1]\"]",
+       "randomize[\"agents.position\"]"},
+      {{{"sweep", {{"attacks[0].start", {1, 2}}}},
+        {"randomize", {{"attacks", {{"choice", {ordered_json::array()}}}}}}},
+       "randomize[\"attacks\"]",
+       "sweep[\"attacks[0].start\"]"},
+      {{{"placement", {{"kind", "random_f_total"}, {"F", 1}}},
+        {"randomize", {{"attacks[1].agent", {{"choice", {0, 1}}}}}}},
+       "randomize[\"attacks[1].agent\"]",
+       "placement"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = load_error("overlap", c.extra);
+    EXPECT_NE(e.find(std::string("c.json: ") + c.where + ": overlaps " + c.other),
+              std::string::npos)
+        << c.extra.dump() << "\n"
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+// What does not overwrite anything stays allowed: a later write inside a "set" value (how a
+// section is replaced, then swept), paths side by side (control.alpha and control.gamma,
+// keys that only share a prefix of letters), and attack templates that a placement assigns.
+TEST(CampaignFile, WritesInsideASetValueOrSideBySideAreAccepted) {
+  const std::vector<ordered_json> cases = {
+      {{"set", {{"control", {{"alpha", 1.0}, {"gamma", 3.0}}}}},
+       {"sweep", {{"control.alpha", {1, 2}}}},
+       {"randomize", {{"control.gamma", {{"uniform", {2, 4}}}}}}},
+      {{"set", {{"control", {{"alpha", 1.0}, {"gamma", 3.0}}}, {"control.alpha", 2}}}},
+      {{"set", {{"network.dos", {{"windows", ordered_json::array()}}}, {"network.dosx", 1}}},
+       {"sweep", {{"network.dos.windows", {ordered_json::array()}}}}},
+      {{"sweep", {{"attacks[0].start", {1, 2}}, {"attacks[1].start", {2}}}},
+       {"placement", {{"kind", "random_f_total"}, {"F", 2}}}},
+  };
+  for (const auto& extra : cases) EXPECT_EQ(load_error("side_by_side", extra), "") << extra.dump();
+}
+
 TEST(CampaignFile, InvalidPointFailsValidationNamingThePoint) {
-  const auto c = campaign_with("invalid", {{"sweep", {{"detector.threshold.value", {0.5, -1}}}}});
+  auto c = campaign_with("invalid", {{"sweep", {{"detector.threshold.value", {0.5, -1}}}}});
   try {
     validate_campaign(c);
     FAIL() << "a negative threshold must not validate";

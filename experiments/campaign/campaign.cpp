@@ -1,5 +1,11 @@
 #include "experiments/campaign/campaign.hpp"
 
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <utility>
+#include <variant>
+
 #include "core/input_error.hpp"
 #include "experiments/campaign/checks.hpp"
 #include "experiments/scenario/json_reader.hpp"
@@ -120,11 +126,12 @@ BaseScenario read_base(const JsonReader& r, const ordered_json& ordered,
 }
 
 // "set": {path: value}, applied to the base scenario in the file's order.
-void apply_set(const json& j, const ordered_json& ordered, const std::string& file,
-               ordered_json& base) {
+std::vector<JsonPath> apply_set(const json& j, const ordered_json& ordered, const std::string& file,
+                                ordered_json& base) {
   JsonReader(j.at("set"), file, "set").expect_object();
+  std::vector<JsonPath> paths;
   for (const auto& [key, value] : ordered["set"].items()) {
-    const JsonPath p = read_path(file, "set", key);
+    const JsonPath& p = paths.emplace_back(read_path(file, "set", key));
     try {
       p.set(base, value);
     } catch (const std::invalid_argument& e) {
@@ -132,6 +139,7 @@ void apply_set(const json& j, const ordered_json& ordered, const std::string& fi
                              std::string("unknown path in the scenario: ") + e.what());
     }
   }
+  return paths;
 }
 
 std::vector<SweepAxis> read_sweep(const json& j, const ordered_json& ordered,
@@ -156,11 +164,79 @@ std::vector<Randomization> read_randomize(const json& j, const ordered_json& ord
     const JsonReader r(j.at("randomize").at(key), file, keyed("randomize", key));
     Randomization rnd{read_path(file, "randomize", key), read_distribution(r, spec)};
     require_path(base, rnd.path, file, "randomize");
-    if (j.contains("sweep") && j.at("sweep").contains(key))
-      r.fail("this path is also swept; a value cannot be both");
     randomize.push_back(std::move(rnd));
   }
   return randomize;
+}
+
+// One write into every run's scenario, in the order a run applies them ("set" in the
+// file's order, the sweep, the draws; docs/campaign.md, "Runs and seeds").
+struct Write {
+  const char* section;
+  const JsonPath* path;
+};
+
+// Placement writes the "agent" of every attack (docs/campaign.md, "placement").
+bool under_an_attacks_agent(const JsonPath& p) {
+  const auto& s = p.steps();
+  return s.size() >= 3 && s[0] == JsonPath::Step(std::string("attacks")) &&
+         std::holds_alternative<std::size_t>(s[1]) && s[2] == JsonPath::Step(std::string("agent"));
+}
+
+// Two writes whose paths overlap (one at or inside the other) would overwrite each other in
+// every run, while results.csv reports the swept value: refused, naming both. The one
+// exception is a later write inside a "set" value: that is how a section is replaced and
+// then swept (set network.dos, sweep network.dos.bernoulli.p). The paths go into a trie
+// of their steps, so that each write meets the writes at or above it in one walk.
+void refuse_overlaps(const Campaign& c, const std::vector<JsonPath>& set) {
+  std::vector<Write> writes;
+  for (const auto& p : set) writes.push_back({"set", &p});
+  for (const auto& a : c.sweep) writes.push_back({"sweep", &a.path});
+  for (const auto& r : c.randomize) writes.push_back({"randomize", &r.path});
+  std::vector<std::map<JsonPath::Step, std::size_t>> children(1);  // node 0: the root
+  std::vector<std::vector<std::size_t>> ending(1);                 // the writes a node ends
+  std::vector<std::vector<std::size_t>> nodes(writes.size());      // each write's path, walked
+  for (std::size_t k = 0; k < writes.size(); ++k) {
+    std::size_t node = 0;
+    for (const auto& step : writes[k].path->steps()) {
+      const auto [it, fresh] = children[node].emplace(step, children.size());
+      if (fresh) {
+        children.emplace_back();
+        ending.emplace_back();
+      }
+      node = it->second;
+      nodes[k].push_back(node);
+    }
+    ending[node].push_back(k);
+  }
+  // The conflict reported is the one whose later write comes first.
+  std::optional<std::pair<std::size_t, std::size_t>> first;  // (later, earlier)
+  for (std::size_t inner = 0; inner < writes.size(); ++inner)
+    for (std::size_t depth = 0; depth < nodes[inner].size(); ++depth)
+      for (const std::size_t outer : ending[nodes[inner][depth]]) {
+        if (outer == inner) continue;
+        const bool refines_a_set = outer < inner && depth + 1 < nodes[inner].size() &&
+                                   std::string(writes[outer].section) == "set";
+        const auto pair = std::make_pair(std::max(outer, inner), std::min(outer, inner));
+        if (!refines_a_set && (!first || pair < *first)) first = pair;
+      }
+  if (first) {
+    const Write& later = writes[first->first];
+    const Write& earlier = writes[first->second];
+    throw core::InputError(
+        c.file, keyed(later.section, later.path->text()),
+        "overlaps " + keyed(earlier.section, earlier.path->text()) +
+            ": one path is the other or lies inside it, so one value would overwrite the other "
+            "in every run; give each value one path (only a \"set\" value may be changed "
+            "inside by a later entry)");
+  }
+  if (c.placement)
+    for (const Write& w : writes)
+      if (under_an_attacks_agent(*w.path))
+        throw core::InputError(c.file, keyed(w.section, w.path->text()),
+                               "overlaps placement, which chooses the agent of every attack, so "
+                               "this value would be overwritten in every run; drop it or drop "
+                               "the placement");
 }
 
 std::size_t count_points(const std::vector<SweepAxis>& sweep, const std::string& file,
@@ -246,7 +322,8 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
   c.scenario_dir = base.dir;
   c.sha256 = sha256_hex(c.text + "\n--scenario--\n" + base.text);
 
-  if (j.contains("set")) apply_set(j, ordered, path, c.base);
+  std::vector<JsonPath> set;
+  if (j.contains("set")) set = apply_set(j, ordered, path, c.base);
   if (j.contains("sweep")) c.sweep = read_sweep(j, ordered, path, c.base);
   if (j.contains("randomize")) c.randomize = read_randomize(j, ordered, path, c.base);
   if (auto p = r.find("placement")) {
@@ -257,6 +334,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
           "them to the chosen agents)");
   }
   if (auto k = r.find("checks")) c.checks = read_campaign_checks(*k);
+  refuse_overlaps(c, set);
   count_points(c.sweep, path, c.repetitions);
   return c;
 }
