@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::string(RESCUE_SOURCE_DIR) + "/experiments/campaigns/fuzz.json";
   return rescue::fuzz::accept_or_input_error([&] {
     using namespace rescue::experiments;
-    const Campaign c = load_campaign_text(rescue::fuzz::text(data, size), file);
+    Campaign c = load_campaign_text(rescue::fuzz::text(data, size), file);
     // Every point costs a scenario validation: past a few dozen, check the two ends only
     // (the whole sweep is the CLI's job; the fuzzer must not time out on a large one).
     if (c.points() <= 32) {

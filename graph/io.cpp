@@ -62,14 +62,18 @@ Graph read_graph_file(const std::string& path) {
     throw InputError(path, "",
                      "file too large: " + std::to_string(size) + " bytes (limit " +
                          std::to_string(kMaxGraphFileBytes) + ")");
-  const std::string ext = extension(path);
-  if (ext != ".json" && ext != ".graphml" && ext != ".dot" && ext != ".gv" && ext != ".npy")
-    throw InputError(path, "", std::string("unknown graph file extension: expected ") + kFormats);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open for reading");
   std::string bytes(size, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size) throw InputError(path, "", "read failed");
+  return parse_graph_file(bytes, path);
+}
+
+Graph parse_graph_file(const std::string& bytes, const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != ".json" && ext != ".graphml" && ext != ".dot" && ext != ".gv" && ext != ".npy")
+    throw InputError(path, "", std::string("unknown graph file extension: expected ") + kFormats);
   if (ext == ".json") return parse_graph_json(bytes, path);
   if (ext == ".npy") return parse_graph_npy(bytes, path);
   if (ext == ".graphml") return parse_graphml(bytes, path);

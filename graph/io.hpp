@@ -28,6 +28,9 @@ inline constexpr int kMaxGraphNodes = 100000;
 // Reads a graph file; refuses files over kMaxGraphFileBytes and graphs over
 // kMaxGraphNodes vertices.
 Graph read_graph_file(const std::string& path);
+// The graph in `bytes`, in the format of path's extension: read_graph_file without the
+// reading (a campaign parses the bytes it read once; `path` names the file in errors).
+Graph parse_graph_file(const std::string& bytes, const std::string& path);
 
 // Writes g in the format given by the extension, through core::OutputFile (whole
 // or not at all). Throws core::InputError for an unknown extension or an

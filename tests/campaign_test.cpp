@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "core/input_error.hpp"
 #include "experiments/campaign/campaign.hpp"
@@ -14,6 +17,7 @@
 #include "experiments/campaign/resolve.hpp"
 #include "experiments/campaign/results_store.hpp"
 #include "experiments/campaign/run_pool.hpp"
+#include "experiments/campaign/runner.hpp"
 #include "experiments/campaign/sqlite_db.hpp"
 #include "experiments/campaign/stats.hpp"
 #include "experiments/scenario/json_path.hpp"
@@ -546,6 +550,76 @@ TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused
     EXPECT_NE(std::string(e.what()).find("written by an earlier rescue-sim"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// results.csv without its last column (wall_time_s), which alone may differ.
+std::string rows_without_wall_time(const std::filesystem::path& csv) {
+  std::istringstream in(file_text(csv));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+}  // namespace
+
+// A campaign reads each file its scenarios name once, before the first run, and every run
+// parses those bytes (issue 28: a graph file edited during a campaign gave some runs the
+// old graph and some the new, and the store kept the old hash). Here the graph file and
+// the samples CSV are rewritten as the campaign starts: every row equals those of the
+// campaign on the untouched files, and the store keeps the hash of the bytes all used.
+TEST(CampaignInputs, FilesEditedWhileACampaignRunsChangeNoRun) {
+  const auto dir = test_support::scratch("campaign_pinned_inputs");
+  for (const char* f : {"g4.json", "attack.csv"})
+    std::filesystem::copy_file(test_support::source_dir() + "/fuzz/data/" + f, dir / f);
+  ordered_json sc = ordered_json::parse(
+      file_text(test_support::source_dir() + "/fuzz/seeds/scenario/files_and_generators.json"));
+  sc["network"]["modes"] = {{{"file", "g4.json"}}, {{"generate", {{"kind", "complete"}}}}};
+  sc["network"]["schedule"]["switches"] = {{{"time", 0.0}, {"mode", 0}},
+                                           {{"time", 1.0}, {"mode", 1}}};
+  std::ofstream(dir / "scenario.json") << sc.dump();
+  std::ofstream(dir / "campaign.json") << ordered_json{
+      {"name", "pinned"},
+      {"scenario", "scenario.json"},
+      {"repetitions", 24},
+      {"seed", 5}}.dump();
+  const std::string graph = file_text(dir / "g4.json"), samples = file_text(dir / "attack.csv");
+  const auto edit = [&] {
+    std::ofstream(dir / "g4.json") << R"({"nodes": 4, "edges": [[0, 1], [1, 2], [2, 3]]})";
+    std::ofstream(dir / "attack.csv") << "time,value\n0,0\n0.5,3\n";
+  };
+  const auto run = [&](const char* out, std::function<void()> on_start) {
+    CampaignRunOptions options;
+    options.campaign_file = (dir / "campaign.json").string();
+    options.out_dir = dir / out;
+    options.jobs = 1;
+    options.progress = false;
+    options.on_progress = [&, on_start, started = false](std::size_t, std::size_t,
+                                                         std::size_t) mutable {
+      if (!started && on_start) on_start();
+      started = true;
+    };
+    const auto report = run_campaign(options);
+    EXPECT_EQ(report.ran, 24u);
+    EXPECT_EQ(report.failed, 0u);
+    return rows_without_wall_time(dir / out / "results.csv");
+  };
+  const std::string untouched = run("untouched", nullptr);
+  const std::string edited_meanwhile = run("edited_meanwhile", edit);
+  EXPECT_EQ(edited_meanwhile, untouched) << "a run parsed a file edited after the campaign began";
+  const auto inputs = ResultsStore::open_for_reading(dir / "edited_meanwhile").info().inputs;
+  std::map<std::string, std::string> hashes;
+  for (const auto& f : inputs) hashes[std::filesystem::path(f.path).filename().string()] = f.sha256;
+  EXPECT_EQ(hashes, (std::map<std::string, std::string>{{"g4.json", sha256_hex(graph)},
+                                                        {"attack.csv", sha256_hex(samples)}}));
+  // The edit matters: the same campaign started on the edited files gives other rows.
+  EXPECT_NE(run("edited_before", nullptr), untouched);
 }
 
 TEST(RunPool, RunsEveryRunOnceOnSeveralThreads) {

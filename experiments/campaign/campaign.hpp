@@ -58,7 +58,7 @@ struct Randomization {
 };
 
 // A file that a campaign's scenarios name (a graph file, a samples CSV) and the
-// sha256 of its bytes: part of the campaign's identity for --resume.
+// sha256 of the bytes its runs parse: part of the campaign's identity for --resume.
 struct InputFile {
   std::string path, sha256;
 };
@@ -77,7 +77,10 @@ struct Campaign {
   std::vector<Randomization> randomize;
   std::optional<Placement> placement;
   std::optional<CheckOptions> checks;  // theorem checks on every run (absent: none)
-  std::vector<InputFile> inputs;       // filled from validate_campaign before a run
+  // Filled by validate_campaign before a run: every file the runs name, hashed, and its
+  // bytes, read once, which every run parses (a file edited meanwhile changes nothing).
+  std::vector<InputFile> inputs;
+  PinnedFiles input_bytes;
 
   std::size_t points() const;  // product of the sweep axes' sizes (1 without a sweep)
   std::size_t runs() const { return points() * static_cast<std::size_t>(repetitions); }

@@ -44,8 +44,8 @@ void draw_into(ordered_json& target, const Randomization& rnd, core::RandomStrea
 void place(const Campaign& c, ResolvedRun& r) {
   ordered_json without_attacks = r.scenario;
   without_attacks.erase("attacks");
-  const Scenario topology =
-      parse_scenario(nlohmann::json(without_attacks), c.scenario_file, c.scenario_dir);
+  const Scenario topology = parse_scenario(nlohmann::json(without_attacks), c.scenario_file,
+                                           c.scenario_dir, &c.input_bytes);
   core::RandomStream random(r.seed,
                             {static_cast<std::uint64_t>(core::Stream::campaign), kPlacement});
   const auto adversaries =
@@ -71,7 +71,11 @@ std::uint64_t run_seed(const Campaign& c, std::size_t point, int repetition) {
                                     static_cast<std::uint64_t>(repetition)});
 }
 
-ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
+namespace {
+
+// The run's scenario; with `placed`, after the placement too (which reads the scenario's
+// files: the others only name them).
+ResolvedRun resolve_with(const Campaign& c, std::size_t run, bool placed) {
   ResolvedRun r;
   r.run = run;
   r.point = run / static_cast<std::size_t>(c.repetitions);
@@ -87,7 +91,7 @@ ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
           r.seed, {static_cast<std::uint64_t>(core::Stream::campaign), kRandomize, k});
       draw_into(c.randomize[k].path.find(r.scenario), c.randomize[k], random);
     }
-    if (c.placement) place(c, r);
+    if (c.placement && placed) place(c, r);
   } catch (const std::invalid_argument& e) {
     throw core::InputError(c.file, describe(r), e.what());
   } catch (const core::InputError& e) {
@@ -100,30 +104,48 @@ ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
   return r;
 }
 
+// Reads the files `scenario` names that are not pinned yet. One that cannot be read is
+// left out: parsing the scenario then names it with its place in the scenario.
+void pin_files(Campaign& c, const ordered_json& scenario) {
+  for (const auto& path : input_files_of(nlohmann::json(scenario), c.scenario_dir)) {
+    if (c.input_bytes.count(path)) continue;
+    std::string bytes;
+    try {
+      bytes = read_text_file(path, graph::kMaxGraphFileBytes);  // the largest input limit
+    } catch (const core::InputError&) {
+      continue;
+    }
+    c.inputs.push_back({path, sha256_hex(bytes)});
+    c.input_bytes.emplace(path, std::move(bytes));
+  }
+}
+
+}  // namespace
+
+ResolvedRun resolve_run(const Campaign& c, std::size_t run) {
+  return resolve_with(c, run, true);
+}
+
 Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
   try {
-    return parse_scenario(nlohmann::json(r.scenario), c.scenario_file, c.scenario_dir);
+    return parse_scenario(nlohmann::json(r.scenario), c.scenario_file, c.scenario_dir,
+                          &c.input_bytes);
   } catch (const core::InputError& e) {
     throw core::InputError(c.file, describe(r), e.what());
   }
 }
 
-std::vector<InputFile> validate_campaign(const Campaign& c) {
-  std::vector<InputFile> inputs;
-  const auto add = [&](const std::vector<std::string>& paths) {
-    for (const auto& path : paths)
-      if (std::none_of(inputs.begin(), inputs.end(), [&](const auto& f) { return f.path == path; }))
-        inputs.push_back({path, sha256_hex(read_text_file(path, graph::kMaxGraphFileBytes))});
-  };
-  // Draws ("randomize") may name other files in later repetitions: every run is resolved
-  // (its JSON only; the files are read once each) so that the identity covers them all.
-  if (!c.randomize.empty())
-    for (std::size_t run = 0; run < c.runs(); ++run)
-      add(input_files_of(nlohmann::json(resolve_run(c, run).scenario), c.scenario_dir));
+void validate_campaign(Campaign& c) {
+  c.inputs.clear();
+  c.input_bytes.clear();
+  // Every file is read here, once, before anything parses it. Draws ("randomize") may
+  // name other files in later repetitions: then every run is resolved (its JSON only).
+  const std::size_t step = c.randomize.empty() ? static_cast<std::size_t>(c.repetitions) : 1;
+  for (std::size_t run = 0; run < c.runs(); run += step)
+    pin_files(c, resolve_with(c, run, false).scenario);
   for (std::size_t point = 0; point < c.points(); ++point) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
-    add(scenario.input_files);
     try {  // the theorem threshold's premise, decided before any run
       resolve(scenario);
     } catch (const core::InputError& e) {
@@ -136,7 +158,6 @@ std::vector<InputFile> validate_campaign(const Campaign& c) {
                                  describe(r) + " has horizon " + ordered_json(horizon).dump() +
                                  " s");
   }
-  return inputs;
 }
 
 }  // namespace rescue::experiments

@@ -28,9 +28,10 @@ ResolvedRun resolve_run(const Campaign& campaign, std::size_t run);
 // The validated Scenario of a resolved run; throws core::InputError naming the run.
 Scenario parse_resolved(const Campaign& campaign, const ResolvedRun& run);
 
-// Resolves and validates repetition 0 of every sweep point, so that a bad point fails
-// before any run, and returns every file the points' scenarios name, hashed (in order
-// of first appearance). Throws core::InputError.
-std::vector<InputFile> validate_campaign(const Campaign& campaign);
+// Reads every file the runs' scenarios name once, into campaign.inputs (hashed, in order
+// of first appearance) and campaign.input_bytes (which every later parse uses), then
+// resolves and validates repetition 0 of every sweep point, so that a bad point fails
+// before any run. Throws core::InputError.
+void validate_campaign(Campaign& campaign);
 
 }  // namespace rescue::experiments

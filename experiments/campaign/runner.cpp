@@ -57,6 +57,28 @@ std::vector<std::size_t> share_of(const std::vector<std::size_t>& runs, const Cl
   return mine;
 }
 
+// Every rank read the input files itself: they must have read the same bytes as rank 0,
+// whose hashes the store keeps.
+std::exception_ptr same_inputs_as_rank_0(Cluster& cluster, const Campaign& c) {
+  std::string hashes;
+  for (const auto& f : c.inputs) hashes += f.path + '\n' + f.sha256 + '\n';
+  std::string root = hashes;
+  cluster.broadcast(root);
+  if (root == hashes) return nullptr;
+  for (const auto& f : c.inputs)
+    if (root.find(f.path + '\n' + f.sha256 + '\n') == std::string::npos)
+      return std::make_exception_ptr(core::InputError(
+          f.path, "",
+          "changed while the campaign started: rank " + std::to_string(cluster.rank()) +
+              " read other bytes than rank 0 (sha256 " + f.sha256.substr(0, 12) +
+              "...); leave the campaign's files alone while it runs"));
+  return std::make_exception_ptr(
+      core::InputError(c.file, "",
+                       "rank " + std::to_string(cluster.rank()) +
+                           " found other input files than rank 0; leave the campaign's files alone "
+                           "while it runs"));
+}
+
 int default_jobs(const Cluster& cluster) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / cluster.ranks_on_this_node());
@@ -214,11 +236,12 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
                            "run calls the same objects, one run at a time, in one process");
   try {
     campaign.emplace(load_campaign(options.campaign_file));
-    campaign->inputs = validate_campaign(*campaign);
+    validate_campaign(*campaign);
   } catch (...) {
     error = std::current_exception();
   }
   agree(*cluster, error);
+  agree(*cluster, same_inputs_as_rank_0(*cluster, *campaign));
 
   std::optional<ResultsStore> store;
   std::optional<CampaignOutputs> outputs;

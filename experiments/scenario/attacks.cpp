@@ -118,8 +118,7 @@ std::vector<events::AttackLaw> along(const events::AttackLaw& law, const std::ve
 
 }  // namespace
 
-std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
-                                             const std::filesystem::path& base_dir,
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const InputFiles& files,
                                              const events::SimulationSpec& spec,
                                              std::vector<ZdaUse>* zda) {
   const double horizon = events::to_seconds(spec.horizon);
@@ -127,7 +126,7 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
   const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
   std::vector<events::AttackSpec> out;
   std::vector<int> owner(spec.agents(), -1);
-  const SignalContext context{base_dir, static_cast<int>(spec.topology.modes.size())};
+  const SignalContext context{files, static_cast<int>(spec.topology.modes.size())};
   // A signal or a feedback law (per axis, zda is refused by the registry).
   auto attack_law = [](SignalLaw law) -> events::AttackLaw {
     if (auto* f = std::get_if<events::Feedback>(&law)) return std::move(*f);

@@ -177,8 +177,8 @@ core::EdgeList generate_mode(const JsonReader& g, const events::SimulationSpec& 
 // One mode: {"edges": [...]}, {"file": graph file} or {"generate": {...}}. A generated
 // mode without its own seed draws from (scenario seed, mode index).
 core::EdgeList read_mode(const JsonReader& r, const events::SimulationSpec& spec,
-                         const std::filesystem::path& base_dir, std::uint64_t seed,
-                         std::size_t index, std::size_t links_before) {
+                         const InputFiles& files, std::uint64_t seed, std::size_t index,
+                         std::size_t links_before) {
   const int agents = spec.agents();
   r.expect_object();
   if (r.has("edges") + r.has("file") + r.has("generate") != 1)
@@ -191,10 +191,12 @@ core::EdgeList read_mode(const JsonReader& r, const events::SimulationSpec& spec
         core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
         links_before);
   const std::string name = r.at("file").string();
-  const auto path = input_path(name, base_dir);
+  const auto path = files.path(name);
   graph::Graph g;
   try {
-    g = graph::read_graph_file(path.string());
+    const std::string* pinned = files.pinned_bytes(path);
+    g = pinned ? graph::parse_graph_file(*pinned, path.string())
+               : graph::read_graph_file(path.string());
   } catch (const core::InputError& e) {  // name the scenario's JSON path too
     r.at("file").fail(e.what());
   }
@@ -330,8 +332,7 @@ void read_packet_loss(const JsonReader& r, double horizon, events::PacketLossSpe
 
 }  // namespace
 
-void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
-                  events::SimulationSpec& spec) {
+void read_network(const JsonReader& r, const InputFiles& files, events::SimulationSpec& spec) {
   r.allow_only({"modes", "schedule", "dos", "packet_loss"});
   const double horizon = events::to_seconds(spec.horizon);
   const JsonReader schedule = r.at("schedule");
@@ -344,7 +345,7 @@ void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
     const std::size_t m = modes.size(1, 100'000);
     std::size_t links = 0;
     for (std::size_t k = 0; k < m; ++k) {
-      spec.topology.modes.push_back(read_mode(modes[k], spec, base_dir, spec.seed, k, links));
+      spec.topology.modes.push_back(read_mode(modes[k], spec, files, spec.seed, k, links));
       links += spec.topology.modes.back().size();
       if (links > kMaxTotalLinks)
         modes[k].fail("the modes so far hold " + std::to_string(links) +

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "events/spec.hpp"
+#include "experiments/scenario/input_files.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "experiments/scenario/zda.hpp"
 
@@ -18,10 +19,8 @@ std::filesystem::path input_path(const std::string& name, const std::filesystem:
 core::Edge read_edge(const JsonReader& r, int agents);
 core::EdgeList read_edge_list(const JsonReader& r, int agents);
 
-void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
-                  events::SimulationSpec& spec);
-std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
-                                             const std::filesystem::path& base_dir,
+void read_network(const JsonReader& r, const InputFiles& files, events::SimulationSpec& spec);
+std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const InputFiles& files,
                                              const events::SimulationSpec& spec,
                                              std::vector<ZdaUse>* zda);
 

@@ -122,6 +122,31 @@ std::filesystem::path input_path(const std::string& name, const std::filesystem:
 }
 }  // namespace detail
 
+std::string input_file_key(const std::filesystem::path& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+std::filesystem::path InputFiles::path(const std::string& name) const {
+  return detail::input_path(name, base_dir);
+}
+
+const std::string* InputFiles::pinned_bytes(const std::filesystem::path& path) const {
+  if (!pinned) return nullptr;
+  const auto it = pinned->find(input_file_key(path));
+  return it == pinned->end() ? nullptr : &it->second;
+}
+
+std::string InputFiles::read(const std::filesystem::path& path, std::uintmax_t max_bytes) const {
+  const std::string* bytes = pinned_bytes(path);
+  if (!bytes) return read_text_file(path.string(), max_bytes);
+  if (bytes->size() > max_bytes)  // as read_text_file says it
+    throw core::InputError(path.string(), "",
+                           "file of " + std::to_string(bytes->size()) +
+                               " bytes exceeds the limit of " + std::to_string(max_bytes) +
+                               " bytes");
+  return *bytes;
+}
+
 namespace {
 void collect_input_files(const nlohmann::json& j, const std::filesystem::path& base_dir,
                          std::vector<std::string>& out) {
@@ -130,11 +155,7 @@ void collect_input_files(const nlohmann::json& j, const std::filesystem::path& b
   if (!j.is_object()) return;
   for (const auto& [key, v] : j.items()) {
     if (key == "file" && v.is_string()) {
-      // One spelling per file, whatever the working directory: absolute, normalised.
-      const std::string path =
-          std::filesystem::absolute(detail::input_path(v.get<std::string>(), base_dir))
-              .lexically_normal()
-              .string();
+      const std::string path = input_file_key(detail::input_path(v.get<std::string>(), base_dir));
       if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
     }
     collect_input_files(v, base_dir, out);
@@ -150,7 +171,8 @@ std::vector<std::string> input_files_of(const nlohmann::json& scenario,
 }
 
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
-                        const std::filesystem::path& base_dir) {
+                        const std::filesystem::path& base_dir, const PinnedFiles* pinned) {
+  const InputFiles files{base_dir, pinned};
   const JsonReader r(j, file);
   r.allow_only({"name", "description", "horizon", "seed", "agents", "control", "network", "attacks",
                 "detector"});
@@ -183,9 +205,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   spec->protocol.alpha = control.at("alpha").positive(kMaxMagnitude);
   spec->protocol.gamma = control.at("gamma").positive(kMaxMagnitude);
 
-  detail::read_network(r.at("network"), base_dir, *spec);
+  detail::read_network(r.at("network"), files, *spec);
   std::vector<ZdaUse> zda;
-  if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda);
+  if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, files, *spec, &zda);
   if (auto d = r.find("detector")) sc.detector = read_defence(*d, *spec);
   build_zda(zda, sc.detector.measured(), *spec);
   sc.input_files = input_files_of(j, base_dir);

@@ -11,6 +11,7 @@
 #include "core/parameters.hpp"
 #include "detectors/spec.hpp"
 #include "events/spec.hpp"
+#include "experiments/scenario/input_files.hpp"
 
 namespace rescue::experiments {
 
@@ -44,8 +45,10 @@ Scenario scenario_from_text(const std::string& text, const std::string& file,
                             const std::filesystem::path& base_dir);
 
 // `file` names the source in errors; relative paths inside resolve against `base_dir`.
+// The files it names are parsed from `pinned`'s bytes where it holds them (a campaign's
+// runs), else read from disk.
 Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
-                        const std::filesystem::path& base_dir);
+                        const std::filesystem::path& base_dir, const PinnedFiles* pinned = nullptr);
 
 std::string sha256_hex(const std::string& bytes);
 

@@ -16,6 +16,7 @@
 
 #include "core/parameters.hpp"
 #include "events/spec.hpp"
+#include "experiments/scenario/input_files.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "experiments/scenario/zda.hpp"
 
@@ -64,8 +65,8 @@ const std::vector<SignalKind>& signal_kinds();
 
 // What reading a signal needs of the scenario.
 struct SignalContext {
-  std::filesystem::path base_dir;  // sample files resolve here
-  int modes = 0;                   // the topology's modes (zda)
+  InputFiles files;  // where sample files resolve, and their bytes
+  int modes = 0;     // the topology's modes (zda)
 };
 
 // The signal object at r, at `place`: its kind from the table (an unknown kind, or one
