@@ -41,6 +41,11 @@ else()
   target_compile_definitions(campaign_e2e_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
 
+# Damaged results stores, written by the CLI and damaged through SQLite's C API.
+rescue_test(campaign_store_tests campaign_store_test.cpp)
+target_link_libraries(campaign_store_tests PRIVATE rescue_dep_sqlite nlohmann_json::nlohmann_json)
+add_dependencies(campaign_store_tests rescue)
+
 rescue_test(e2e_tests e2e_test.cpp output_paths_test.cpp)
 target_link_libraries(e2e_tests PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(e2e_tests rescue)

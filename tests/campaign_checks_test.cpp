@@ -178,9 +178,10 @@ TEST(CampaignChecksRecords, RoundTripThroughJsonAndMpiAndOldRecordsHaveNone) {
 }
 
 TEST(CampaignChecksStore, KeepsLabelsAndOutcomesAndReadsStoresWithoutThem) {
-  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 1, 2, {}, {"a", "b", "c"}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 2, 1, 2, {}, {"a", "b", "c"}, {}};
   RunRecord r;
   r.scenario = "{}";
+  r.summary = "{}";
   r.metrics = metrics_with(kOutcomes);
   const auto dir = scratch("checks_store");
   ResultsStore::open_for_writing(dir, info, false).insert({r});

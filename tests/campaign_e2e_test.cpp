@@ -280,7 +280,9 @@ TEST_F(SmallCampaign, ADamagedResultsStoreIsRefusedNamingTheFile) {
   const auto r = run_rescue("campaign run " + campaign().string() + " --out " + damaged.string() +
                             " --resume");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(db + ": runs, row 2: damaged run record"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(db + ": runs row 2 (run 1): column seed: expected the run's seed"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(SmallCampaign, ShownScenarioRerunsToTheRowsFingerprint) {

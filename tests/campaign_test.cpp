@@ -481,13 +481,14 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
 
 TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   const auto dir = test_support::scratch("store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}, {}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 4, 2, 2, {"p"}, {}, {}};
   RunRecord r;
   r.run = 2;
   r.point = 1;
   r.seed = 12345678901234567890ull;
   r.values = {{"p", 0.5}};
   r.scenario = R"({"name":"s"})";
+  r.summary = "{}";
   r.metrics = RunMetrics{};
   {
     auto store = ResultsStore::open_for_writing(dir, info, false);
@@ -497,7 +498,7 @@ TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   }
   EXPECT_THROW(ResultsStore::open_for_writing(dir, info, false), core::InputError);
   CampaignInfo other = info;
-  other.sha256 = "hash-b";
+  other.sha256 = std::string(64, 'b');
   EXPECT_THROW(ResultsStore::open_for_writing(dir, other, true), core::InputError);
   auto store = ResultsStore::open_for_writing(dir, info, true);
   EXPECT_THROW(store.insert({r}), std::runtime_error);  // a run is stored once
@@ -513,7 +514,8 @@ TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
 
 TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused) {
   const auto dir = test_support::scratch("typed-store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 2, 1, 2, {}, {"prop:graph_bounds"}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'),  "{}", 2, 1,
+                    2,   {},       {"prop:graph_bounds"}, {}};
   RunRecord ok, failed;
   ok.metrics = RunMetrics{{4, 7}, 3, 1, 6, 2, 1, 9, 1, false, 1.25, std::nullopt, 0.5, "ff", {}};
   ok.metrics->checks =

@@ -26,6 +26,18 @@ struct CampaignRunArgs {
   bool quiet = false;
 };
 
+// Checked before CLI11 converts it: a size_t would take "-1" for 2^64 - 1.
+const CLI::Validator kRunNumber(
+    [](const std::string& s) {
+      const bool digits =
+          !s.empty() && s.size() <= 19 && s.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string()
+                    : "expected a run number, an integer >= 0 (the run column of results.csv), "
+                      "got \"" +
+                          s + "\"";
+    },
+    "RUN", "run number");
+
 void run_campaign_file(CampaignRunArgs& a) {
   a.options.out_dir = a.out;
   a.options.progress = !a.quiet;
@@ -140,7 +152,9 @@ void add_campaign_commands(CLI::App& app) {
   auto* s = campaign->add_subcommand(
       "show", "Print the fully resolved scenario of run K (rerun it alone with `rescue run`)");
   s->add_option("dir", *show_dir, "Campaign output directory")->required();
-  s->add_option("--run", *show_run, "Run number (the `run` column of results.csv)")->required();
+  s->add_option("--run", *show_run, "Run number (the `run` column of results.csv)")
+      ->required()
+      ->check(kRunNumber);
   s->callback([show_dir, show_run] { show(*show_dir, *show_run); });
 
   auto status_dir = std::make_shared<std::string>();

@@ -1,7 +1,8 @@
 # rescue_campaign: Monte-Carlo campaigns. The campaign file (campaign, checks as
 # metrics), one run's resolved scenario (resolve, placement), running them on threads
 # and MPI ranks (runner, run_pool, cluster, progress), the results store (results_store
-# on sqlite_db) and the tables and figures' data (report, stats, record).
+# on sqlite_db, checked whole before any use by store_check) and the tables and figures'
+# data (report, stats, record).
 # May use: checks/, run/, scenario/ and everything below experiments/.
 add_library(rescue_campaign
   campaign.cpp
@@ -13,6 +14,7 @@ add_library(rescue_campaign
   report.cpp
   sqlite_db.cpp
   results_store.cpp
+  store_check.cpp
   run_pool.cpp
   progress.cpp
   cluster.cpp

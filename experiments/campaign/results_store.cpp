@@ -12,55 +12,18 @@
 #include "core/input_error.hpp"
 #include "core/output_file.hpp"
 #include "experiments/campaign/sqlite_db.hpp"
+#include "experiments/campaign/store_check.hpp"
+#include "experiments/campaign/store_format.hpp"
 
 namespace rescue::experiments {
 namespace {
 
 using nlohmann::ordered_json;
 
-// 2: early_detections, and detections before an attack's start no longer in detected_pairs.
-// 3: the metrics as typed columns (RunMetrics::visit), no longer one JSON text.
-constexpr const char* kFormat = "rescue-campaign-results 3";
-
-// The runs table's columns, the metrics' from RunMetrics::visit: a list of ids as JSON text,
-// integers and flags as INTEGER, numbers as REAL (NULL when absent), texts as TEXT; every
-// metric NULL in a failed run (has_metrics 0).
-struct MetricColumn {
-  void operator()(const char* name, const std::vector<int>&) { add(name, "TEXT"); }
-  void operator()(const char* name, int) { add(name, "INTEGER"); }
-  void operator()(const char* name, bool) { add(name, "INTEGER"); }
-  void operator()(const char* name, const std::optional<double>&) { add(name, "REAL"); }
-  void operator()(const char* name, double) { add(name, "REAL"); }
-  void operator()(const char* name, const std::string&) { add(name, "TEXT"); }
-  void add(const char* name, const char* type) {
-    names += std::string(", ") + name;
-    declarations += std::string(", ") + name + " " + type;
-  }
-  std::string names, declarations;
-};
-
-const MetricColumn& metric_columns() {
-  static const MetricColumn columns = [] {
-    MetricColumn c;
-    RunMetrics().visit(c);
-    return c;
-  }();
-  return columns;
-}
-
-// The run's own columns, then the metrics', then the checks (JSON text, NULL without).
-constexpr const char* kRunColumns =
-    "run, point, repetition, seed, sweep_values, error, wall_time_s, has_metrics";
-constexpr int kRunColumnCount = 8;
-
-std::string schema_sql() {
-  return "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);\n"
-         "CREATE TABLE runs (run INTEGER PRIMARY KEY, point INTEGER NOT NULL, repetition INTEGER "
-         "NOT NULL, seed TEXT NOT NULL, sweep_values TEXT NOT NULL, error TEXT NOT NULL, "
-         "wall_time_s REAL NOT NULL, has_metrics INTEGER NOT NULL" +
-         metric_columns().declarations +
-         ", checks TEXT, scenario TEXT NOT NULL, summary TEXT NOT NULL);";
-}
+using store::kFormat;
+using store::kRunColumnCount;
+using store::kRunColumns;
+using store::metric_columns;
 
 // Binds a run's metrics from `first` on, in column order.
 struct BindMetric {
@@ -181,62 +144,19 @@ void refuse_other_campaign(const std::string& store, const CampaignInfo& stored,
                                stored.file +
                                "; the campaign or its scenario changed); --resume continues "
                                "only the same campaign: choose another --out directory");
-}
-
-bool has_meta_key(sqlite::Database& db, const std::string& key) {
-  sqlite::Statement s(db, "SELECT COUNT(*) FROM meta WHERE key = ?");
-  s.bind(1, key);
-  s.step();
-  return s.integer(0) > 0;
-}
-
-// A file that is not an SQLite database (or one damaged past reading) fails at its first
-// statement: say so as bad input, before anything is written to it.
-void readable_or_refuse(sqlite::Database& db) {
-  try {
-    sqlite::Statement s(db, "SELECT COUNT(*) FROM sqlite_master");
-    s.step();
-  } catch (const std::runtime_error& e) {
-    throw core::InputError(db.path(), "",
-                           std::string("not a readable campaign results database (") + e.what() +
-                               "); choose another --out directory or remove the file");
-  }
-}
-
-CampaignInfo read_meta(sqlite::Database& db) {
-  if (!db.has_table("meta") || !db.has_table("runs"))
-    throw core::InputError(db.path(), "", "not a campaign results database (no meta/runs tables)");
-  sqlite::Statement s(db, "SELECT key, value FROM meta");
-  std::map<std::string, std::string> meta;
-  while (s.step()) meta[s.text(0)] = s.text(1);
-  if (meta["format"] != kFormat)
-    throw core::InputError(
-        db.path(), "meta.format",
-        "expected \"" + std::string(kFormat) + "\", got \"" + meta["format"] + "\"" +
-            (meta["format"].rfind("rescue-campaign-results ", 0) == 0
-                 ? " (written by an earlier rescue-sim: rerun the campaign into another --out "
-                   "directory)"
-                 : ""));
-  CampaignInfo info;
-  try {
-    info.name = meta.at("name");
-    info.file = meta.at("file");
-    info.sha256 = meta.at("sha256");
-    info.text = meta.at("text");
-    info.runs = std::stoull(meta.at("runs"));
-    info.points = std::stoull(meta.at("points"));
-    info.repetitions = std::stoi(meta.at("repetitions"));
-    info.sweep = ordered_json::parse(meta.at("sweep")).get<std::vector<std::string>>();
-    if (meta.count("checks"))
-      info.checks = ordered_json::parse(meta.at("checks")).get<std::vector<std::string>>();
-    if (meta.count("inputs"))
-      for (const auto& f : ordered_json::parse(meta.at("inputs")))
-        info.inputs.push_back({f.at("path").get<std::string>(), f.at("sha256").get<std::string>()});
-  } catch (const std::exception& e) {
-    throw core::InputError(db.path(), "meta",
-                           std::string("damaged campaign metadata: ") + e.what());
-  }
-  return info;
+  // The same campaign text, so the same counts: unless the meta was damaged.
+  const auto same = [&](const char* key, const std::string& was, const std::string& is) {
+    if (was != is)
+      throw core::InputError(store, std::string("meta.") + key,
+                             "expected " + is + " (the campaign's), got " + was +
+                                 ": the store is damaged; rerun the campaign into another --out "
+                                 "directory");
+  };
+  same("runs", std::to_string(stored.runs), std::to_string(now.runs));
+  same("points", std::to_string(stored.points), std::to_string(now.points));
+  same("repetitions", std::to_string(stored.repetitions), std::to_string(now.repetitions));
+  same("sweep", ordered_json(stored.sweep).dump(), ordered_json(now.sweep).dump());
+  same("checks", ordered_json(stored.checks).dump(), ordered_json(now.checks).dump());
 }
 
 // A row of "SELECT kRunColumns, metrics, checks".
@@ -257,6 +177,58 @@ RunRecord read_record(const sqlite::Statement& s) {
     r.metrics = std::move(m);
   }
   return r;
+}
+
+// Whether DIR/results.sqlite is there; anything there but a non-empty file is refused.
+bool store_exists(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) return false;
+  if (ec) throw core::InputError(path, "", "cannot inspect it: " + ec.message());
+  const char* what = fs::is_directory(status)       ? "is a directory"
+                     : !fs::is_regular_file(status) ? "is not a regular file"
+                     : fs::file_size(path, ec) == 0 ? "is an empty file"
+                                                    : nullptr;
+  if (what)
+    throw core::InputError(path, "",
+                           std::string(what) +
+                               ", not a campaign results database (rescue-sim creates its store "
+                               "whole); remove it or choose another --out directory");
+  return true;
+}
+
+// With `sole`, no one else has the store open (we hold its lock) and, without a -wal
+// file, everything is in the file: it is then opened immutable, so that checking it
+// creates nothing beside it.
+std::unique_ptr<sqlite::Database> open_read_only(const std::string& path, bool sole = false) {
+  using Mode = sqlite::Database::Mode;
+  std::error_code ec;
+  const bool whole = sole && !std::filesystem::exists(path + "-wal", ec) && !ec;
+  try {
+    return std::make_unique<sqlite::Database>(path, whole ? Mode::immutable : Mode::read_only);
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(
+        path, "", std::string("cannot open the campaign results database (") + e.what() + ")");
+  }
+}
+
+// A new store appears whole: written as results.sqlite.new, then renamed, so that a
+// campaign killed as it starts leaves no empty or half-made results.sqlite.
+void create_store(const std::string& path, const CampaignInfo& info) {
+  const std::string fresh = path + ".new";
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    std::filesystem::remove(fresh + suffix, ec);  // left by a campaign killed here
+  {
+    sqlite::Database db(fresh, false);
+    db.exec("PRAGMA journal_mode = WAL");
+    db.exec("BEGIN IMMEDIATE");
+    db.exec((store::meta_table_sql() + ";\n" + store::runs_table_sql() + ";").c_str());
+    write_meta(db, info);
+    db.exec("COMMIT");
+  }  // closed: checkpointed, its -wal and -shm removed
+  std::filesystem::rename(fresh, path);
 }
 
 }  // namespace
@@ -290,36 +262,30 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
   auto impl = std::make_unique<Impl>();
   impl->lock = std::make_unique<DirectoryLock>(dir);
   const std::string path = (dir / "results.sqlite").string();
-  const bool existed = std::filesystem::exists(path);
-  if (existed && !resume)
-    throw core::InputError(path, "",
-                           "holds the results of an earlier campaign run; pass --resume to "
-                           "continue it, or choose another --out directory");
-  impl->db = std::make_unique<sqlite::Database>(path, false);
-  auto& db = *impl->db;
-  if (existed) readable_or_refuse(db);
-  db.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
-  if (existed && db.has_table("meta")) {
-    impl->info = read_meta(db);
-    refuse_other_campaign(path, impl->info, info, has_meta_key(db, "inputs"));
-    return ResultsStore(std::move(impl));
+  if (store_exists(path)) {
+    StoredCampaign stored = checked_store(*open_read_only(path, true));  // before any write
+    if (!resume)
+      throw core::InputError(path, "",
+                             "holds the results of an earlier campaign run; pass --resume to "
+                             "continue it, or choose another --out directory");
+    refuse_other_campaign(path, stored.info, info, stored.has_inputs);
+    impl->info = std::move(stored.info);
+  } else {
+    create_store(path, info);
+    impl->info = info;
   }
-  db.exec("BEGIN IMMEDIATE");
-  db.exec(schema_sql().c_str());
-  write_meta(db, info);
-  db.exec("COMMIT");
-  impl->info = info;
+  impl->db = std::make_unique<sqlite::Database>(path, false);
+  impl->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
   return ResultsStore(std::move(impl));
 }
 
 ResultsStore ResultsStore::open_for_reading(const std::filesystem::path& dir) {
   const std::string path = (dir / "results.sqlite").string();
-  if (!std::filesystem::is_regular_file(path))
+  if (!store_exists(path))
     throw core::InputError(path, "", "no campaign results here (run `rescue campaign run` first)");
   auto impl = std::make_unique<Impl>();
-  impl->db = std::make_unique<sqlite::Database>(path, true);
-  readable_or_refuse(*impl->db);
-  impl->info = read_meta(*impl->db);
+  impl->db = open_read_only(path);
+  impl->info = checked_store(*impl->db).info;
   return ResultsStore(std::move(impl));
 }
 

@@ -2,7 +2,9 @@
 // A campaign's results, never lost: DIR/results.sqlite (SQLite, WAL journal), one row per
 // finished run, committed as it finishes by a single writer. It also holds the campaign's
 // text and identity hash, so --resume refuses a different campaign. A lock file
-// (DIR/results.lock, flock) keeps a second writer out.
+// (DIR/results.lock, flock) keeps a second writer out. An existing store is checked whole
+// (store_check.hpp) before it is read or written; a new one appears whole (written aside,
+// then renamed).
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -35,10 +37,12 @@ class ResultsStore {
  public:
   // For `campaign run`: creates DIR/results.sqlite; with `resume`, reopens it instead and
   // refuses one of a different campaign. Throws core::InputError (exists without resume,
-  // different campaign, locked by another writer) or std::runtime_error (SQLite failure).
+  // damaged, different campaign, locked by another writer) or std::runtime_error (SQLite
+  // failure).
   static ResultsStore open_for_writing(const std::filesystem::path& dir, const CampaignInfo& info,
                                        bool resume);
-  // For show, status and reports: an existing store, read only. Throws core::InputError.
+  // For show, status and reports: an existing store, checked, read only. Throws
+  // core::InputError.
   static ResultsStore open_for_reading(const std::filesystem::path& dir);
 
   ResultsStore(ResultsStore&&) noexcept;

@@ -217,7 +217,8 @@ void refuse_outputs_over_inputs(const Campaign& c, const std::filesystem::path& 
   if (std::filesystem::is_regular_file(c.scenario_file, ec))
     files.emplace_back(c.scenario_file, "the base scenario");
   for (const auto& f : c.inputs) files.emplace_back(f.path, "a file the scenarios name");
-  for (const char* name : {"results.csv", "summary.json", "results.sqlite", "results.lock"})
+  for (const char* name :
+       {"results.csv", "summary.json", "results.sqlite", "results.sqlite.new", "results.lock"})
     files.emplace_back((out / name).string(), "--out");
   core::refuse_same_file(files);
 }

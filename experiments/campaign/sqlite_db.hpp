@@ -28,6 +28,7 @@ class Statement {
   double real(int column) const;
   std::string text(int column) const;
   bool is_null(int column) const;
+  int type(int column) const;  // SQLITE_INTEGER, _FLOAT, _TEXT, _BLOB or _NULL
 
  private:
   Database& db_;
@@ -36,7 +37,12 @@ class Statement {
 
 class Database {
  public:
+  // read_only: no write to the database file (SQLite may still create its -shm beside a
+  // WAL database). immutable (read only too): the file is taken as unchanging and no other
+  // file is created or locked, for a database no one else has open (SQLite's immutable=1).
+  enum class Mode { read_write, read_only, immutable };
   Database(const std::string& path, bool read_only);
+  Database(const std::string& path, Mode mode);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
