@@ -19,6 +19,8 @@ rescue_fuzzer(graph_graphml rescue_graph)
 rescue_fuzzer(graph_dot rescue_graph)
 rescue_fuzzer(graph_npy rescue_graph)
 rescue_fuzzer(samples rescue_scenario)
+rescue_fuzzer(store rescue_campaign)
+target_link_libraries(fuzz_store PRIVATE rescue_dep_sqlite)  # damages the store through SQLite
 
 # A new *_fuzz.cpp must be declared above (with its library), or the build says so.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
