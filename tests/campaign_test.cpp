@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "core/input_error.hpp"
 #include "experiments/campaign/campaign.hpp"
@@ -14,6 +17,7 @@
 #include "experiments/campaign/resolve.hpp"
 #include "experiments/campaign/results_store.hpp"
 #include "experiments/campaign/run_pool.hpp"
+#include "experiments/campaign/runner.hpp"
 #include "experiments/campaign/sqlite_db.hpp"
 #include "experiments/campaign/stats.hpp"
 #include "experiments/scenario/json_path.hpp"
@@ -144,7 +148,7 @@ TEST(CampaignFile, BadFilesNameTheKeyAndWhatWasExpected) {
       {{{"sweep", {{"agents.position", {1}}}},
         {"randomize", {{"agents.position", {{"uniform", {0, 1}}}}}}},
        "randomize[\"agents.position\"]",
-       "also swept"},
+       "overlaps sweep[\"agents.position\"]"},
   };
   for (const auto& c : cases) {
     const std::string e = load_error("bad", c.extra);
@@ -155,8 +159,79 @@ TEST(CampaignFile, BadFilesNameTheKeyAndWhatWasExpected) {
   }
 }
 
+// Writes into each run's scenario whose paths overlap would overwrite each other in every
+// run (issue 28: a draw of "control" over a sweep of "control.alpha" ran every run with
+// the drawn alpha while results.csv showed 1 and 2): refused, naming both paths.
+TEST(CampaignFile, OverlappingPathsAreRefusedNamingBoth) {
+  const ordered_json control = {{"alpha", 1.0}, {"gamma", 3.0}};
+  struct Case {
+    ordered_json extra;
+    const char* where;
+    const char* other;
+  };
+  const std::vector<Case> cases = {
+      {{{"sweep", {{"control.alpha", {1, 2}}}},
+        {"randomize", {{"control", {{"choice", {control}}}}}}},
+       "randomize[\"control\"]",
+       "sweep[\"control.alpha\"]"},
+      {{{"sweep", {{"control.alpha", {1, 2}}, {"control", {control}}}}},
+       "sweep[\"control\"]",
+       "sweep[\"control.alpha\"]"},
+      {{{"sweep", {{"control", {control}}, {"control.alpha", {1, 2}}}}},
+       "sweep[\"control.alpha\"]",
+       "sweep[\"control\"]"},
+      {{{"set", {{"control.alpha", 2}, {"control", control}}}},
+       "set[\"control\"]",
+       "set[\"control.alpha\"]"},
+      {{{"set", {{"control.alpha", 2}}}, {"sweep", {{"control", {control}}}}},
+       "sweep[\"control\"]",
+       "set[\"control.alpha\"]"},
+      {{{"set", {{"control.alpha", 2}}}, {"sweep", {{"control.alpha", {1}}}}},
+       "sweep[\"control.alpha\"]",
+       "set[\"control.alpha\"]"},
+      {{{"randomize",
+         {{"agents.position", {{"uniform", {0, 1}}}},
+          {"agents.position[1]", {{"uniform", {0, 1}}}}}}},
+       "randomize[\"agents.position[1]\"]",
+       "randomize[\"agents.position\"]"},
+      {{{"sweep", {{"attacks[0].start", {1, 2}}}},
+        {"randomize", {{"attacks", {{"choice", {ordered_json::array()}}}}}}},
+       "randomize[\"attacks\"]",
+       "sweep[\"attacks[0].start\"]"},
+      {{{"placement", {{"kind", "random_f_total"}, {"F", 1}}},
+        {"randomize", {{"attacks[1].agent", {{"choice", {0, 1}}}}}}},
+       "randomize[\"attacks[1].agent\"]",
+       "placement"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = load_error("overlap", c.extra);
+    EXPECT_NE(e.find(std::string("c.json: ") + c.where + ": overlaps " + c.other),
+              std::string::npos)
+        << c.extra.dump() << "\n"
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+// What does not overwrite anything stays allowed: a later write inside a "set" value (how a
+// section is replaced, then swept), paths side by side (control.alpha and control.gamma,
+// keys that only share a prefix of letters), and attack templates that a placement assigns.
+TEST(CampaignFile, WritesInsideASetValueOrSideBySideAreAccepted) {
+  const std::vector<ordered_json> cases = {
+      {{"set", {{"control", {{"alpha", 1.0}, {"gamma", 3.0}}}}},
+       {"sweep", {{"control.alpha", {1, 2}}}},
+       {"randomize", {{"control.gamma", {{"uniform", {2, 4}}}}}}},
+      {{"set", {{"control", {{"alpha", 1.0}, {"gamma", 3.0}}}, {"control.alpha", 2}}}},
+      {{"set", {{"network.dos", {{"windows", ordered_json::array()}}}, {"network.dosx", 1}}},
+       {"sweep", {{"network.dos.windows", {ordered_json::array()}}}}},
+      {{"sweep", {{"attacks[0].start", {1, 2}}, {"attacks[1].start", {2}}}},
+       {"placement", {{"kind", "random_f_total"}, {"F", 2}}}},
+  };
+  for (const auto& extra : cases) EXPECT_EQ(load_error("side_by_side", extra), "") << extra.dump();
+}
+
 TEST(CampaignFile, InvalidPointFailsValidationNamingThePoint) {
-  const auto c = campaign_with("invalid", {{"sweep", {{"detector.threshold.value", {0.5, -1}}}}});
+  auto c = campaign_with("invalid", {{"sweep", {{"detector.threshold.value", {0.5, -1}}}}});
   try {
     validate_campaign(c);
     FAIL() << "a negative threshold must not validate";
@@ -406,13 +481,14 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
 
 TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   const auto dir = test_support::scratch("store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 4, 2, 2, {"p"}, {}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 4, 2, 2, {"p"}, {}, {}};
   RunRecord r;
   r.run = 2;
   r.point = 1;
   r.seed = 12345678901234567890ull;
   r.values = {{"p", 0.5}};
   r.scenario = R"({"name":"s"})";
+  r.summary = "{}";
   r.metrics = RunMetrics{};
   {
     auto store = ResultsStore::open_for_writing(dir, info, false);
@@ -422,7 +498,7 @@ TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   }
   EXPECT_THROW(ResultsStore::open_for_writing(dir, info, false), core::InputError);
   CampaignInfo other = info;
-  other.sha256 = "hash-b";
+  other.sha256 = std::string(64, 'b');
   EXPECT_THROW(ResultsStore::open_for_writing(dir, other, true), core::InputError);
   auto store = ResultsStore::open_for_writing(dir, info, true);
   EXPECT_THROW(store.insert({r}), std::runtime_error);  // a run is stored once
@@ -438,7 +514,8 @@ TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
 
 TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused) {
   const auto dir = test_support::scratch("typed-store");
-  CampaignInfo info{"x", "c.json", "hash-a", "{}", 2, 1, 2, {}, {"prop:graph_bounds"}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'),  "{}", 2, 1,
+                    2,   {},       {"prop:graph_bounds"}, {}};
   RunRecord ok, failed;
   ok.metrics = RunMetrics{{4, 7}, 3, 1, 6, 2, 1, 9, 1, false, 1.25, std::nullopt, 0.5, "ff", {}};
   ok.metrics->checks =
@@ -475,6 +552,76 @@ TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused
     EXPECT_NE(std::string(e.what()).find("written by an earlier rescue-sim"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// results.csv without its last column (wall_time_s), which alone may differ.
+std::string rows_without_wall_time(const std::filesystem::path& csv) {
+  std::istringstream in(file_text(csv));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+}  // namespace
+
+// A campaign reads each file its scenarios name once, before the first run, and every run
+// parses those bytes (issue 28: a graph file edited during a campaign gave some runs the
+// old graph and some the new, and the store kept the old hash). Here the graph file and
+// the samples CSV are rewritten as the campaign starts: every row equals those of the
+// campaign on the untouched files, and the store keeps the hash of the bytes all used.
+TEST(CampaignInputs, FilesEditedWhileACampaignRunsChangeNoRun) {
+  const auto dir = test_support::scratch("campaign_pinned_inputs");
+  for (const char* f : {"g4.json", "attack.csv"})
+    std::filesystem::copy_file(test_support::source_dir() + "/fuzz/data/" + f, dir / f);
+  ordered_json sc = ordered_json::parse(
+      file_text(test_support::source_dir() + "/fuzz/seeds/scenario/files_and_generators.json"));
+  sc["network"]["modes"] = {{{"file", "g4.json"}}, {{"generate", {{"kind", "complete"}}}}};
+  sc["network"]["schedule"]["switches"] = {{{"time", 0.0}, {"mode", 0}},
+                                           {{"time", 1.0}, {"mode", 1}}};
+  std::ofstream(dir / "scenario.json") << sc.dump();
+  std::ofstream(dir / "campaign.json") << ordered_json{
+      {"name", "pinned"},
+      {"scenario", "scenario.json"},
+      {"repetitions", 24},
+      {"seed", 5}}.dump();
+  const std::string graph = file_text(dir / "g4.json"), samples = file_text(dir / "attack.csv");
+  const auto edit = [&] {
+    std::ofstream(dir / "g4.json") << R"({"nodes": 4, "edges": [[0, 1], [1, 2], [2, 3]]})";
+    std::ofstream(dir / "attack.csv") << "time,value\n0,0\n0.5,3\n";
+  };
+  const auto run = [&](const char* out, std::function<void()> on_start) {
+    CampaignRunOptions options;
+    options.campaign_file = (dir / "campaign.json").string();
+    options.out_dir = dir / out;
+    options.jobs = 1;
+    options.progress = false;
+    options.on_progress = [&, on_start, started = false](std::size_t, std::size_t,
+                                                         std::size_t) mutable {
+      if (!started && on_start) on_start();
+      started = true;
+    };
+    const auto report = run_campaign(options);
+    EXPECT_EQ(report.ran, 24u);
+    EXPECT_EQ(report.failed, 0u);
+    return rows_without_wall_time(dir / out / "results.csv");
+  };
+  const std::string untouched = run("untouched", nullptr);
+  const std::string edited_meanwhile = run("edited_meanwhile", edit);
+  EXPECT_EQ(edited_meanwhile, untouched) << "a run parsed a file edited after the campaign began";
+  const auto inputs = ResultsStore::open_for_reading(dir / "edited_meanwhile").info().inputs;
+  std::map<std::string, std::string> hashes;
+  for (const auto& f : inputs) hashes[std::filesystem::path(f.path).filename().string()] = f.sha256;
+  EXPECT_EQ(hashes, (std::map<std::string, std::string>{{"g4.json", sha256_hex(graph)},
+                                                        {"attack.csv", sha256_hex(samples)}}));
+  // The edit matters: the same campaign started on the edited files gives other rows.
+  EXPECT_NE(run("edited_before", nullptr), untouched);
 }
 
 TEST(RunPool, RunsEveryRunOnceOnSeveralThreads) {
