@@ -26,7 +26,7 @@ add_subdirectory(planar)
 rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)
 
-rescue_test(experiments_tests experiments_test.cpp crossing_time_test.cpp)
+rescue_test(experiments_tests experiments_test.cpp crossing_time_test.cpp scenario_limits_test.cpp)
 target_link_libraries(experiments_tests PRIVATE rescue_run)
 
 rescue_test(campaign_tests campaign_test.cpp)

@@ -1,4 +1,5 @@
 // The "attacks" part of a scenario: who attacks, how, and with which signal.
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -23,7 +24,9 @@ core::Samples parse_samples_csv(const std::string& text, const std::string& file
   auto fail = [&](const std::string& what) {
     throw core::InputError(path.string(), "line " + std::to_string(row), what);
   };
-  // One number, the whole of `text`: strtod must consume it all.
+  // One plain decimal number, the whole of `text`: strtod must consume it all, and only
+  // decimal characters may be there (strtod also reads 0x1p3, inf and nan, which a JSON
+  // number cannot spell and the format does not allow).
   auto number = [&](const std::string& text, const char* what) {
     const char* begin = text.c_str();
     char* end = nullptr;
@@ -32,6 +35,9 @@ core::Samples parse_samples_csv(const std::string& text, const std::string& file
     if (text.empty() || end != begin + text.size() ||
         std::isspace(static_cast<unsigned char>(text[0])))
       fail(std::string("expected a number for the ") + what + ", got \"" + text + "\"");
+    if (text.find_first_not_of("0123456789.eE+-") != std::string::npos)
+      fail(std::string("expected a number for the ") + what + ", got \"" + text +
+           "\" (plain decimal numbers only, as in JSON: no hexadecimal, inf or nan)");
     return v;
   };
   events::Time previous = -1;
@@ -71,6 +77,15 @@ core::Samples parse_samples_csv(const std::string& text, const std::string& file
 namespace rescue::experiments::detail {
 
 namespace {
+
+// The sample times of every samples signal in s (inside sums and products too).
+void sample_times(const core::Signal& s, std::vector<const std::vector<double>*>& out) {
+  if (const auto* x = std::get_if<core::Samples>(&s.kind)) out.push_back(&x->times);
+  if (const auto* x = std::get_if<core::Sum>(&s.kind))
+    for (const auto& t : x->terms) sample_times(t, out);
+  if (const auto* x = std::get_if<core::Product>(&s.kind))
+    for (const auto& f : x->factors) sample_times(f, out);
+}
 
 // signal * factor, as a signal.
 core::Signal scaled(core::Signal signal, double factor) {
@@ -118,6 +133,29 @@ std::vector<events::AttackLaw> along(const events::AttackLaw& law, const std::ve
 
 }  // namespace
 
+double segment_events(const events::AttackSpec& a) {
+  std::vector<const std::vector<double>*> times;
+  for (const auto& law : a.laws) {
+    if (const auto* s = std::get_if<core::Signal>(&law)) {
+      sample_times(*s, times);
+    } else {
+      const auto& f = std::get<events::Feedback>(law);
+      for (const auto* s : {&f.position, &f.velocity, &f.feedforward}) sample_times(*s, times);
+    }
+  }
+  // The same file on several axes (a direction) is one set of breakpoints; distinct files
+  // are counted apart (an upper bound on their union).
+  double n = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    bool repeated = false;
+    for (std::size_t q = 0; q < k && !repeated; ++q) repeated = *times[q] == *times[k];
+    if (!repeated)
+      n += static_cast<double>(
+          std::count_if(times[k]->begin(), times[k]->end(), [](double t) { return t > 0; }));
+  }
+  return n;
+}
+
 std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                                              const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec,
@@ -127,6 +165,7 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
   const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
   std::vector<events::AttackSpec> out;
   std::vector<int> owner(spec.agents(), -1);
+  double segments = 0;  // sampled-signal events so far (segment_events)
   const SignalContext context{base_dir, static_cast<int>(spec.topology.modes.size())};
   // A signal or a feedback law (per axis, zda is refused by the registry).
   auto attack_law = [](SignalLaw law) -> events::AttackLaw {
@@ -185,6 +224,13 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
           at.laws = along(law, *u);  // [-1] on the line; [1] is the signal itself
       }
     }
+    // Refused at the first attack past the limit, before more files are read.
+    segments += segment_events(at);
+    if (segments > kMaxScheduledEvents)
+      a.at("signal").fail(
+          "the attacks' samples files give more than 2e8 segment changes up to here (each "
+          "sample time after 0 is an event, attack_segment; the limit of events per run is 2e8): "
+          "use fewer rows or fewer sampled attacks");
     out.push_back(std::move(at));
   }
   return out;

@@ -15,62 +15,88 @@ namespace {
 
 using nlohmann::json;
 
-// Tracks the JSON path while the parser runs, to name duplicate keys and over-deep values.
-class PathTracker {
+// Builds the document as nlohmann's own DOM parser does, refusing duplicate keys and
+// over-deep values as it goes and knowing the JSON path of the value being parsed (for
+// messages). Not json::parse with a callback: nlohmann 3.11's callback parser scans the
+// enclosing container after every object it closes (json_sax_dom_callback_parser::
+// end_object), which makes a list of 10^6 objects quadratic.
+class StrictDomBuilder {
  public:
-  explicit PathTracker(std::string file) : file_(std::move(file)) {}
+  StrictDomBuilder(json& root, std::string file) : root_(root), file_(std::move(file)) {}
 
-  bool operator()(int depth, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (depth > kMaxJsonDepth)
-          throw core::InputError(
-              file_, path(), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        frames_.push_back({event == json::parse_event_t::array_start, 0, "", {}});
-        break;
-      case json::parse_event_t::key: {
-        auto& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw core::InputError(file_, path(), "duplicate key \"" + f.key + "\"");
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames_.pop_back();
-        completed();
-        break;
-      case json::parse_event_t::value:
-        completed();
-        break;
-    }
+  bool null() { return put(nullptr), completed(); }
+  bool boolean(bool v) { return put(v), completed(); }
+  bool number_integer(json::number_integer_t v) { return put(v), completed(); }
+  bool number_unsigned(json::number_unsigned_t v) { return put(v), completed(); }
+  bool number_float(json::number_float_t v, const std::string&) { return put(v), completed(); }
+  bool string(std::string& v) { return put(std::move(v)), completed(); }
+  bool binary(json::binary_t& v) { return put(json::binary(std::move(v))), completed(); }
+  bool start_object(std::size_t) { return open(json::object(), false); }
+  bool start_array(std::size_t) { return open(json::array(), true); }
+  bool key(std::string& k) {
+    auto& f = frames_.back();
+    if (!f.keys.insert(k).second)
+      throw core::InputError(file_, path_with(k), "duplicate key \"" + k + "\"");
+    f.key = std::move(k);
     return true;
+  }
+  bool end_object() { return frames_.pop_back(), completed(); }
+  bool end_array() { return frames_.pop_back(), completed(); }
+  // Rethrown as the exception json::parse would throw (a syntax error, or a number no
+  // double holds), for parse_json_text to word.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    if (const auto* p = dynamic_cast<const json::parse_error*>(&e)) throw *p;
+    if (const auto* o = dynamic_cast<const json::out_of_range*>(&e)) throw *o;
+    throw core::InputError(file_, path(), std::string("invalid JSON: ") + e.what());
   }
 
   // The JSON path of the value being parsed (where a syntax error or overflow is).
-  std::string path() const {
+  std::string path() const { return path_with(""); }
+
+ private:
+  struct Frame {
+    json* value;
+    bool array;
+    std::size_t index;  // array: elements completed so far
+    std::string key;    // object: the key being read
+    std::set<std::string> keys;
+  };
+  std::string path_with(const std::string& last_key) const {
     std::string p;
-    for (const auto& f : frames_) {
+    for (std::size_t k = 0; k < frames_.size(); ++k) {
+      const auto& f = frames_[k];
+      const std::string& key = k + 1 == frames_.size() && !last_key.empty() ? last_key : f.key;
       if (f.array) {
         p += "[" + std::to_string(f.index) + "]";
-      } else if (!f.key.empty()) {
-        p += (p.empty() ? "" : ".") + f.key;
+      } else if (!key.empty()) {
+        p += (p.empty() ? "" : ".") + key;
       }
     }
     return p;
   }
-
- private:
-  struct Frame {
-    bool array;
-    std::size_t index;
-    std::string key;
-    std::set<std::string> keys;
-  };
-  void completed() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  // Stores v where the parser stands (the root, the next element, the current key's value).
+  json* put(json v) {
+    if (frames_.empty()) return &(root_ = std::move(v));
+    Frame& f = frames_.back();
+    if (f.array) {
+      f.value->push_back(std::move(v));
+      return &f.value->back();
+    }
+    return &((*f.value)[f.key] = std::move(v));
   }
+  bool open(json empty, bool array) {
+    if (static_cast<int>(frames_.size()) > kMaxJsonDepth)
+      throw core::InputError(file_, path(),
+                             "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    json* v = put(std::move(empty));
+    frames_.push_back({v, array, 0, "", {}});
+    return true;
+  }
+  bool completed() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  json& root_;
   std::string file_;
   std::vector<Frame> frames_;
 };
@@ -113,14 +139,16 @@ std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
 }
 
 json parse_json_text(const std::string& text, const std::string& file) {
-  PathTracker tracker(file);
+  json doc;
+  StrictDomBuilder builder(doc, file);
   auto near = [&] {
-    const std::string p = tracker.path();
+    const std::string p = builder.path();
     return p.empty() ? std::string() : " (near " + p + ")";
   };
   try {
-    return json::parse(text, std::ref(tracker), /*allow_exceptions=*/true,
-                       /*ignore_comments=*/false);
+    json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true,
+                    /*ignore_comments=*/false);
+    return doc;
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     auto colon = what.find("syntax error");
@@ -131,11 +159,11 @@ json parse_json_text(const std::string& text, const std::string& file) {
     std::string what = e.what();
     auto msg = what.find(']');
     throw core::InputError(
-        file, tracker.path(),
+        file, builder.path(),
         "invalid JSON: " + (msg == std::string::npos ? what : what.substr(msg + 2)) +
             " (numbers must be finite doubles)");
   } catch (const json::exception& e) {
-    throw core::InputError(file, tracker.path(), std::string("invalid JSON: ") + e.what());
+    throw core::InputError(file, builder.path(), std::string("invalid JSON: ") + e.what());
   }
 }
 

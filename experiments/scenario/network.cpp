@@ -190,8 +190,7 @@ core::EdgeList read_mode(const JsonReader& r, const events::SimulationSpec& spec
         r.at("generate"), spec,
         core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
         links_before);
-  const std::string name = r.at("file").string();
-  const auto path = input_path(name, base_dir);
+  const auto path = input_path(r.at("file"), base_dir);
   graph::Graph g;
   try {
     g = graph::read_graph_file(path.string());

@@ -219,7 +219,7 @@ void Reader::signals(const char* key, std::vector<core::Signal>& values, const R
 void Reader::samples(const char* key, core::Samples& value, const Rule& rule) {
   const auto v = find(key, rule);
   if (!v) return;
-  const std::filesystem::path path = input_path(v->string(), context_.signals.base_dir);
+  const std::filesystem::path path = input_path(*v, context_.signals.base_dir);
   constexpr std::uintmax_t kMaxSampleFileBytes = 64u << 20;
   try {
     value = parse_samples_csv(read_text_file(path.string(), kMaxSampleFileBytes), path.string());

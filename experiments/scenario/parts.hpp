@@ -12,9 +12,11 @@ events::Time read_time(const JsonReader& r, double horizon, bool allow_horizon =
 // `seconds` (read at r) as nanoseconds, refused at r unless it is on the grid
 // (events::off_grid: the one rule for every time).
 events::Time grid_time(const JsonReader& r, double seconds);
-// A file named inside a scenario (a mode's graph file, an attack's samples): an
-// absolute path as given, a relative one against the scenario's folder.
-std::filesystem::path input_path(const std::string& name, const std::filesystem::path& base_dir);
+// A file named inside a scenario (a mode's graph file, an attack's samples), the string
+// at r: an absolute path as given, a relative one against the scenario's folder. The one
+// place such names become paths: a name holding a NUL (which the file system would end
+// there, opening another file) is refused at r.
+std::filesystem::path input_path(const JsonReader& r, const std::filesystem::path& base_dir);
 core::Edge read_edge(const JsonReader& r, int agents);
 core::EdgeList read_edge_list(const JsonReader& r, int agents);
 
@@ -24,5 +26,8 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                                              const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec,
                                              std::vector<ZdaUse>* zda);
+// The events an attack's samples signals schedule: one per sample time after 0
+// (attack_segment), whatever the horizon (events::AttackSchedule schedules them all).
+double segment_events(const events::AttackSpec& a);
 
 }  // namespace rescue::experiments::detail

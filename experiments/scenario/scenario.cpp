@@ -115,10 +115,20 @@ std::string sha256_hex(const std::string& bytes) {
   return hex;
 }
 
-namespace detail {
-std::filesystem::path input_path(const std::string& name, const std::filesystem::path& base_dir) {
+namespace {
+std::filesystem::path resolved(const std::string& name, const std::filesystem::path& base_dir) {
   const std::filesystem::path p(name);
   return p.is_absolute() ? p : base_dir / p;
+}
+}  // namespace
+
+namespace detail {
+std::filesystem::path input_path(const JsonReader& r, const std::filesystem::path& base_dir) {
+  const std::string name = r.string();
+  if (const auto nul = name.find('\0'); nul != std::string::npos)
+    r.fail("expected a file name without a NUL character (one at character " + std::to_string(nul) +
+           " would end the name there)");
+  return resolved(name, base_dir);
 }
 }  // namespace detail
 
@@ -131,10 +141,9 @@ void collect_input_files(const nlohmann::json& j, const std::filesystem::path& b
   for (const auto& [key, v] : j.items()) {
     if (key == "file" && v.is_string()) {
       // One spelling per file, whatever the working directory: absolute, normalised.
-      const std::string path =
-          std::filesystem::absolute(detail::input_path(v.get<std::string>(), base_dir))
-              .lexically_normal()
-              .string();
+      const std::string path = std::filesystem::absolute(resolved(v.get<std::string>(), base_dir))
+                                   .lexically_normal()
+                                   .string();
       if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
     }
     collect_input_files(v, base_dir, out);
@@ -198,10 +207,20 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   }
   spec->protocol.sampled = sc.detector.sampled_protocol();
 
-  if (estimated_events(*spec, sc.detector) > kMaxScheduledEvents)
+  const double scheduled = estimated_events(*spec, sc.detector);
+  if (scheduled > kMaxScheduledEvents)
     r.fail(
         "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
         "dwell times too small for the horizon); raise them or shorten the horizon");
+  double segments = 0;
+  for (const auto& a : spec->attacks) segments += detail::segment_events(a);
+  if (scheduled + segments > kMaxScheduledEvents)
+    r.at("attacks").fail(
+        "the attacks' samples files give " + std::to_string(static_cast<long long>(segments)) +
+        " segment changes (each an event, attack_segment), which with the " +
+        std::to_string(static_cast<long long>(scheduled)) +
+        " other scheduled events exceed the limit of 2e8 events per run; use fewer sample rows "
+        "or raise the periods");
   if (estimated_crossing_steps(*spec) > kMaxScheduledEvents)
     r.at("network")
         .at("schedule")

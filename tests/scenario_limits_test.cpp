@@ -1,0 +1,70 @@
+// Scenario limits that a catalogue file cannot show: loading time that must stay linear
+// in the size of the file (a list of 10^6 objects), and refusals of inputs too large to
+// ship.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "core/input_error.hpp"
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "support.hpp"
+
+using namespace rescue;
+using nlohmann::json;
+
+namespace {
+
+json four_agents() {
+  return json::parse(R"({
+    "name": "limits", "horizon": 1000.0,
+    "agents": {"count": 4, "position": [0, 1, 2, 3], "velocity": [0, 0, 0, 0]},
+    "control": {"alpha": 1.0, "gamma": 3.0},
+    "network": {"modes": [{"edges": [[0, 1], [1, 2], [2, 3]]}, {"edges": [[0, 3]]}],
+                "schedule": {"kind": "periodic", "dwell": [0.5, 0.5]}}
+  })");
+}
+
+double seconds_to_load(const std::string& text, std::size_t switches) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto sc = experiments::scenario_from_text(text, "switches.json", ".");
+  EXPECT_EQ(sc.simulation->topology.switches.size(), switches);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+// nlohmann's parse-with-callback rescanned the switch list after every switch object: 80 000
+// switches took 2.5 s, so the 400 000 here would take about a minute; linear, about 2 s.
+TEST(ScenarioLimits, ExplicitSwitchesLoadInLinearTime) {
+  json j = four_agents();
+  json switches = json::array();
+  for (int k = 0; k < 400'000; ++k) switches.push_back({{"time", k * 1e-3}, {"mode", k % 2}});
+  j["network"]["schedule"] = {{"kind", "explicit"}, {"switches", switches}};
+  EXPECT_LT(seconds_to_load(j.dump(), 400'000), 20.0);
+}
+
+// The strict parser still refuses what it refused, naming the JSON path.
+TEST(ScenarioLimits, TheStrictJsonParserNamesDuplicateKeysAndDepth) {
+  auto message = [](const std::string& text) {
+    try {
+      experiments::parse_json_text(text, "t.json");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(R"({"a": [{"b": 1}, {"b": 2, "b": 3}]})"),
+            "t.json: a[1].b: duplicate key \"b\"");
+  std::string deep;  // the 65 enclosing arrays of the 66th
+  for (int k = 0; k < 65; ++k) deep += "[0]";
+  EXPECT_EQ(message(std::string(70, '[') + std::string(70, ']')),
+            "t.json: " + deep + ": nesting deeper than 64 levels");
+  EXPECT_EQ(message(R"({"a": [1, 2, 1e400]})"),
+            "t.json: a[2]: invalid JSON: number overflow parsing '1e400' (numbers must be "
+            "finite doubles)");
+  EXPECT_NE(message(R"({"a": 1} x)").find("t.json: line 1, column 10: invalid JSON"),
+            std::string::npos);
+  EXPECT_EQ(experiments::parse_json_text(R"({"a": [{"b": [1, {"c": null}]}], "d": "e"})", "t.json"),
+            json::parse(R"({"a": [{"b": [1, {"c": null}]}], "d": "e"})"));
+}
