@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -26,32 +25,9 @@ const char* kFormats = "a .json, .graphml, .dot, .gv or .npy graph file";
 
 }  // namespace
 
-void add_checked_edge(Graph& g, long long i, long long j, const std::string& name,
-                      const std::string& where) {
-  if (i < 0 || j < 0 || i >= g.nodes || j >= g.nodes)
-    throw InputError(name, where,
-                     "vertex id out of range: expected 0 <= id < " + std::to_string(g.nodes) +
-                         ", got [" + std::to_string(i) + ", " + std::to_string(j) + "]");
-  if (i == j) throw InputError(name, where, "self-loop at vertex " + std::to_string(i));
-  g.edges.emplace_back(static_cast<int>(i), static_cast<int>(j));
-}
-
-void finish_edges(Graph& g, const std::string& name, const std::vector<std::string>& where_of) {
-  std::vector<std::size_t> order(g.edges.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return g.edges[a] < g.edges[b]; });
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (g.edges[order[k]] == g.edges[order[k - 1]]) {
-      const auto& e = g.edges[order[k]];
-      throw InputError(name, where_of.at(order[k]),
-                       "repeated edge [" + std::to_string(e.i) + ", " + std::to_string(e.j) +
-                           "] (first at " + where_of.at(order[k - 1]) + ")");
-    }
-  std::sort(g.edges.begin(), g.edges.end());
-}
-
 Graph read_graph_file(const std::string& path) {
+  if (path.find('\0') != std::string::npos)  // the file system would end the name there
+    throw InputError(path, "", "expected a file name without a NUL character");
   std::error_code ec;
   const auto status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw InputError(path, "", "cannot open: no such file");
@@ -67,13 +43,14 @@ Graph read_graph_file(const std::string& path) {
     throw InputError(path, "", std::string("unknown graph file extension: expected ") + kFormats);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open for reading");
+  // Read as far as the reader gets: a file is refused at its first offending element.
+  if (ext == ".json") return read_graph_json(in, path);
+  if (ext == ".graphml") return read_graphml(in, path);
+  if (ext == ".dot" || ext == ".gv") return read_dot(in, path);
   std::string bytes(size, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size) throw InputError(path, "", "read failed");
-  if (ext == ".json") return parse_graph_json(bytes, path);
-  if (ext == ".npy") return parse_graph_npy(bytes, path);
-  if (ext == ".graphml") return parse_graphml(bytes, path);
-  return parse_dot(bytes, path);
+  return parse_graph_npy(bytes, path);
 }
 
 void require_graph_extension(const std::string& path, const std::string& option) {

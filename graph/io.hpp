@@ -1,14 +1,15 @@
 #pragma once
 // Graph files, by extension:
 //   .json     {"nodes": N, "edges": [[i, j], ...]}  (strict; 0-based, undirected)
-//   .graphml  GraphML, read and written with Boost.Graph (read_graphml / write_graphml)
-//   .dot .gv  Graphviz DOT, Boost.Graph (read_graphviz / write_graphviz)
+//   .graphml  GraphML, read with expat (io_graphml.cpp), written with Boost.Graph
+//   .dot .gv  Graphviz DOT, read by our parser (io_dot.cpp), written with Boost.Graph
 //   .npy      square 0/1 adjacency matrix, NumPy format v1/v2 (see io_npy.hpp)
 // Every bad input throws core::InputError naming the file, the place (a JSON path
-// such as edges[3], an entry [i, j], a byte offset) and what was expected.
+// such as edges[3], an entry [i, j], a line) and what was expected.
 // Self-loops and repeated edges are errors in every format.
 //
-// GraphML and DOT keep the ids they declare (graph/io_rules.hpp): numeric ids "k"
+// Limits and edge rules are checked while reading, at the first element that breaks
+// them (graph/io_rules.hpp). GraphML and DOT keep the ids they declare: numeric ids "k"
 // or "nk" must be exactly 0..N-1 and node k is vertex k; named nodes are numbered
 // in declaration order. Mixed or gapped ids, nodes declared twice, edges naming an
 // undeclared GraphML node, hyperedges, nested graphs and edge weights other than 1
@@ -16,17 +17,18 @@
 // unchanged.
 // Directed GraphML / DOT graphs are rejected.
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 
 #include "graph/graph.hpp"
+#include "graph/io_rules.hpp"
 
 namespace rescue::graph {
 
 inline constexpr std::uintmax_t kMaxGraphFileBytes = 256ull << 20;  // 256 MiB
-inline constexpr int kMaxGraphNodes = 100000;
 
-// Reads a graph file; refuses files over kMaxGraphFileBytes and graphs over
-// kMaxGraphNodes vertices.
+// Reads a graph file; refuses files over kMaxGraphFileBytes, and graphs over
+// kMaxGraphNodes vertices or kMaxGraphEdges edges (graph/io_rules.hpp).
 Graph read_graph_file(const std::string& path);
 
 // Writes g in the format given by the extension, through core::OutputFile (whole
@@ -39,7 +41,11 @@ std::string format_graph_file(const std::string& path, const Graph& g);
 void require_graph_extension(const std::string& path, const std::string& option);
 
 // Per-format readers and writers (used by the two functions above). `name` is the
-// file name used in error messages.
+// file name used in error messages. The stream readers read only as far as the first
+// error; parse_* read a text the same way.
+Graph read_graph_json(std::istream& in, const std::string& name);
+Graph read_graphml(std::istream& in, const std::string& name);
+Graph read_dot(std::istream& in, const std::string& name);
 Graph parse_graph_json(const std::string& text, const std::string& name);
 std::string format_graph_json(const Graph& g);
 Graph parse_graph_npy(const std::string& bytes, const std::string& name);
@@ -48,12 +54,5 @@ Graph parse_graphml(const std::string& text, const std::string& name);
 std::string format_graphml(const Graph& g);
 Graph parse_dot(const std::string& text, const std::string& name);
 std::string format_dot(const Graph& g);
-
-// Shared by the readers: checks one edge (range, self-loop) and adds it to g;
-// duplicates are found by finish_edges. `where` names the edge in messages.
-void add_checked_edge(Graph& g, long long i, long long j, const std::string& name,
-                      const std::string& where);
-// Sorts g.edges; throws InputError naming where_of(k) for the first repeated edge.
-void finish_edges(Graph& g, const std::string& name, const std::vector<std::string>& where_of_edge);
 
 }  // namespace rescue::graph

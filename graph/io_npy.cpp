@@ -34,17 +34,25 @@ class DictParser {
     while (!peek('}')) {
       const std::string key = str();
       expect(':');
+      bool* seen = key == "descr"           ? &seen_descr
+                   : key == "fortran_order" ? &seen_fortran
+                   : key == "shape"         ? &seen_shape
+                                            : nullptr;
+      if (!seen) fail("unknown header key '" + key + "'");
+      if (*seen) fail("header key '" + key + "' given twice (expected each once)");
+      *seen = true;
       if (key == "descr")
-        h.descr = str(), seen_descr = true;
+        h.descr = str();
       else if (key == "fortran_order")
-        h.fortran = boolean(), seen_fortran = true;
-      else if (key == "shape")
-        h.shape = tuple(), seen_shape = true;
+        h.fortran = boolean();
       else
-        fail("unknown header key '" + key + "'");
+        h.shape = tuple();
       if (!peek('}')) expect(',');
     }
     expect('}');
+    skip();  // the padding: spaces and the closing newline
+    if (pos_ != s_.size())
+      fail("text after the header dict (expected only spaces and a newline up to the data)");
     if (!seen_descr || !seen_fortran || !seen_shape)
       fail("header lacks one of 'descr', 'fortran_order', 'shape'");
     return h;
@@ -186,9 +194,7 @@ Graph parse_graph_npy(const std::string& bytes, const std::string& name) {
     throw InputError(name, "npy header", "shape (" + s + "): expected a square 2-D matrix");
   }
   const long long n = h.shape[0];
-  if (n > kMaxGraphNodes)
-    throw InputError(name, "npy header",
-                     "too many nodes (limit " + std::to_string(kMaxGraphNodes) + ")");
+  check_node_count(n, name, "npy header");
   const auto type = dt->second.first;  // not a structured binding: lambdas capture it below
   const auto size = dt->second.second;
   const std::size_t need = static_cast<std::size_t>(n) * n * size;
@@ -212,7 +218,10 @@ Graph parse_graph_npy(const std::string& bytes, const std::string& name) {
         throw InputError(name, at(i, j),
                          show(v) + " but " + at(j, i) + " is " + show(value(j, i)) +
                              " (expected a symmetric matrix)");
-      if (j > i && v == 1.0) g.edges.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      if (j > i && v == 1.0) {
+        check_edge_count(g.edges.size(), name, at(i, j));
+        g.edges.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
     }
   return g;  // row-major scan with j > i: already sorted and unique
 }

@@ -14,7 +14,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build git pkg-config
-  libeigen3-dev libboost-graph-dev libboost-math-dev libspdlog-dev nlohmann-json3-dev
+  libeigen3-dev libboost-graph-dev libboost-math-dev libspdlog-dev nlohmann-json3-dev libexpat1-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libsqlite3-dev
   libopenmpi-dev openmpi-bin python3 python3-matplotlib python3-numpy
 )

@@ -2,7 +2,6 @@
 #include <pybind11/stl.h>
 
 #include <optional>
-#include <set>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
@@ -19,6 +18,8 @@ namespace {
 
 using ScenarioPtr = std::shared_ptr<experiments::Scenario>;
 using Pairs = std::vector<std::pair<int, int>>;
+// Python's ints, as wide as a node count or an id from Python may be before it is checked.
+using WidePairs = std::vector<std::pair<std::int64_t, std::int64_t>>;
 
 std::pair<int, Pairs> plain(const graph::Graph& g) {
   Pairs edges;
@@ -27,26 +28,24 @@ std::pair<int, Pairs> plain(const graph::Graph& g) {
   return {g.nodes, edges};
 }
 
-graph::Graph graph_of(int nodes, const Pairs& edges, const char* source) {
-  core::EdgeList list;
-  list.reserve(edges.size());
-  for (const auto& [i, j] : edges) list.emplace_back(i, j);
-  // make_graph merges repeated edges; a graph file refuses them, and so does this.
-  std::set<core::Edge> seen;
-  for (std::size_t k = 0; k < list.size(); ++k)
-    if (!seen.insert(list[k]).second)
-      throw core::InputError(source, "graph",
-                             "edges[" + std::to_string(k) + "]: repeated edge [" +
-                                 std::to_string(list[k].i) + ", " + std::to_string(list[k].j) +
-                                 "]");
+// A graph handed over from Python, under the rules and limits of a graph file
+// (graph/io_rules.hpp): the edges' ids first (an id past the node limit is the edge's
+// fault even when the node count was inferred from it), then the count, named "nodes".
+graph::Graph graph_of(std::int64_t nodes, const WidePairs& edges, const char* source) {
   try {
-    return graph::make_graph(nodes, std::move(list));
-  } catch (const std::invalid_argument& e) {
-    throw core::InputError(source, "graph", e.what());
+    graph::EdgeCollector collected(
+        source, [](std::size_t k) { return "edges[" + std::to_string(k) + "]"; });
+    for (const auto& [i, j] : edges) collected.add(i, j);
+    graph::check_node_count(nodes, source, "nodes");
+    collected.set_nodes(nodes);
+    return collected.finish();
+  } catch (const core::InputError& e) {  // the edges are the argument "graph"
+    if (e.where() == "nodes") throw;
+    throw core::InputError(source, "graph", e.where() + ": " + e.expected());
   }
 }
 
-std::string metrics(int nodes, const Pairs& edges, double time_limit) {
+std::string metrics(std::int64_t nodes, const WidePairs& edges, double time_limit) {
   if (!(time_limit >= 0))
     throw core::InputError("rescue.graph.metrics", "time_limit",
                            "expected seconds >= 0 (0: no limit)");

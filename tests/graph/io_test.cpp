@@ -126,6 +126,12 @@ TEST_F(GraphFiles, BadNpy) {
   expect_error(file("h.npy", npy("<f8", "(2, 2)", raw(half))), "entry [0, 1]");
   expect_error(file("i.npy", npy(">f8", "(2, 2)", raw(half))), "dtype");
   expect_error(file("j.npy", npy("<f8", "(4,)", raw(half))), "shape (4)");
+  std::string tail = npy("|u1", "(2, 2)", std::string("\0\1\1\0", 4));
+  tail.replace(tail.find("}") + 1, 3, " x ");  // text inside the padding
+  expect_error(file("k.npy", tail), "npy header: text after the header dict");
+  std::string twice = npy("|u1", "(2, 2)", std::string("\0\1\1\0", 4));
+  twice.replace(twice.find("'shape'"), 7, "'descr'");
+  expect_error(file("l.npy", twice), "npy header: header key 'descr' given twice");
 }
 
 TEST_F(GraphFiles, BadGraphmlAndDot) {
@@ -176,7 +182,7 @@ TEST_F(GraphFiles, DotRefusesWhatItCannotKeep) {
   for (int k = 0; k < 300; ++k) deep += "subgraph { ";
   deep += "a -- b";
   for (int k = 0; k < 300; ++k) deep += " }";
-  expect_error(file("deep.dot", deep + " }"), "subgraphs nested 301 deep (limit 256)");
+  expect_error(file("deep.dot", deep + " }"), "subgraphs nested 257 deep (limit 256)");
   expect_error(file("twice.dot", "graph G { 0 -- 1; n0; }"), "given twice");
   expect_error(file("w0.dot", "graph G { 0 -- 1 [weight=0]; }"), "edge 0 (0 -- 1)");
   expect_error(file("w2.dot", "graph G { edge [weight=2.5]; 0 -- 1; }"), "weight \"2.5\"");
@@ -241,7 +247,7 @@ TEST_F(GraphFiles, GraphmlRefusesWhatItCannotKeep) {
       {"w_empty", key, nodes + edge + "><data key=\"w\"></data></edge>", "edge weight"},
       {"w_hex", key, nodes + edge + "><data key=\"w\">0x1</data></edge>", "edge weight"},
       {"w_inf", key, nodes + edge + "><data key=\"w\">inf</data></edge>", "edge weight"},
-      {"deep", key, deep, "XML elements nested 302 deep (limit 256)"},
+      {"deep", key, deep, "XML elements nested more than 256 deep"},
   };
   for (const auto& c : cases)
     expect_error(
@@ -250,6 +256,85 @@ TEST_F(GraphFiles, GraphmlRefusesWhatItCannotKeep) {
   expect_error(file("digraph.graphml",
                     "<graphml><graph edgedefault=\"directed\">" + nodes + "</graph></graphml>"),
                "directed");
+}
+
+// Limits are enforced while reading: a file far over one is refused at its first
+// offending element, whatever follows (here a syntax error at the end, which a reader that
+// parsed the whole file first would report instead, after building all of it).
+TEST_F(GraphFiles, GraphmlIsRefusedAtTheFirstNodePastTheLimit) {
+  const std::string path = (dir_ / "nodes.graphml").string();
+  {
+    std::ofstream out(path, std::ios::binary);  // about 20 MiB, written as it is made
+    out << "<?xml version=\"1.0\"?>\n<graphml>\n<graph edgedefault=\"undirected\">\n";
+    for (int v = 0; v < 750000; ++v) out << "<node id=\"n" << v << "\"/>\n";
+    out << "</graph>\n<unclosed>\n";
+  }
+  // Node k is on line k + 4.
+  expect_error(path, "line " + std::to_string(kMaxGraphNodes + 4) + ", graphml/graph/node[" +
+                         std::to_string(kMaxGraphNodes) +
+                         "]: too many nodes (limit 100000), got 100001");
+}
+
+TEST_F(GraphFiles, DotIsRefusedAtTheFirstRepeatedEdge) {
+  std::string dot = "graph G {\n0 -- 1\n1 -- 0\n";
+  for (int v = 2; v < 300000; ++v) dot += std::to_string(v) + " -- " + std::to_string(v + 1) + "\n";
+  expect_error(file("repeat.dot", dot + "-> }"),
+               "line 3, edge 1 (1 -- 0): repeated edge [0, 1] (first at line 2, edge 0 (0 -- 1))");
+  std::string many = "graph G {\n";
+  for (int v = 0; v <= kMaxGraphNodes; ++v) many += std::to_string(v) + "\n";
+  expect_error(file("many.dot", many + "0 -- }"),
+               "line 100002, node \"100000\": too many nodes (limit 100000), got 100001");
+}
+
+TEST_F(GraphFiles, JsonIsRefusedAtTheFirstBadEdge) {
+  std::string json = R"({"nodes": 100000, "edges": [[0, 1], [1, 0])";
+  for (int v = 2; v < 300000; ++v)
+    json += ", [" + std::to_string(v % kMaxGraphNodes) + ", " + std::to_string(v / 3) + "]";
+  expect_error(file("repeat.json", json + "]"),
+               "edges[1]: repeated edge [0, 1] (first at edges[0])");
+  expect_error(file("range.json", R"({"nodes": 3, "edges": [[0, 1], [0, 3], [0, 1]]})"),
+               "edges[1]: vertex id out of range");
+  // "nodes" after the edges: the edges are checked against the node limit as they come,
+  // and against the count once it is read.
+  expect_error(file("late.json", R"({"edges": [[0, 1], [0, 100000]], "nodes": 200000})"),
+               "edges[1]: vertex id out of range: expected 0 <= id < 100000 (the node limit)");
+  expect_error(file("late2.json", R"({"edges": [[0, 1], [0, 5]], "nodes": 3})"),
+               "edges[1]: vertex id out of range: expected 0 <= id < 3");
+}
+
+TEST(EdgeCollector, RefusesTheEdgePastTheEdgeLimit) {
+  EdgeCollector edges("g", [](std::size_t k) { return "edge " + std::to_string(k); });
+  std::size_t added = 0;
+  for (int i = 0; added < kMaxGraphEdges; ++i)
+    for (int j = i + 1; j < 4500 && added < kMaxGraphEdges; ++j, ++added) edges.add(j, i);
+  EXPECT_TRUE(edges.has(1, 0));
+  EXPECT_FALSE(edges.has(4499, 4498));
+  try {
+    edges.add(4499, 4498);
+    ADD_FAILURE() << "the edge past the limit was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "g: edge 10000000: too many edges (limit 10000000)");
+  }
+  edges.set_nodes(4500);
+  const Graph g = edges.finish();
+  EXPECT_EQ(g.edges.size(), kMaxGraphEdges);
+  EXPECT_TRUE(is_simple(g));
+}
+
+TEST_F(GraphFiles, NpyOverTheEdgeLimitIsRefusedAtTheEntry) {
+  const int n = 4473;  // complete: n (n - 1) / 2 = 10 001 628 edges
+  std::string data(static_cast<std::size_t>(n) * n, '\1');
+  for (int v = 0; v < n; ++v) data[static_cast<std::size_t>(v) * n + v] = 0;
+  const std::string shape = "(" + std::to_string(n) + ", " + std::to_string(n) + ")";
+  // Row-major, j > i: edge 10^7 is the 10^7 + 1st entry above the diagonal.
+  long long seen = 0, i = 0, j = 0;
+  for (i = 0; i < n; ++i) {
+    if (seen + (n - 1 - i) > static_cast<long long>(kMaxGraphEdges)) break;
+    seen += n - 1 - i;
+  }
+  j = i + 1 + (static_cast<long long>(kMaxGraphEdges) - seen);
+  expect_error(file("complete.npy", npy("|u1", shape, data)),
+               "entry [" + std::to_string(i) + ", " + std::to_string(j) + "]: too many edges");
 }
 
 TEST_F(GraphFiles, MissingUnknownAndOversized) {
