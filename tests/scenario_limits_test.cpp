@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 
 #include "core/input_error.hpp"
 #include "experiments/scenario/json_reader.hpp"
@@ -67,4 +69,42 @@ TEST(ScenarioLimits, TheStrictJsonParserNamesDuplicateKeysAndDepth) {
             std::string::npos);
   EXPECT_EQ(experiments::parse_json_text(R"({"a": [{"b": [1, {"c": null}]}], "d": "e"})", "t.json"),
             json::parse(R"({"a": [{"b": [1, {"c": null}]}], "d": "e"})"));
+}
+
+// 41 attackers naming one samples file of 5e6 rows: the 41st naming passes the 2e8 events
+// (each sample time after 0 is one), refused at its file before any attack is built (the
+// samples were read once, not copied 40 times).
+TEST(ScenarioLimits, SamplesPastTheEventLimitAreRefusedAtTheNamingThatPassesIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "rescue_scenario_limits";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "rows.csv");
+    csv << "time,value\n";
+    std::string block;
+    for (int k = 0; k < 5'000'000; ++k) {
+      block += std::to_string(k / 1000) + "." + std::to_string(1000 + k % 1000).substr(1) + ",1\n";
+      if (block.size() > (1 << 20)) csv << block, block.clear();
+    }
+    csv << block;
+  }
+  json j = four_agents();
+  j["agents"] = {{"count", 42},
+                 {"position", json(std::vector<int>(42, 0))},
+                 {"velocity", json(std::vector<int>(42, 0))}};
+  j["network"]["modes"] = json::array({{{"generate", {{"kind", "complete"}}}}});
+  j["network"]["schedule"] = {{"kind", "periodic"}, {"dwell", {1.0}}};
+  for (int a = 0; a < 41; ++a)
+    j["attacks"].push_back({{"agent", a},
+                            {"mode", "replace"},
+                            {"start", 0.0},
+                            {"signal", {{"kind", "samples"}, {"file", "rows.csv"}}}});
+  try {
+    experiments::scenario_from_text(j.dump(), "many.json", dir);
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where(), "attacks[40].signal.file");
+    EXPECT_NE(e.expected().find("more than 2e8 sample times after 0"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -4,8 +4,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "core/input_error.hpp"
 #include "experiments/scenario/parts.hpp"
@@ -17,47 +19,52 @@ namespace rescue::experiments {
 
 core::Samples parse_samples_csv(const std::string& text, const std::string& file) {
   const std::filesystem::path path(file);
-  std::istringstream in(text);
   core::Samples s;
-  std::string line;
+  const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  s.times.reserve(lines);
+  s.values.reserve(lines);
   int row = 0;
   auto fail = [&](const std::string& what) {
     throw core::InputError(path.string(), "line " + std::to_string(row), what);
   };
-  // One plain decimal number, the whole of `text`: strtod must consume it all, and only
-  // decimal characters may be there (strtod also reads 0x1p3, inf and nan, which a JSON
-  // number cannot spell and the format does not allow).
-  auto number = [&](const std::string& text, const char* what) {
-    const char* begin = text.c_str();
+  // One plain decimal number, the whole of `field`: strtod must consume it all (it stops
+  // at the comma or the line's end after it), and only decimal characters may be there
+  // (strtod also reads 0x1p3, inf and nan, which a JSON number cannot spell and the
+  // format does not allow).
+  auto number = [&](std::string_view field, const char* what) {
     char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(begin, &end);
-    if (text.empty() || end != begin + text.size() ||
-        std::isspace(static_cast<unsigned char>(text[0])))
-      fail(std::string("expected a number for the ") + what + ", got \"" + text + "\"");
-    if (text.find_first_not_of("0123456789.eE+-") != std::string::npos)
-      fail(std::string("expected a number for the ") + what + ", got \"" + text +
+    const double v = std::strtod(field.data(), &end);
+    if (field.empty() || end != field.data() + field.size() ||
+        std::isspace(static_cast<unsigned char>(field[0])))
+      fail(std::string("expected a number for the ") + what + ", got \"" + std::string(field) +
+           "\"");
+    if (field.find_first_not_of("0123456789.eE+-") != std::string_view::npos)
+      fail(std::string("expected a number for the ") + what + ", got \"" + std::string(field) +
            "\" (plain decimal numbers only, as in JSON: no hexadecimal, inf or nan)");
     return v;
   };
   events::Time previous = -1;
-  while (std::getline(in, line)) {
+  for (std::size_t from = 0; from < text.size();) {  // one line at a time, as getline cuts them
+    const std::size_t newline = std::min(text.find('\n', from), text.size());
+    std::string_view line(text.data() + from, newline - from);
+    from = newline + 1;
     ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
     if (row == 1 && line == "time,value") continue;
     const auto comma = line.find(',');
-    if (comma == std::string::npos || line.find(',', comma + 1) != std::string::npos)
-      fail("expected exactly two fields \"time,value\", got \"" + line + "\"");
-    const double t = number(line.substr(0, comma), "time");
-    const double v = number(line.substr(comma + 1), "value");
-    if (!(t >= 0)) fail("expected a time >= 0, got " + line.substr(0, comma));
+    if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos)
+      fail("expected exactly two fields \"time,value\", got \"" + std::string(line) + "\"");
+    const std::string_view time = line.substr(0, comma), value = line.substr(comma + 1);
+    const double t = number(time, "time");
+    const double v = number(value, "value");
+    if (!(t >= 0)) fail("expected a time >= 0, got " + std::string(time));
     if (const char* problem = events::off_grid(t))
-      fail(std::string(problem) + ", got " + line.substr(0, comma) + " s");
+      fail(std::string(problem) + ", got " + std::string(time) + " s");
     if (t > kMaxHorizon)
-      fail("expected a time of at most the horizon limit (1e6 s), got " + line.substr(0, comma));
+      fail("expected a time of at most the horizon limit (1e6 s), got " + std::string(time));
     if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
-      fail("expected a finite value of magnitude at most 1e12, got " + line.substr(comma + 1));
+      fail("expected a finite value of magnitude at most 1e12, got " + std::string(value));
     const events::Time ns = events::from_seconds(t);
     if (ns <= previous)
       fail(previous == ns ? "expected strictly increasing times: this one falls on the same "
@@ -77,15 +84,6 @@ core::Samples parse_samples_csv(const std::string& text, const std::string& file
 namespace rescue::experiments::detail {
 
 namespace {
-
-// The sample times of every samples signal in s (inside sums and products too).
-void sample_times(const core::Signal& s, std::vector<const std::vector<double>*>& out) {
-  if (const auto* x = std::get_if<core::Samples>(&s.kind)) out.push_back(&x->times);
-  if (const auto* x = std::get_if<core::Sum>(&s.kind))
-    for (const auto& t : x->terms) sample_times(t, out);
-  if (const auto* x = std::get_if<core::Product>(&s.kind))
-    for (const auto& f : x->factors) sample_times(f, out);
-}
 
 // signal * factor, as a signal.
 core::Signal scaled(core::Signal signal, double factor) {
@@ -131,42 +129,48 @@ std::vector<events::AttackLaw> along(const events::AttackLaw& law, const std::ve
   return out;
 }
 
-}  // namespace
-
-double segment_events(const events::AttackSpec& a) {
-  std::vector<const std::vector<double>*> times;
-  for (const auto& law : a.laws) {
-    if (const auto* s = std::get_if<core::Signal>(&law)) {
-      sample_times(*s, times);
-    } else {
-      const auto& f = std::get<events::Feedback>(law);
-      for (const auto* s : {&f.position, &f.velocity, &f.feedforward}) sample_times(*s, times);
+// Every samples file the attacks at r name, counted before any attack is read: a naming
+// that takes the run past the event limit is refused before the samples of the namings
+// before it are copied into their attacks. What the reading will refuse anyway (a bad
+// file, a malformed signal) ends the count, for the reading to report in file order.
+void count_sampled_events(const JsonReader& r, const SignalContext& context) {
+  SamplesRead count;  // the files read here stay in context's; only the count is its own
+  std::function<bool(const JsonReader&)> walk = [&](const JsonReader& s) {
+    const nlohmann::json& j = s.json();
+    if (j.is_array())
+      for (std::size_t k = 0; k < j.size(); ++k)
+        if (!walk(s[k])) return false;
+    if (!j.is_object()) return true;
+    const auto kind = j.find("kind"), file = j.find("file");
+    if (kind != j.end() && *kind == "samples" && file != j.end() && file->is_string()) {
+      const JsonReader f = s.at("file");
+      try {
+        count.count(context.samples->file(f, context.base_dir), f);
+      } catch (const core::InputError& e) {
+        if (count.segments <= kMaxScheduledEvents) return false;  // the file's own mistake
+        throw;
+      }
     }
-  }
-  // The same file on several axes (a direction) is one set of breakpoints; distinct files
-  // are counted apart (an upper bound on their union).
-  double n = 0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    bool repeated = false;
-    for (std::size_t q = 0; q < k && !repeated; ++q) repeated = *times[q] == *times[k];
-    if (!repeated)
-      n += static_cast<double>(
-          std::count_if(times[k]->begin(), times[k]->end(), [](double t) { return t > 0; }));
-  }
-  return n;
+    for (const auto& [key, v] : j.items())
+      if (v.is_structured() && !walk(s.at(key.c_str()))) return false;
+    return true;
+  };
+  if (r.json().is_array()) walk(r);
 }
+
+}  // namespace
 
 std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                                              const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec,
-                                             std::vector<ZdaUse>* zda) {
+                                             std::vector<ZdaUse>* zda, double* segments) {
   const double horizon = events::to_seconds(spec.horizon);
   const int d = spec.dimension;
   const std::size_t n = r.size(0, static_cast<std::size_t>(spec.agents()));
   std::vector<events::AttackSpec> out;
   std::vector<int> owner(spec.agents(), -1);
-  double segments = 0;  // sampled-signal events so far (segment_events)
   const SignalContext context{base_dir, static_cast<int>(spec.topology.modes.size())};
+  count_sampled_events(r, context);
   // A signal or a feedback law (per axis, zda is refused by the registry).
   auto attack_law = [](SignalLaw law) -> events::AttackLaw {
     if (auto* f = std::get_if<events::Feedback>(&law)) return std::move(*f);
@@ -216,23 +220,18 @@ std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
         // built once the detector is known
         at.laws.assign(1, core::Signal{core::Polynomial{{0.0}}});
       } else {
-        const events::AttackLaw law = attack_law(std::move(whole));
-        at.laws.push_back(law);
-        if (u && d > 1)
-          at.direction = *u;
-        else if (u && (*u)[0] != 1.0)
+        events::AttackLaw law = attack_law(std::move(whole));
+        if (u && d == 1 && (*u)[0] != 1.0) {
           at.laws = along(law, *u);  // [-1] on the line; [1] is the signal itself
+        } else {
+          if (u && d > 1) at.direction = *u;
+          at.laws.push_back(std::move(law));
+        }
       }
     }
-    // Refused at the first attack past the limit, before more files are read.
-    segments += segment_events(at);
-    if (segments > kMaxScheduledEvents)
-      a.at("signal").fail(
-          "the attacks' samples files give more than 2e8 segment changes up to here (each "
-          "sample time after 0 is an event, attack_segment; the limit of events per run is 2e8): "
-          "use fewer rows or fewer sampled attacks");
     out.push_back(std::move(at));
   }
+  *segments = context.samples->segments;
   return out;
 }
 

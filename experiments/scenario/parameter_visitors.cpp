@@ -219,13 +219,10 @@ void Reader::signals(const char* key, std::vector<core::Signal>& values, const R
 void Reader::samples(const char* key, core::Samples& value, const Rule& rule) {
   const auto v = find(key, rule);
   if (!v) return;
-  const std::filesystem::path path = input_path(*v, context_.signals.base_dir);
-  constexpr std::uintmax_t kMaxSampleFileBytes = 64u << 20;
-  try {
-    value = parse_samples_csv(read_text_file(path.string(), kMaxSampleFileBytes), path.string());
-  } catch (const core::InputError& e) {  // name the scenario's JSON path too
-    v->fail(e.what());
-  }
+  SamplesRead& read = *context_.signals.samples;
+  const SamplesRead::File& file = read.file(*v, context_.signals.base_dir);
+  read.count(file, *v);  // before the samples are copied once more
+  value = file.samples;
 }
 
 void Reader::zero(const char* key, std::optional<std::complex<double>>& value, const Rule& rule) {

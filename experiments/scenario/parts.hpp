@@ -22,12 +22,11 @@ core::EdgeList read_edge_list(const JsonReader& r, int agents);
 
 void read_network(const JsonReader& r, const std::filesystem::path& base_dir,
                   events::SimulationSpec& spec);
+// `segments`: the sample times after 0 of the samples signals the attacks name (each an
+// event, attack_segment; SamplesRead).
 std::vector<events::AttackSpec> read_attacks(const JsonReader& r,
                                              const std::filesystem::path& base_dir,
                                              const events::SimulationSpec& spec,
-                                             std::vector<ZdaUse>* zda);
-// The events an attack's samples signals schedule: one per sample time after 0
-// (attack_segment), whatever the horizon (events::AttackSchedule schedules them all).
-double segment_events(const events::AttackSpec& a);
+                                             std::vector<ZdaUse>* zda, double* segments);
 
 }  // namespace rescue::experiments::detail

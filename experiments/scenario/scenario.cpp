@@ -194,7 +194,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
 
   detail::read_network(r.at("network"), base_dir, *spec);
   std::vector<ZdaUse> zda;
-  if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda);
+  double segments = 0;  // events of the attacks' samples signals
+  if (auto a = r.find("attacks"))
+    spec->attacks = detail::read_attacks(*a, base_dir, *spec, &zda, &segments);
   if (auto d = r.find("detector")) sc.detector = read_defence(*d, *spec);
   build_zda(zda, sc.detector.measured(), *spec);
   sc.input_files = input_files_of(j, base_dir);
@@ -212,8 +214,6 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
     r.fail(
         "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
         "dwell times too small for the horizon); raise them or shorten the horizon");
-  double segments = 0;
-  for (const auto& a : spec->attacks) segments += detail::segment_events(a);
   if (scheduled + segments > kMaxScheduledEvents)
     r.at("attacks").fail(
         "the attacks' samples files give " + std::to_string(static_cast<long long>(segments)) +

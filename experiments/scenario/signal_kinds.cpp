@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "core/input_error.hpp"
 #include "experiments/scenario/parameter_visitors.hpp"
+#include "experiments/scenario/parts.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace rescue::experiments {
@@ -214,6 +216,31 @@ const std::vector<SignalKind>& signal_kinds() {
                 {SignalPlace::whole}),
   };
   return table;
+}
+
+const SamplesRead::File& SamplesRead::file(const JsonReader& r,
+                                           const std::filesystem::path& base_dir) {
+  const std::string path = detail::input_path(r, base_dir).string();
+  if (const auto f = files.find(path); f != files.end()) return f->second;
+  constexpr std::uintmax_t kMaxSampleFileBytes = 64u << 20;
+  File f;
+  try {
+    f.samples = parse_samples_csv(read_text_file(path, kMaxSampleFileBytes), path);
+  } catch (const core::InputError& e) {  // name the scenario's JSON path too
+    r.fail(e.what());
+  }
+  f.after_zero = static_cast<double>(std::count_if(f.samples.times.begin(), f.samples.times.end(),
+                                                   [](double t) { return t > 0; }));
+  return files.emplace(path, std::move(f)).first->second;
+}
+
+void SamplesRead::count(const File& f, const JsonReader& r) {
+  segments += f.after_zero;
+  if (segments > kMaxScheduledEvents)
+    r.fail(
+        "the samples files named so far give more than 2e8 sample times after 0, each an event "
+        "of the run (attack_segment), and the limit is 2e8 events per run: use fewer rows or "
+        "fewer sampled signals");
 }
 
 SignalLaw read_signal_law(const JsonReader& r, SignalPlace place, const SignalContext& context) {

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,10 +63,29 @@ struct SignalKind {
 // The table, in the order the docs list it.
 const std::vector<SignalKind>& signal_kinds();
 
+// The samples files a scenario's signals name: each file is read once, however many
+// signals name it; every naming counts its sample times after 0, each an event of the run
+// (attack_segment), against kMaxScheduledEvents, refused at the naming that passes it.
+struct SamplesRead {
+  struct File {
+    core::Samples samples;
+    double after_zero = 0;  // sample times > 0
+  };
+  // The file named at r (read on its first naming; a bad file is refused at r).
+  const File& file(const JsonReader& r, const std::filesystem::path& base_dir);
+  // Adds a naming of f, refused at r once the namings so far pass kMaxScheduledEvents.
+  void count(const File& f, const JsonReader& r);
+
+  std::map<std::string, File> files;  // by path
+  double segments = 0;                // over every naming so far
+};
+
 // What reading a signal needs of the scenario.
 struct SignalContext {
   std::filesystem::path base_dir;  // sample files resolve here
   int modes = 0;                   // the topology's modes (zda)
+  // The samples files the signals name, shared by the copies of the context.
+  std::shared_ptr<SamplesRead> samples = std::make_shared<SamplesRead>();
 };
 
 // The signal object at r, at `place`: its kind from the table (an unknown kind, or one
