@@ -218,7 +218,8 @@ TEST_F(DamagedStore, ADirectoryOrAnEmptyFileIsNoStore) {
   EXPECT_EQ(fs::file_size(empty / "results.sqlite"), 0u);
 }
 
-// `show --run -1` printed run 18446744073709551615 as "not stored".
+// `show --run -1` printed run 18446744073709551615 as "not stored" (every integer option
+// is read whole by tools/option_values).
 TEST_F(DamagedStore, ShowRefusesARunNumberThatIsNoNaturalNumber) {
   const auto out = partial_store("show");
   for (const char* run : {"-1", "1.5", "x", "99999999999999999999"}) {
@@ -226,7 +227,7 @@ TEST_F(DamagedStore, ShowRefusesARunNumberThatIsNoNaturalNumber) {
     const auto r = run_rescue("campaign show " + out.string() + " --run " + run);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find("--run: expected a run number, an integer >= 0"), std::string::npos)
+    EXPECT_NE(r.err.find("--run: expected a non-negative decimal integer"), std::string::npos)
         << r.err;
     EXPECT_EQ(r.out, "");
   }

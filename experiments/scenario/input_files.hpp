@@ -10,6 +10,8 @@
 
 namespace rescue::experiments {
 
+class JsonReader;
+
 // File bytes by input_file_key.
 using PinnedFiles = std::map<std::string, std::string>;
 
@@ -20,8 +22,9 @@ struct InputFiles {
   std::filesystem::path base_dir;       // relative names resolve here
   const PinnedFiles* pinned = nullptr;  // bytes to parse instead of the disk's, when it has them
 
-  // An absolute name as given, a relative one against base_dir.
-  std::filesystem::path path(const std::string& name) const;
+  // The name at r: an absolute one as given, a relative one against base_dir (a name
+  // holding a NUL is refused at r: detail::input_path).
+  std::filesystem::path path(const JsonReader& name) const;
   // The pinned bytes of `path`, or nullptr: then the file is read from disk.
   const std::string* pinned_bytes(const std::filesystem::path& path) const;
   // The bytes of `path` (pinned, or read from disk), refused past max_bytes like

@@ -193,8 +193,7 @@ core::EdgeList read_mode(const JsonReader& r, const events::SimulationSpec& spec
         r.at("generate"), spec,
         core::derive_seed(seed, {static_cast<std::uint64_t>(core::Stream::generator), index}),
         links_before);
-  const std::string name = r.at("file").string();
-  const auto path = files.path(name);
+  const auto path = files.path(r.at("file"));
   graph::Graph g;
   try {
     const std::string* pinned = files.pinned_bytes(path);

@@ -115,10 +115,20 @@ std::string sha256_hex(const std::string& bytes) {
   return hex;
 }
 
-namespace detail {
-std::filesystem::path input_path(const std::string& name, const std::filesystem::path& base_dir) {
+namespace {
+std::filesystem::path resolved(const std::string& name, const std::filesystem::path& base_dir) {
   const std::filesystem::path p(name);
   return p.is_absolute() ? p : base_dir / p;
+}
+}  // namespace
+
+namespace detail {
+std::filesystem::path input_path(const JsonReader& r, const std::filesystem::path& base_dir) {
+  const std::string name = r.string();
+  if (const auto nul = name.find('\0'); nul != std::string::npos)
+    r.fail("expected a file name without a NUL character (one at character " + std::to_string(nul) +
+           " would end the name there)");
+  return resolved(name, base_dir);
 }
 }  // namespace detail
 
@@ -126,7 +136,7 @@ std::string input_file_key(const std::filesystem::path& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
-std::filesystem::path InputFiles::path(const std::string& name) const {
+std::filesystem::path InputFiles::path(const JsonReader& name) const {
   return detail::input_path(name, base_dir);
 }
 
@@ -155,7 +165,7 @@ void collect_input_files(const nlohmann::json& j, const std::filesystem::path& b
   if (!j.is_object()) return;
   for (const auto& [key, v] : j.items()) {
     if (key == "file" && v.is_string()) {
-      const std::string path = input_file_key(detail::input_path(v.get<std::string>(), base_dir));
+      const std::string path = input_file_key(resolved(v.get<std::string>(), base_dir));
       if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
     }
     collect_input_files(v, base_dir, out);
@@ -207,7 +217,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
 
   detail::read_network(r.at("network"), files, *spec);
   std::vector<ZdaUse> zda;
-  if (auto a = r.find("attacks")) spec->attacks = detail::read_attacks(*a, files, *spec, &zda);
+  double segments = 0;  // events of the attacks' samples signals
+  if (auto a = r.find("attacks"))
+    spec->attacks = detail::read_attacks(*a, files, *spec, &zda, &segments);
   if (auto d = r.find("detector")) sc.detector = read_defence(*d, *spec);
   build_zda(zda, sc.detector.measured(), *spec);
   sc.input_files = input_files_of(j, base_dir);
@@ -220,10 +232,18 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   }
   spec->protocol.sampled = sc.detector.sampled_protocol();
 
-  if (estimated_events(*spec, sc.detector) > kMaxScheduledEvents)
+  const double scheduled = estimated_events(*spec, sc.detector);
+  if (scheduled > kMaxScheduledEvents)
     r.fail(
         "the scenario schedules more than 2e8 events over its horizon (sample periods, slots and "
         "dwell times too small for the horizon); raise them or shorten the horizon");
+  if (scheduled + segments > kMaxScheduledEvents)
+    r.at("attacks").fail(
+        "the attacks' samples files give " + std::to_string(static_cast<long long>(segments)) +
+        " segment changes (each an event, attack_segment), which with the " +
+        std::to_string(static_cast<long long>(scheduled)) +
+        " other scheduled events exceed the limit of 2e8 events per run; use fewer sample rows "
+        "or raise the periods");
   if (estimated_crossing_steps(*spec) > kMaxScheduledEvents)
     r.at("network")
         .at("schedule")
