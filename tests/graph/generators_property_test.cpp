@@ -103,32 +103,49 @@ TEST(GeneratorProperties, GeometricIsSimpleForEveryRadius) {
 }
 
 TEST(GeneratorProperties, RegularAttachmentAndFamiliesAreSimpleAtTheirExtremes) {
-  for (auto [n, k] : {std::pair{1, 0}, {2, 1}, {5, 4}, {6, 5}, {40, 39}, {1000, 3}, {200, 2}})
+  for (const auto& pair_ :
+       {std::pair{1, 0}, {2, 1}, {5, 4}, {6, 5}, {40, 39}, {1000, 3}, {200, 2}}) {
+    const int n = pair_.first, k = pair_.second;
     expect_simple_or_refused("regular n=" + std::to_string(n) + " k=" + std::to_string(k), n,
                              [&] { return random_regular(n, k, 2); });
-  for (auto [n, k] : {std::pair{5, 5}, {5, 3}, {4, -1}, {kMaxGeneratedNodes + 1, 2}})
+  }
+  for (const auto& pair_ : {std::pair{5, 5}, {5, 3}, {4, -1}, {kMaxGeneratedNodes + 1, 2}}) {
+    const int n = pair_.first, k = pair_.second;
     expect_simple_or_refused(
         "regular n=" + std::to_string(n) + " k=" + std::to_string(k), 0,
         [&] { return random_regular(n, k, 2); }, false);
-  for (auto [n, r] : {std::pair{1, 1}, {2, 1}, {5, 3}, {100, 1}, {100, 50}, {3000, 4}})
+  }
+  for (const auto& pair_ : {std::pair{1, 1}, {2, 1}, {5, 3}, {100, 1}, {100, 50}, {3000, 4}}) {
+    const int n = pair_.first, r = pair_.second;
     expect_simple_or_refused("pa-robust n=" + std::to_string(n) + " r=" + std::to_string(r), n,
                              [&] { return preferential_attachment_robust(n, r, 4); });
-  for (auto [n, r] : {std::pair{4, 3}, {10, 0}, {10, std::numeric_limits<int>::max()}})
+  }
+  for (const auto& pair_ : {std::pair{4, 3}, {10, 0}, {10, std::numeric_limits<int>::max()}}) {
+    const int n = pair_.first, r = pair_.second;
     expect_simple_or_refused(
         "pa-robust n=" + std::to_string(n) + " r=" + std::to_string(r), 0,
         [&] { return preferential_attachment_robust(n, r, 4); }, false);
-  for (auto [n, k] : {std::pair{3, 1}, {7, 3}, {kMaxGeneratedNodes, 2}})
+  }
+  for (const auto& pair_ : {std::pair{3, 1}, {7, 3}, {kMaxGeneratedNodes, 2}}) {
+    const int n = pair_.first, k = pair_.second;
     expect_simple_or_refused("circulant", n, [&] { return circulant(n, k); });
-  for (auto [n, k] : {std::pair{6, 3}, {10, std::numeric_limits<int>::max()}, {10, 0}})
+  }
+  for (const auto& pair_ : {std::pair{6, 3}, {10, std::numeric_limits<int>::max()}, {10, 0}}) {
+    const int n = pair_.first, k = pair_.second;
     expect_simple_or_refused(
         "circulant refused", 0, [&] { return circulant(n, k); }, false);
-  for (auto [a, b] : {std::pair{0, 0}, {0, 5}, {3, 4}, {1, kMaxGeneratedNodes - 1}})
+  }
+  for (const auto& pair_ : {std::pair{0, 0}, {0, 5}, {3, 4}, {1, kMaxGeneratedNodes - 1}}) {
+    const int a = pair_.first, b = pair_.second;
     expect_simple_or_refused("bipartite", static_cast<long long>(a) + b,
                              [&] { return complete_bipartite(a, b); });
-  for (auto [a, b] :
-       {std::pair{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()}, {-1, 2}})
+  }
+  for (const auto& pair_ :
+       {std::pair{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()}, {-1, 2}}) {
+    const int a = pair_.first, b = pair_.second;
     expect_simple_or_refused(
         "bipartite refused", 0, [&] { return complete_bipartite(a, b); }, false);
+  }
   for (int n : {0, 1, 2, 3, kMaxGeneratedNodes}) {
     expect_simple_or_refused("path", n, [&] { return path(n); });
     expect_simple_or_refused(
