@@ -274,8 +274,14 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
     create_store(path, info);
     impl->info = info;
   }
-  impl->db = std::make_unique<sqlite::Database>(path, false);
-  impl->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  // A store whose every row checks out may still refuse writes (a header that declares a
+  // newer write format makes SQLite open it read-only): refused here, before any run.
+  try {
+    impl->db = std::make_unique<sqlite::Database>(path, false);
+    impl->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(path, "", std::string("cannot be opened for writing: ") + e.what());
+  }
   return ResultsStore(std::move(impl));
 }
 
