@@ -29,7 +29,7 @@ ObserverDefence::ObserverDefence(const ObserverParameters& detector, Measured me
 void ObserverDefence::start(events::Context& c) {
   for (auto& o : observers_) o.block = c.add_block();
   c.keep_segments_for(detector_.sample_period);  // crossing_time looks one period back
-  c.schedule(0, events::Phase::sample, &ObserverDefence::sample, this);
+  c.schedule_look(0, &ObserverDefence::sample, this);
 }
 
 Threshold ObserverDefence::threshold_of(const Observer& o, double& t0) const {
@@ -368,7 +368,7 @@ void ObserverDefence::sample(events::Context& c) {
     if (detector_.isolate)
       c.schedule(t, events::Phase::isolation, &ObserverDefence::isolate, this, i, j);
   }
-  c.schedule(t + detector_.sample_period, events::Phase::sample, &ObserverDefence::sample, this);
+  c.schedule_look(t + detector_.sample_period, &ObserverDefence::sample, this);
 }
 
 void ObserverDefence::isolate(events::Context& c, int detector, int suspect) {

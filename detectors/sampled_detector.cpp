@@ -8,7 +8,7 @@
 namespace rescue::detectors {
 
 void SampledDetector::start(events::Context& c) {
-  c.schedule(0, events::Phase::sample, &SampledDetector::sample, this);
+  c.schedule_look(0, &SampledDetector::sample, this);
 }
 
 void SampledDetector::sample(events::Context& c) {
@@ -42,7 +42,7 @@ void SampledDetector::sample(events::Context& c) {
     c.record({.time = t, .type = events::EventType::detection, .agents = {i, j}});
     if (isolate_) c.schedule(t, events::Phase::isolation, &SampledDetector::isolate, this, i, j);
   }
-  c.schedule(t + period_, events::Phase::sample, &SampledDetector::sample, this);
+  c.schedule_look(t + period_, &SampledDetector::sample, this);
 }
 
 void SampledDetector::isolate(events::Context& c, int detector, int suspect) {

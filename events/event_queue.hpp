@@ -2,11 +2,17 @@
 // One event queue with a documented order of same-time events (docs/model.md, "Events
 // at one instant"): by time, then by phase, then by insertion sequence.
 //
+// Some events only look: a detector's residual test reads the state and changes nothing
+// unless it detects. The queue knows them (Event::looks_only) and answers when the next
+// event that may change the dynamics is due, so the simulator can keep such instants out
+// of the propagation (events/simulator.hpp).
+//
 // An event is what a participant asked to happen: one of its member functions, called
 // with the arguments it scheduled (ns-3's Simulator::Schedule(time, &C::Method, obj,
 // args)), so its payload has the types and names the participant gave it.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -42,12 +48,14 @@ struct Event {
   Phase phase = Phase::network;
   std::uint64_t seq = 0;  // insertion order, set by the queue
   EventAction action;
+  bool looks_only = false;  // reads the dynamics, changes them only through events it schedules
 };
 
 class EventQueue {
  public:
   void push(Event e) {
     e.seq = next_seq_++;
+    if (!e.looks_only) changes_.push(e.time);
     heap_.push(std::move(e));
   }
   bool empty() const { return heap_.empty(); }
@@ -55,9 +63,16 @@ class EventQueue {
   Event pop() {
     Event e = std::move(const_cast<Event&>(heap_.top()));  // popped next: moving out is safe
     heap_.pop();
+    // Events leave in time order, so a change that leaves is the earliest change.
+    if (!e.looks_only) changes_.pop();
     return e;
   }
   std::size_t size() const { return heap_.size(); }
+  // The time of the earliest event that is not looks_only, if any.
+  std::optional<Time> next_change() const {
+    if (changes_.empty()) return std::nullopt;
+    return changes_.top();
+  }
 
  private:
   struct Later {
@@ -69,6 +84,8 @@ class EventQueue {
   };
   std::priority_queue<Event, std::vector<Event>, Later> heap_;
   std::uint64_t next_seq_ = 0;
+  // The times of the events that may change the dynamics, earliest on top.
+  std::priority_queue<Time, std::vector<Time>, std::greater<>> changes_;
 };
 
 }  // namespace rescue::events

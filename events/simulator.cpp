@@ -54,13 +54,22 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec, core::ExecutionSett
 }
 
 void Context::schedule(Time time, Phase phase, EventAction action) {
+  schedule(time, phase, std::move(action), false);
+}
+
+void Context::schedule(Time time, Phase phase, EventAction action, bool looks_only) {
   if (phase == Phase::record) {
     readouts_.push(Event{time, phase, 0, std::move(action)});
     return;
   }
   if (reading_out_)
     throw std::logic_error("a readout (Phase::record) scheduled an event of the dynamics");
-  queue_.push(Event{time, phase, 0, std::move(action)});
+  queue_.push(Event{time, phase, 0, std::move(action), looks_only});
+}
+
+void Context::refuse_while_looking(const char* what) const {
+  if (looking_)
+    throw std::logic_error(std::string("an event that only looks called Context::") + what);
 }
 
 void Context::record(AppliedEvent event) {
@@ -103,6 +112,7 @@ std::string Context::fingerprint() const {
 }
 
 void Context::set_attack(int k, core::AttackInput input) {
+  refuse_while_looking("set_attack");
   const core::PlantLayout old = layout_;
   const core::PlantLayout next_layout = [&] {
     std::vector<const core::AttackInput*> after = pointers(attacks_);
@@ -134,6 +144,7 @@ const core::AttackInput* Context::attack(int k) const {
 }
 
 int Context::add_block() {
+  refuse_while_looking("add_block");
   blocks_.emplace_back();
   for (auto& axis : state_) axis.blocks.emplace_back();
   blocks_dirty_ = true;
@@ -142,6 +153,7 @@ int Context::add_block() {
 
 void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
                         std::vector<Eigen::VectorXd> axis_states) {
+  refuse_while_looking("set_block");
   if (axis_states.size() != state_.size())
     throw std::logic_error("set_block: expected one block state per axis");
   blocks_[id] = std::move(model);
@@ -150,6 +162,7 @@ void Context::set_block(int id, std::shared_ptr<const core::DrivenBlock> model,
 }
 
 void Context::set_block_model(int id, std::shared_ptr<const core::DrivenBlock> model) {
+  refuse_while_looking("set_block_model");
   blocks_[id] = std::move(model);
   blocks_dirty_ = true;
 }
@@ -180,7 +193,7 @@ void Simulator::run() {
   const Time horizon = c.spec().horizon;
   for (;;) {
     if (interruption_point_) interruption_point_();
-    Time next = c.queue_.empty() ? horizon : std::min(c.queue_.top().time, horizon);
+    Time next = std::min(c.queue_.next_change().value_or(horizon), horizon);
     std::optional<Participant::Witness> first;
     if (next > c.now_) {
       for (Participant* p : participants_) {
@@ -189,10 +202,11 @@ void Simulator::run() {
           first = std::move(w);
       }
     }
-    if (first) {
-      next = first->time;
-      c.schedule(next, Phase::network, std::move(first->action));
-    }
+    if (first) next = first->time;
+    // A look that schedules a change before the crossing comes first: the crossing, the
+    // first in (now, next], lies past the new next and is searched for again from there.
+    next = look_before(next);
+    if (first && first->time == next) c.schedule(next, Phase::network, std::move(first->action));
     read_out_before(next);
     if (next > c.now_) advance_to(next);
     if (next >= horizon) break;
@@ -201,7 +215,58 @@ void Simulator::run() {
   for (Participant* p : participants_) p->finish(c);
 }
 
-void Simulator::propagate(double h, const std::vector<core::CascadeState>& from,
+Time Simulator::look_before(Time next) {
+  Context& c = context_;
+  while (!c.queue_.empty() && c.queue_.top().time < next) {
+    if (interruption_point_) interruption_point_();
+    const Time at = c.queue_.top().time;  // only looks are due before the next change
+    read_out_before(at);
+    look_at(at);
+    if (const auto change = c.queue_.next_change()) next = std::min(next, *change);
+  }
+  return next;
+}
+
+void Simulator::look_at(Time at) {
+  Context& c = context_;
+  // The looks' own chain: from the state at the last event of the dynamics, or from the
+  // previous look since then (one step length, whose exponential is reused).
+  const bool chained = look_time_ > c.now_;
+  const Time from = chained ? look_time_ : c.now_;
+  propagate(from, to_seconds(at - from), chained ? look_state_ : c.state_, look_scratch_,
+            /*readout=*/false);
+  refuse_non_finite(look_scratch_, at);
+  std::swap(look_state_, look_scratch_);
+  look_time_ = at;
+  // Readers of recent_segments() see the interval up to this instant, from the state at
+  // the last event of the dynamics; it is taken back afterwards.
+  c.recent_.push_back(std::move(look_segment_));
+  Segment& seg = c.recent_.back();
+  seg.start = c.now_;
+  seg.end = at;
+  if (!c.shared_model_) c.shared_model_ = std::make_shared<const core::CascadeModel>(c.model());
+  seg.model = c.shared_model_;
+  seg.axes = c.state_;
+  struct View {
+    Simulator& s;
+    Time now;
+    ~View() {
+      Context& c = s.context_;
+      c.looking_ = false;
+      std::swap(c.state_, s.look_state_);
+      c.now_ = now;
+      s.look_segment_ = std::move(c.recent_.back());
+      c.recent_.pop_back();
+    }
+  } view{*this, c.now_};
+  std::swap(c.state_, look_state_);
+  c.now_ = at;
+  c.looking_ = true;
+  while (!c.queue_.empty() && c.queue_.top().time == at && c.queue_.top().looks_only)
+    c.queue_.pop().action(c);
+}
+
+void Simulator::propagate(Time start, double h, const std::vector<core::CascadeState>& from,
                           std::vector<core::CascadeState>& to, bool readout) {
   Context& c = context_;
   const core::CascadeModel& model = c.model();
@@ -213,8 +278,8 @@ void Simulator::propagate(double h, const std::vector<core::CascadeState>& from,
       propagator_->advance_axes(model, c.revision_, h, from, to);
   } catch (const core::PropagationError& e) {
     char msg[128];
-    std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(c.now_),
-                  to_seconds(c.now_) + h, std::string(c.last_event()).c_str());
+    std::snprintf(msg, sizeof msg, " on [%.9g, %.9g] s (after event '%s')", to_seconds(start),
+                  to_seconds(start) + h, std::string(c.last_event()).c_str());
     throw NumericalError(e.what() + std::string(msg));
   }
 }
@@ -240,11 +305,17 @@ void Simulator::advance_to(Time t) {
   if (!c.shared_model_) c.shared_model_ = std::make_shared<const core::CascadeModel>(model);
   seg.model = c.shared_model_;
   std::swap(seg.axes, c.state_);
-  propagate(to_seconds(t - c.now_), seg.axes, c.state_, /*readout=*/false);
+  propagate(c.now_, to_seconds(t - c.now_), seg.axes, c.state_, /*readout=*/false);
+  refuse_non_finite(c.state_, t);
+  c.now_ = t;
+}
+
+void Simulator::refuse_non_finite(const std::vector<core::CascadeState>& state, Time t) const {
+  const Context& c = context_;
   // x * 0 is 0 for finite x and NaN otherwise: one vectorised sum per vector, where
   // allFinite's early exit tests element by element (7% of the N = 1000 scale run).
   double zero = 0;
-  for (const auto& axis : c.state_) {
+  for (const auto& axis : state) {
     zero += (axis.plant.array() * 0.0).sum();
     for (const auto& b : axis.blocks) zero += (b.array() * 0.0).sum();
   }
@@ -255,7 +326,6 @@ void Simulator::advance_to(Time t) {
                   std::string(c.last_event()).c_str(), to_seconds(c.now_));
     throw NumericalError(msg);
   }
-  c.now_ = t;
 }
 
 // The readouts due before t: each sees the state at its instant, propagated from the
@@ -265,7 +335,7 @@ void Simulator::read_out_before(Time t) {
   while (!c.readouts_.empty() && c.readouts_.top().time < t) {
     const Time at = c.readouts_.top().time;
     const Time now = c.now_;
-    if (at > now) propagate(to_seconds(at - now), c.state_, readout_state_, /*readout=*/true);
+    if (at > now) propagate(now, to_seconds(at - now), c.state_, readout_state_, /*readout=*/true);
     // The readout's view: its instant and state, restored however it ends.
     struct View {
       Context& c;

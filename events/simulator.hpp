@@ -2,14 +2,18 @@
 // The simulator loop and a run's mutable state (Drake's Simulator / Context split):
 // the SimulationSpec is immutable; everything that changes lives in a Context.
 //
-//   loop { next event time (or an earlier witness crossing); read out (record phase)
-//          every instant before it from the present state, without starting a
-//          segment; advance plant and driven blocks in closed form to it; apply that
-//          instant's events in phase order, committing network changes once per phase }
+//   loop { next event of the dynamics (or an earlier witness crossing); the looks due
+//          before it (residual tests, Context::schedule_look), each on a chain of their
+//          own, the next event moving up to a look's instant if it schedules a change
+//          there; read out (record phase) every instant before it from the present state,
+//          without starting a segment; advance plant and driven blocks in closed form to
+//          it; apply that instant's events in phase order, committing network changes
+//          once per phase }
 //
 // Readouts (Phase::record) are therefore outside the dynamics: a run applies the same
 // events at the same nanoseconds and reaches the same state, bit for bit, whatever it
-// records.
+// records. Looks are outside them too until one detects: the state at every event of the
+// dynamics is propagated from the previous one, however often a detector tests.
 #include <algorithm>
 #include <deque>
 #include <functional>
@@ -111,6 +115,16 @@ class Context {
     schedule(time, phase, make_action(method, owner, std::forward<Args>(args)...));
   }
   void schedule(Time time, Phase phase, EventAction action);
+  // The same in Phase::sample for an event that only looks (a residual test). At an
+  // instant with nothing else due it sees the state there, from a chain of its own, and
+  // the instant starts no propagated interval: the dynamics' events and states do not
+  // depend on how often it looks. It changes the run only through the events it
+  // schedules; one for its own instant (an isolation) makes that instant an event of the
+  // dynamics. While it runs, the setters below throw std::logic_error.
+  template <class C, class... Params, class... Args>
+  void schedule_look(Time time, void (C::*method)(Context&, Params...), C* owner, Args&&... args) {
+    schedule(time, Phase::sample, make_action(method, owner, std::forward<Args>(args)...), true);
+  }
   void record(AppliedEvent event);
 
   NetworkState& network() { return network_; }
@@ -124,7 +138,10 @@ class Context {
   const core::PlantLayout& layout() const { return layout_; }
   double position(int i, int axis = 0) const { return state_[axis].plant[layout_.position(i)]; }
   double velocity(int i, int axis = 0) const { return state_[axis].plant[layout_.velocity(i)]; }
-  void set_held(int i, double u, int axis = 0) { state_[axis].plant[layout_.held(i)] = u; }
+  void set_held(int i, double u, int axis = 0) {
+    refuse_while_looking("set_held");
+    state_[axis].plant[layout_.held(i)] = u;
+  }
   // Activates (or replaces) attack slot k; axis a's exosystem starts at input.initial(a).
   void set_attack(int k, core::AttackInput input);
   const core::AttackInput* attack(int k) const;
@@ -169,6 +186,8 @@ class Context {
  private:
   friend class Simulator;
   void mark_plant_dirty() { plant_dirty_ = true; }
+  void schedule(Time time, Phase phase, EventAction action, bool looks_only);
+  void refuse_while_looking(const char* what) const;
 
   std::shared_ptr<const SimulationSpec> spec_;
   core::ExecutionSettings execution_;
@@ -176,6 +195,7 @@ class Context {
   EventQueue queue_;     // the dynamics' events
   EventQueue readouts_;  // Phase::record
   bool reading_out_ = false;
+  bool looking_ = false;  // a looks-only event is running
   NetworkState network_;
   std::vector<std::optional<core::AttackInput>> attacks_;
   core::PlantLayout layout_;
@@ -214,9 +234,12 @@ class Simulator {
   const core::Propagator& propagator() const { return *propagator_; }
 
  private:
-  void propagate(double h, const std::vector<core::CascadeState>& from,
+  void propagate(Time start, double h, const std::vector<core::CascadeState>& from,
                  std::vector<core::CascadeState>& to, bool readout);
+  void refuse_non_finite(const std::vector<core::CascadeState>& state, Time t) const;
   void advance_to(Time t);
+  Time look_before(Time next);  // the looks due before next; returns the (new) next change
+  void look_at(Time at);
   void read_out_before(Time t);
   void apply_instant(Time t);
   void end_phase(Phase phase);
@@ -226,6 +249,10 @@ class Simulator {
   std::vector<Participant*> participants_;
   std::function<void()> interruption_point_;
   std::vector<core::CascadeState> readout_state_;  // scratch: the state at a readout's instant
+  // The looks' chain: the state at the latest look since the last event of the dynamics.
+  std::vector<core::CascadeState> look_state_, look_scratch_;
+  Time look_time_ = -1;
+  Segment look_segment_;  // its buffers, lent to recent_segments() while a look runs
 };
 
 }  // namespace rescue::events

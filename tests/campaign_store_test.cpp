@@ -120,6 +120,23 @@ TEST_F(DamagedStore, GarbageOverAPageFailsSqlitesIntegrityCheck) {
   expect_every_command_refuses(out, "damaged database file (SQLite integrity_check: ");
 }
 
+// A header declaring a newer write format (byte 18 above 2): SQLite opens the store and
+// reads it, and refuses the first write. --resume used to start and stop at its first
+// commit with exit 1; the store is now refused for writing before any run (show and
+// status, which only read, still work).
+TEST_F(DamagedStore, AHeaderThatForbidsWritingIsRefusedBeforeAnyRun) {
+  for (const char version : {3, 4}) {
+    const auto out = partial_store("write_version_" + std::to_string(version));
+    std::fstream f(out / "results.sqlite", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(18);
+    f.write(&version, 1);
+    f.close();
+    expect_refused(out, "campaign run " + campaign() + " --out DIR --resume --quiet",
+                   "cannot be opened for writing: ");
+    EXPECT_EQ(run_rescue("campaign status " + out.string()).status, 0);
+  }
+}
+
 // Rows that do not fit the campaign: run 999 of 15 (results.csv got a 16th row and
 // summary.json "finished: 16 of 15"), point 7 of 3 (summary.json's points came out empty),
 // seed "-5x" (read as 18446744073709551611), a metric that is not a number (--resume ran

@@ -339,10 +339,17 @@ namespace {
 // crossing_time does one sample period back).
 struct LookBack : events::Participant {
   events::Time span = 0, period = 0;
+  bool looks = false;  // scheduled as looks (Context::schedule_look), as detectors are
   int samples = 0, segments_seen = 0;
   void start(events::Context& c) override {
     c.keep_segments_for(span);
-    c.schedule(period, events::Phase::sample, &LookBack::read, this);
+    next(c, period);
+  }
+  void next(events::Context& c, events::Time at) {
+    if (looks)
+      c.schedule_look(at, &LookBack::read, this);
+    else
+      c.schedule(at, events::Phase::sample, &LookBack::read, this);
   }
   void read(events::Context& c) {
     const auto& r = c.recent_segments();
@@ -352,12 +359,22 @@ struct LookBack : events::Participant {
     // Everything it reads is there: the segments reach back past now - span...
     EXPECT_TRUE(r.front().start <= c.now() - span || r.front().start == 0)
         << "t " << events::to_seconds(c.now());
-    // ...and none that ended before the last step began, span back, is kept.
-    EXPECT_GT(r.front().end, r.back().start - span) << "t " << events::to_seconds(c.now());
+    // ...and none that ended before the last step began, span back, is kept (a look's
+    // interval is lent, so the ring was last trimmed at the step before it: one more).
+    const std::size_t oldest = looks && r.size() > 1 ? 1 : 0;
+    EXPECT_GT(r[oldest].end, r.back().start - span) << "t " << events::to_seconds(c.now());
     ++samples;
     segments_seen += static_cast<int>(r.size());
-    c.schedule(c.now() + period, events::Phase::sample, &LookBack::read, this);
+    next(c, c.now() + period);
   }
+};
+
+// One look that tries to change the plant.
+struct MeddlingLook : events::Participant {
+  void start(events::Context& c) override {
+    c.schedule_look(from_seconds(0.5), &MeddlingLook::look, this);
+  }
+  void look(events::Context& c) { c.set_held(0, 1.0); }
 };
 
 }  // namespace
@@ -377,6 +394,36 @@ TEST(Loop, SegmentsAReaderLooksBackToAreKeptAndOlderOnesRecycled) {
   // About 0.05 / 0.01 segments a sample period: more than one, fewer than the ring.
   EXPECT_GT(reader.segments_seen, 3 * reader.samples);
   EXPECT_LT(reader.segments_seen, 8 * reader.samples);
+}
+
+// A look sees the segments of the dynamics up to its instant: the last one runs from the
+// last event of the dynamics to the look, and none is missing in between.
+TEST(Loop, ALookSeesTheSegmentsUpToItsInstant) {
+  for (const double dwell : {0.013, 0.2}) {  // switches between looks, and looks between switches
+    auto spec = spec_for(4, {{0, 1}, {1, 2}, {2, 3}}, 3.0);
+    spec->topology.modes.push_back({{0, 2}, {1, 3}});
+    spec->topology.dwell = {from_seconds(dwell), from_seconds(dwell)};
+    events::Simulator sim(spec, core::make_propagator(core::PropagationMethod::sparse));
+    auto schedules = events::make_schedules(*spec);
+    for (auto& s : schedules) sim.add(*s);
+    LookBack reader;
+    reader.looks = true;
+    reader.span = reader.period = from_seconds(0.05);
+    sim.add(reader);
+    sim.run();
+    EXPECT_EQ(reader.samples, 59);
+  }
+}
+
+TEST(Loop, ALookThatChangesThePlantIsALogicError) {
+  auto spec = spec_for(2, {{0, 1}}, 1.0);
+  spec->protocol.sampled = true;
+  events::Simulator sim(spec, core::make_propagator(core::PropagationMethod::sparse));
+  auto schedules = events::make_schedules(*spec);
+  for (auto& s : schedules) sim.add(*s);
+  MeddlingLook look;
+  sim.add(look);
+  EXPECT_THROW(sim.run(), std::logic_error);
 }
 
 // A state-dependent event declared through the crossing engine (events/geofence.hpp): a

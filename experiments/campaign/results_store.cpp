@@ -279,6 +279,10 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
   try {
     impl->db = std::make_unique<sqlite::Database>(path, false);
     impl->db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+    // Opening and the pragmas succeed on such a header; the first write is what fails.
+    impl->db->exec(
+        "SAVEPOINT write_probe; CREATE TABLE write_probe(x); ROLLBACK TO write_probe; "
+        "RELEASE write_probe;");
   } catch (const std::runtime_error& e) {
     throw core::InputError(path, "", std::string("cannot be opened for writing: ") + e.what());
   }

@@ -37,7 +37,7 @@ class Scenario:
         """Reads and validates a scenario file; relative file names inside it resolve
         against the file's directory."""
         path = os.fspath(path)
-        loaded = _core.load_scenario(path)
+        loaded = _core.load_scenario(os.fsencode(path))  # bytes: any name the file system allows
         return cls(loaded, json.loads(loaded.source_json()), os.path.abspath(os.path.dirname(path) or "."))
 
     @classmethod

@@ -27,6 +27,19 @@ void SignalPoll::operator()() {
 
 }  // namespace rescue::python
 
+namespace {
+
+// A message may quote bytes of the user's input that are not UTF-8 (a file name, a key):
+// they are shown as \xNN escapes rather than failing the error itself.
+pybind11::str text(const std::string& s) {
+  PyObject* o =
+      PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "backslashreplace");
+  if (!o) throw pybind11::error_already_set();
+  return pybind11::reinterpret_steal<pybind11::str>(o);
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
   using namespace rescue;
@@ -43,11 +56,12 @@ PYBIND11_MODULE(_core, m) {
       if (p) std::rethrow_exception(p);
     } catch (const core::InputError& e) {
       const py::object cls = py::module_::import("rescue.errors").attr("InputError");
-      const py::object error = cls(e.what(), e.file(), e.where(), e.expected());
+      const py::object error =
+          cls(text(e.what()), text(e.file()), text(e.where()), text(e.expected()));
       PyErr_SetObject(cls.ptr(), error.ptr());
     } catch (const events::NumericalError& e) {
       const py::object cls = py::module_::import("rescue.errors").attr("RunError");
-      PyErr_SetString(cls.ptr(), e.what());
+      PyErr_SetObject(cls.ptr(), text(e.what()).ptr());
     }
   });
   python::bind_runs(m);

@@ -100,3 +100,21 @@ def test_a_pickled_scenario_refuses_a_graph_file_that_changed(tmp_path):
     (tmp_path / "ring10.json").write_text(json.dumps(ring))
     e = raises_at(lambda: pickle.loads(data), str(tmp_path / "ring10.json"), "changed since the scenario was pickled")
     assert e.file == str(tmp_path / "full.json")
+
+
+def test_bytes_that_are_not_utf8_in_a_file_or_its_name_give_an_input_error(tmp_path):
+    # The message quotes the bytes as \xNN (it used to raise UnicodeDecodeError), and a
+    # directory name that is not UTF-8 is opened (it used to be a pybind11 TypeError).
+    text = open(EXAMPLE1, "rb").read().rstrip()
+    assert text.endswith(b"}")
+    bad = text[:-1] + b', "\xff\xfe": 1}'
+    folder = os.path.join(os.fsencode(tmp_path), b"d\xff")
+    os.mkdir(folder)
+    for name in (os.path.join(os.fsencode(tmp_path), b"bad.json"), os.path.join(folder, b"bad.json")):
+        open(name, "wb").write(bad)
+        with pytest.raises(rescue.InputError) as e:
+            rescue.Scenario.load(os.fsdecode(name))
+        assert "ill-formed UTF-8" in str(e.value) and "\\xff" in str(e.value), str(e.value)
+    good = os.path.join(folder, b"good.json")
+    open(good, "wb").write(text)
+    assert rescue.Scenario.load(os.fsdecode(good)).to_dict()["name"] == example1()["name"]
