@@ -41,6 +41,11 @@ else()
   target_compile_definitions(campaign_e2e_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
 
+# Paired campaigns (common_random_numbers) through the CLI.
+rescue_test(campaign_paired_tests campaign_paired_test.cpp)
+target_link_libraries(campaign_paired_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(campaign_paired_tests rescue)
+
 # Damaged results stores, written by the CLI and damaged through SQLite's C API.
 rescue_test(campaign_store_tests campaign_store_test.cpp)
 target_link_libraries(campaign_store_tests PRIVATE rescue_dep_sqlite nlohmann_json::nlohmann_json)

@@ -173,7 +173,8 @@ TEST(CampaignChecksCli, WithoutTheKeyOrWithFalseThereIsNoCheckColumn) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto csv = csv_rows(sub / "out" / "results.csv");
     EXPECT_TRUE(check_columns(csv[0]).empty());
-    EXPECT_EQ(csv[0][csv[0].size() - 3], "fingerprint");
+    // (the last metric column comes right before error and wall_time_s)
+    EXPECT_EQ(csv[0][csv[0].size() - 3], "dos_fingerprint");
     const json summary = read_json((sub / "out" / "summary.json").string());
     for (const auto& [name, value] : summary["points"][0]["metrics"].items())
       EXPECT_EQ(name.rfind("check:", 0), std::string::npos) << name;

@@ -178,7 +178,8 @@ TEST(CampaignChecksRecords, RoundTripThroughJsonAndMpiAndOldRecordsHaveNone) {
 }
 
 TEST(CampaignChecksStore, KeepsLabelsAndOutcomesAndReadsStoresWithoutThem) {
-  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 2, 1, 2, {}, {"a", "b", "c"}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 2,  1,
+                    2,   {},       {"a", "b", "c"},      {},   {}, {}};
   RunRecord r;
   r.scenario = "{}";
   r.summary = "{}";
@@ -199,7 +200,7 @@ TEST(CampaignChecksStore, KeepsLabelsAndOutcomesAndReadsStoresWithoutThem) {
 }
 
 TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
-  const CampaignInfo info{"x", "c.json", "h", "{}", 5, 1, 5, {}, {"a", "b"}, {}};
+  const CampaignInfo info{"x", "c.json", "h", "{}", 5, 1, 5, {}, {"a", "b"}, {}, {}, {}};
   const auto with = [](CheckStatus a, CheckStatus b) {
     return metrics_with(std::vector<CheckOutcome>{{"a", a, "", {}}, {"b", b, "", {}}});
   };
@@ -222,11 +223,13 @@ TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
             "run,point,repetition,seed,adversaries,detected_pairs,early_detections,true_pairs,"
             "pre_attack_links,false_alarms,"
             "cooperative_links,missed,isolated_all,first_detection_time,mean_time_to_detection,"
-            "cooperative_consensus_error,fingerprint,check:a,check:b,error,wall_time_s");
-  EXPECT_EQ(row[1], "0,0,0,0,1,0,0,0,0,0,0,0,0,,,0,ab,holds,not_applicable,,0");
-  EXPECT_EQ(row[3], "2,0,2,0,1,0,0,0,0,0,0,0,0,,,0,ab,violated,not_applicable,,0");
-  EXPECT_EQ(row[4], "3,0,3,0,1,0,0,0,0,0,0,0,0,,,0,ab,,,,0");
-  EXPECT_EQ(row[5], "4,0,4,0,,,,,,,,,,,,,,,,boom,0");
+            "cooperative_consensus_error,detects,detection_rate,false_alarm_rate_with_early,"
+            "isolation_correct,fingerprint,graph_fingerprint,dos_fingerprint,check:a,check:b,error,"
+            "wall_time_s");
+  EXPECT_EQ(row[1], "0,0,0,0,1,0,0,0,0,0,0,0,0,,,0,0,,,,ab,,,holds,not_applicable,,0");
+  EXPECT_EQ(row[3], "2,0,2,0,1,0,0,0,0,0,0,0,0,,,0,0,,,,ab,,,violated,not_applicable,,0");
+  EXPECT_EQ(row[4], "3,0,3,0,1,0,0,0,0,0,0,0,0,,,0,0,,,,ab,,,,,,0");
+  EXPECT_EQ(row[5], "4,0,4,0,,,,,,,,,,,,,,,,,,,,,,boom,0");
 
   const auto m = campaign_summary(info, records)["points"][0]["metrics"];
   const auto& a = m["check:a"];
@@ -246,7 +249,7 @@ TEST(CampaignChecksReport, ColumnsBeforeTheErrorAndHoldsRatesPerPoint) {
 }
 
 TEST(CampaignChecksReport, NoCheckColumnsOrRatesWithoutChecks) {
-  const CampaignInfo info{"x", "c.json", "h", "{}", 1, 1, 1, {}, {}, {}};
+  const CampaignInfo info{"x", "c.json", "h", "{}", 1, 1, 1, {}, {}, {}, {}, {}};
   std::vector<RunRecord> records(1);
   records[0].metrics = metrics_with(kOutcomes);  // even if a record held some
   const std::string csv = results_csv(info, records);
@@ -254,7 +257,8 @@ TEST(CampaignChecksReport, NoCheckColumnsOrRatesWithoutChecks) {
             "run,point,repetition,seed,adversaries,detected_pairs,early_detections,true_pairs,"
             "pre_attack_links,false_alarms,"
             "cooperative_links,missed,isolated_all,first_detection_time,mean_time_to_detection,"
-            "cooperative_consensus_error,fingerprint,error,wall_time_s");
+            "cooperative_consensus_error,detects,detection_rate,false_alarm_rate_with_early,"
+            "isolation_correct,fingerprint,graph_fingerprint,dos_fingerprint,error,wall_time_s");
   const auto summary = campaign_summary(info, records);
   for (const auto& [name, value] : summary["points"][0]["metrics"].items())
     EXPECT_EQ(name.find("check:"), std::string::npos) << name;

@@ -445,10 +445,29 @@ TEST(CampaignMetrics, CountDetectedPairsAndTimeFromAttackStart) {
 }
 
 TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
-  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}, {}};
+  CampaignInfo info{"x", "c.json", "hash", "{}", 2, 2, 1, {"network.dos"}, {}, {}, {}, {}};
   RunRecord ok, failed;
   ok.values = {{"network.dos", {{"windows", {{1, 2}}}}}};
-  ok.metrics = RunMetrics{{4}, 3, 0, 4, 2, 0, 5, 0, true, 1.5, 2.0, 0.1, "ff", std::nullopt};
+  ok.metrics = RunMetrics{{4},
+                          3,
+                          0,
+                          4,
+                          2,
+                          0,
+                          5,
+                          0,
+                          true,
+                          1.5,
+                          2.0,
+                          0.1,
+                          "ff",
+                          std::nullopt,
+                          false,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          "",
+                          ""};
   ok.wall_time_s = 0.5;
   failed.run = failed.point = 1;
   failed.seed = 18446744073709551615ull;
@@ -461,9 +480,10 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
   std::getline(lines, row0);
   std::getline(lines, row1);
   EXPECT_EQ(header.substr(0, 38), "run,point,repetition,seed,network.dos,");
-  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,0,4,2,0,5,0,1,1.5,2,0.1,ff,,0.5)");
-  EXPECT_EQ(row1,
-            R"(1,1,0,18446744073709551615,"""a \""b\""""",,,,,,,,,,,,,,"boom, with comma",0)");
+  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,0,4,2,0,5,0,1,1.5,2,0.1,0,,,,ff,,,,0.5)");
+  EXPECT_EQ(
+      row1,
+      R"(1,1,0,18446744073709551615,"""a \""b\""""",,,,,,,,,,,,,,,,,,,,"boom, with comma",0)");
   const auto summary = campaign_summary(info, {ok, failed});
   ASSERT_EQ(summary["points"].size(), 2u);
   EXPECT_EQ(summary["points"][0]["metrics"]["detection_rate"]["mean"], 0.75);
@@ -481,7 +501,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
 
 TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
   const auto dir = test_support::scratch("store");
-  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 4, 2, 2, {"p"}, {}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'), "{}", 4, 2, 2, {"p"}, {}, {}, {}, {}};
   RunRecord r;
   r.run = 2;
   r.point = 1;
@@ -514,10 +534,29 @@ TEST(ResultsStore, KeepsRowsRefusesOtherCampaignsAndSecondWriters) {
 
 TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused) {
   const auto dir = test_support::scratch("typed-store");
-  CampaignInfo info{"x", "c.json", std::string(64, 'a'),  "{}", 2, 1,
-                    2,   {},       {"prop:graph_bounds"}, {}};
+  CampaignInfo info{"x", "c.json", std::string(64, 'a'),  "{}", 2,  1,
+                    2,   {},       {"prop:graph_bounds"}, {},   {}, {}};
   RunRecord ok, failed;
-  ok.metrics = RunMetrics{{4, 7}, 3, 1, 6, 2, 1, 9, 1, false, 1.25, std::nullopt, 0.5, "ff", {}};
+  ok.metrics = RunMetrics{{4, 7},
+                          3,
+                          1,
+                          6,
+                          2,
+                          1,
+                          9,
+                          1,
+                          false,
+                          1.25,
+                          std::nullopt,
+                          0.5,
+                          "ff",
+                          {},
+                          false,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          "",
+                          ""};
   ok.metrics->checks =
       std::vector<CheckOutcome>{{"prop:graph_bounds", CheckStatus::consistency, "", {}}};
   failed.run = 1;
@@ -648,8 +687,26 @@ TEST(RunRecord, SerializesLosslessly) {
   r.repetition = 1;
   r.seed = 18446744073709551615ull;
   r.values = {{"a.b", {{"c", 1}}}};
-  r.metrics =
-      RunMetrics{{1, 2}, 1, 6, 2, 7, 3, 4, 5, false, std::nullopt, 0.1, 1.0 / 3, "f", std::nullopt};
+  r.metrics = RunMetrics{{1, 2},
+                         1,
+                         6,
+                         2,
+                         7,
+                         3,
+                         4,
+                         5,
+                         false,
+                         std::nullopt,
+                         0.1,
+                         1.0 / 3,
+                         "f",
+                         std::nullopt,
+                         false,
+                         std::nullopt,
+                         std::nullopt,
+                         std::nullopt,
+                         "",
+                         ""};
   r.error = "";
   r.wall_time_s = 0.125;
   r.scenario = "{\"x\":1}";

@@ -142,18 +142,66 @@ std::vector<JsonPath> apply_set(const json& j, const ordered_json& ordered, cons
   return paths;
 }
 
+// A sweep of placement.KEY: the key must be one the placement's kind reads, and every
+// value must make a placement it accepts (refused at the sweep's key).
+void check_placement_axis(const JsonReader& list, const SweepAxis& axis,
+                          const ordered_json& placement) {
+  if (placement.is_null())
+    list.fail("expected a \"placement\" in the campaign to sweep a path inside it");
+  ordered_json doc = {{"placement", placement}};
+  try {
+    axis.path.find(doc);
+  } catch (const std::invalid_argument& e) {
+    list.fail(std::string("unknown path in the placement: ") + e.what());
+  }
+  for (std::size_t k = 0; k < axis.values.size(); ++k) {
+    axis.path.find(doc) = axis.values[k];
+    try {
+      read_placement(JsonReader(json(doc["placement"]), list.file(), "placement"));
+    } catch (const core::InputError& e) {
+      list[k].fail(e.expected());
+    }
+  }
+}
+
 std::vector<SweepAxis> read_sweep(const json& j, const ordered_json& ordered,
-                                  const std::string& file, const ordered_json& base) {
+                                  const std::string& file, const ordered_json& base,
+                                  const ordered_json& placement) {
   JsonReader(j.at("sweep"), file, "sweep").expect_object();
   std::vector<SweepAxis> sweep;
   for (const auto& [key, values] : ordered["sweep"].items()) {
     const JsonReader list(j.at("sweep").at(key), file, keyed("sweep", key));
     if (list.size() == 0) list.fail("expected a non-empty list of values");
     SweepAxis axis{read_path(file, "sweep", key), {values.begin(), values.end()}};
-    require_path(base, axis.path, file, "sweep");
+    axis.placement = axis.path.steps().front() == JsonPath::Step(std::string("placement"));
+    if (axis.placement)
+      check_placement_axis(list, axis, placement);
+    else
+      require_path(base, axis.path, file, "sweep");
     sweep.push_back(std::move(axis));
   }
   return sweep;
+}
+
+// Each entry a sweep path, once.
+std::vector<std::string> read_common_random_numbers(const JsonReader& r,
+                                                    const std::vector<SweepAxis>& sweep) {
+  if (r.size() == 0) r.fail("expected a non-empty list of sweep paths");
+  std::vector<std::string> paths;
+  std::string swept;
+  for (const auto& axis : sweep) swept += (swept.empty() ? "" : ", ") + axis.path.text();
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const std::string path = r[k].string();
+    const bool listed = std::any_of(sweep.begin(), sweep.end(),
+                                    [&](const SweepAxis& a) { return a.path.text() == path; });
+    if (!listed)
+      r[k].fail("expected a path of \"sweep\" (" + (swept.empty() ? "none" : swept) + "), got \"" +
+                path + "\"");
+    if (std::find(paths.begin(), paths.end(), path) != paths.end())
+      r[k].fail("\"" + path + "\" is listed twice");
+    paths.push_back(path);
+  }
+  return paths;
 }
 
 std::vector<Randomization> read_randomize(const json& j, const ordered_json& ordered,
@@ -191,7 +239,8 @@ bool under_an_attacks_agent(const JsonPath& p) {
 void refuse_overlaps(const Campaign& c, const std::vector<JsonPath>& set) {
   std::vector<Write> writes;
   for (const auto& p : set) writes.push_back({"set", &p});
-  for (const auto& a : c.sweep) writes.push_back({"sweep", &a.path});
+  for (const auto& a : c.sweep)
+    if (!a.placement) writes.push_back({"sweep", &a.path});
   for (const auto& r : c.randomize) writes.push_back({"randomize", &r.path});
   std::vector<std::map<JsonPath::Step, std::size_t>> children(1);  // node 0: the root
   std::vector<std::vector<std::size_t>> ending(1);                 // the writes a node ends
@@ -280,6 +329,49 @@ std::vector<std::string> Campaign::sweep_paths() const {
   return paths;
 }
 
+std::vector<std::size_t> Campaign::sweep_sizes() const {
+  std::vector<std::size_t> sizes;
+  for (const auto& axis : sweep) sizes.push_back(axis.values.size());
+  return sizes;
+}
+
+std::vector<bool> Campaign::paired_axes() const {
+  std::vector<bool> paired;
+  for (const auto& axis : sweep)
+    paired.push_back(std::find(common_random_numbers.begin(), common_random_numbers.end(),
+                               axis.path.text()) != common_random_numbers.end());
+  return paired;
+}
+
+std::size_t unpaired_index(const std::vector<std::size_t>& sizes, const std::vector<bool>& paired,
+                           std::size_t point) {
+  std::size_t index = 0, scale = 1;
+  for (std::size_t k = sizes.size(); k-- > 0;) {  // the last axis varies fastest
+    const std::size_t at = point % sizes[k];
+    point /= sizes[k];
+    if (k < paired.size() && paired[k]) continue;
+    index += at * scale;
+    scale *= sizes[k];
+  }
+  return index;
+}
+
+std::size_t Campaign::cell(std::size_t point) const {
+  if (common_random_numbers.empty()) return point;
+  return unpaired_index(sweep_sizes(), paired_axes(), point);
+}
+
+Placement Campaign::placement_at(std::size_t point) const {
+  if (!placement) throw std::logic_error("placement_at: the campaign has no placement");
+  if (std::none_of(sweep.begin(), sweep.end(), [](const SweepAxis& a) { return a.placement; }))
+    return *placement;
+  ordered_json doc = {{"placement", placement_json}};
+  const ordered_json values = point_values(point);
+  for (const auto& axis : sweep)
+    if (axis.placement) axis.path.find(doc) = values[axis.path.text()];
+  return read_placement(JsonReader(json(doc["placement"]), file, "placement"));
+}
+
 ordered_json Campaign::point_values(std::size_t point) const {
   ordered_json values = ordered_json::object();
   std::vector<std::size_t> index(sweep.size());
@@ -306,7 +398,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
   const ordered_json ordered = ordered_json::parse(c.text);  // the file's key order
   const JsonReader r(j, path);
   r.allow_only({"name", "description", "scenario", "repetitions", "seed", "set", "sweep",
-                "randomize", "placement", "checks"});
+                "common_random_numbers", "randomize", "placement", "checks"});
   c.name = r.at("name").string();
   if (auto d = r.find("description")) d->string();
   c.repetitions = static_cast<int>(r.at("repetitions").integer(1, kMaxRepetitions));
@@ -324,15 +416,18 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
 
   std::vector<JsonPath> set;
   if (j.contains("set")) set = apply_set(j, ordered, path, c.base);
-  if (j.contains("sweep")) c.sweep = read_sweep(j, ordered, path, c.base);
-  if (j.contains("randomize")) c.randomize = read_randomize(j, ordered, path, c.base);
   if (auto p = r.find("placement")) {
     c.placement = read_placement(*p);
+    c.placement_json = ordered["placement"];
     if (!c.base.contains("attacks") || !c.base["attacks"].is_array() || c.base["attacks"].empty())
       p->fail(
           "expected the scenario to hold attack templates in \"attacks\" (placement assigns "
           "them to the chosen agents)");
   }
+  if (j.contains("sweep")) c.sweep = read_sweep(j, ordered, path, c.base, c.placement_json);
+  if (auto crn = r.find("common_random_numbers"))
+    c.common_random_numbers = read_common_random_numbers(*crn, c.sweep);
+  if (j.contains("randomize")) c.randomize = read_randomize(j, ordered, path, c.base);
   if (auto k = r.find("checks")) c.checks = read_campaign_checks(*k);
   refuse_overlaps(c, set);
   count_points(c.sweep, path, c.repetitions);

@@ -40,7 +40,14 @@ inline constexpr std::size_t kMaxRuns = 10'000'000;
 struct SweepAxis {
   JsonPath path;
   std::vector<nlohmann::ordered_json> values;
+  bool placement =
+      false;  // a path inside the campaign's "placement" (placement.F), not the scenario's
 };
+
+// The index of sweep point `point` over the axes that are not `paired` (the point's cell),
+// the last axis varying fastest as for points; `sizes` are the axes' value counts.
+std::size_t unpaired_index(const std::vector<std::size_t>& sizes, const std::vector<bool>& paired,
+                           std::size_t point);
 
 struct Distribution {
   enum class Kind { uniform, normal, choice };
@@ -76,6 +83,10 @@ struct Campaign {
   std::vector<SweepAxis> sweep;
   std::vector<Randomization> randomize;
   std::optional<Placement> placement;
+  nlohmann::ordered_json placement_json;  // as written: what sweeps of placement.* edit
+  // "common_random_numbers": sweep paths that do not enter a run's seed, so every value of
+  // them meets the same draws in each repetition (docs/campaign.md, "Paired comparisons").
+  std::vector<std::string> common_random_numbers;
   std::optional<CheckOptions> checks;  // theorem checks on every run (absent: none)
   // Filled by validate_campaign before a run: every file the runs name, hashed, and its
   // bytes, read once, which every run parses (a file edited meanwhile changes nothing).
@@ -85,8 +96,14 @@ struct Campaign {
   std::size_t points() const;  // product of the sweep axes' sizes (1 without a sweep)
   std::size_t runs() const { return points() * static_cast<std::size_t>(repetitions); }
   std::vector<std::string> sweep_paths() const;
+  std::vector<std::size_t> sweep_sizes() const;
+  std::vector<bool> paired_axes() const;  // per axis: listed in common_random_numbers
   // {path: value} of sweep point `point`, in the file's key order.
   nlohmann::ordered_json point_values(std::size_t point) const;
+  // The point's index over the sweep axes that are not paired: what its seed follows.
+  std::size_t cell(std::size_t point) const;
+  // The placement of point `point`: "placement" with the point's placement.* values.
+  Placement placement_at(std::size_t point) const;
 };
 
 Campaign load_campaign(const std::string& path);

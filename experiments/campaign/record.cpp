@@ -61,7 +61,26 @@ RunMetrics run_metrics(const RunSummary& summary, const Scenario& scenario) {
   m.missed = static_cast<int>(summary.missed.size());
   m.isolated_all = m.missed == 0;
   m.cooperative_consensus_error = summary.cooperative_consensus_error;
+  m.detects = summary.detects;
+  if (m.detects) {
+    if (m.true_pairs > 0) m.detection_rate = static_cast<double>(m.detected_pairs) / m.true_pairs;
+    const int chances = 2 * m.cooperative_links + m.pre_attack_links;
+    if (chances > 0)
+      m.false_alarm_rate_with_early =
+          static_cast<double>(m.false_alarms + m.early_detections) / chances;
+    m.isolation_correct = m.missed == 0 && m.false_alarms == 0 ? 1.0 : 0.0;
+  }
   m.fingerprint = summary.fingerprint;
+  std::string modes;
+  for (const auto& mode : scenario.simulation->topology.modes) {
+    for (const auto& e : mode) modes += std::to_string(e.i) + "-" + std::to_string(e.j) + ",";
+    modes += ";";
+  }
+  std::string dos;
+  for (const auto& [from, to] : summary.dos_windows)
+    dos += std::to_string(from) + ":" + std::to_string(to) + ";";
+  m.graph_fingerprint = sha256_hex(modes).substr(0, 16);
+  m.dos_fingerprint = sha256_hex(dos).substr(0, 16);
   return m;
 }
 

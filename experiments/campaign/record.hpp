@@ -33,6 +33,17 @@ struct RunMetrics {
   // The theorem checks of the run's scenario, in report order, when the campaign asks for
   // them ("checks"); absent otherwise.
   std::optional<std::vector<CheckOutcome>> checks;
+  // Per run, as the summary's pooled rates define them (docs/campaign.md, "Metrics"); empty
+  // where they do not apply: a defence that tests for nothing (sampled protocols, none)
+  // has no detection or false-alarm rate, and a rate needs a nonzero denominator.
+  bool detects = false;                               // the defence tests for attacks
+  std::optional<double> detection_rate;               // detected_pairs / true_pairs
+  std::optional<double> false_alarm_rate_with_early;  // (false_alarms + early) / (2 coop + pre)
+  std::optional<double> isolation_correct;            // 1: missed = 0 and no false alarm, else 0
+  // SHA-256 (first 16 hex digits) of what the run's draws made: the topology's modes (edge
+  // lists, generated ones included) and the windows of DoS on every link. Equal across the
+  // values of a paired sweep (common_random_numbers) within a replicate.
+  std::string graph_fingerprint, dos_fingerprint;
 
   // Every field above but the checks, once, with its name, in results.csv's order: the
   // results store's columns, results.csv, the records sent between ranks and Python's
@@ -61,7 +72,13 @@ struct RunMetrics {
     v("first_detection_time", m.first_detection_time);
     v("mean_time_to_detection", m.mean_time_to_detection);
     v("cooperative_consensus_error", m.cooperative_consensus_error);
+    v("detects", m.detects);
+    v("detection_rate", m.detection_rate);
+    v("false_alarm_rate_with_early", m.false_alarm_rate_with_early);
+    v("isolation_correct", m.isolation_correct);
     v("fingerprint", m.fingerprint);
+    v("graph_fingerprint", m.graph_fingerprint);
+    v("dos_fingerprint", m.dos_fingerprint);
   }
 };
 

@@ -1,9 +1,12 @@
 #include "experiments/campaign/report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <optional>
+#include <tuple>
 
 #include "core/output_file.hpp"
 #include "experiments/campaign/checks.hpp"
@@ -191,10 +194,102 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
   return j;
 }
 
+bool is_paired(const CampaignInfo& info) {
+  return std::find(info.paired.begin(), info.paired.end(), true) != info.paired.end();
+}
+
+// Runs that share a pair key met the same draws: the same cell (the point without its
+// paired axes) and the same repetition.
+std::size_t pair_key(const CampaignInfo& info, const RunRecord& r) {
+  return unpaired_index(info.sweep_sizes, info.paired, r.point) *
+             static_cast<std::size_t>(info.repetitions) +
+         static_cast<std::size_t>(r.repetition);
+}
+
+// Every numeric metric of a run by name (counts, flags, numbers; absent where empty).
+struct NumericFields {
+  std::vector<std::pair<const char*, std::optional<double>>> out;
+  void operator()(const char*, const std::vector<int>&) {}
+  void operator()(const char*, const std::string&) {}
+  void operator()(const char* name, int x) { out.emplace_back(name, x); }
+  void operator()(const char* name, bool x) { out.emplace_back(name, x ? 1.0 : 0.0); }
+  void operator()(const char* name, double x) { out.emplace_back(name, x); }
+  void operator()(const char* name, const std::optional<double>& x) { out.emplace_back(name, x); }
+};
+
+// For each cell and each combination of the paired axes' values after the first (the
+// reference), the paired differences of every numeric metric over the repetitions where
+// both runs have it.
+ordered_json paired_differences(const CampaignInfo& info, const std::vector<RunRecord>& records) {
+  std::vector<std::size_t> paired_sizes;
+  std::vector<bool> all_paired;
+  for (std::size_t k = 0; k < info.sweep_sizes.size(); ++k)
+    if (info.paired[k]) paired_sizes.push_back(info.sweep_sizes[k]);
+  all_paired.assign(paired_sizes.size(), false);
+  // (cell, combination, repetition) -> the run's record
+  std::map<std::tuple<std::size_t, std::size_t, int>, const RunRecord*> at;
+  std::vector<bool> unpaired(info.paired.size());
+  for (std::size_t k = 0; k < info.paired.size(); ++k) unpaired[k] = !info.paired[k];
+  for (const auto& r : records)
+    at[{unpaired_index(info.sweep_sizes, info.paired, r.point),
+        unpaired_index(info.sweep_sizes, unpaired, r.point), r.repetition}] = &r;
+  const auto values_of = [&](const RunRecord& r, bool paired_ones) {
+    ordered_json v = ordered_json::object();
+    for (std::size_t k = 0; k < info.sweep.size(); ++k)
+      if (info.paired[k] == paired_ones && r.values.contains(info.sweep[k]))
+        v[info.sweep[k]] = r.values[info.sweep[k]];
+    return v;
+  };
+  ordered_json comparisons = ordered_json::array();
+  ordered_json reference = nullptr;
+  for (const auto& [key, run] : at) {
+    const auto [cell, combination, repetition] = key;
+    if (combination == 0 && reference.is_null()) reference = values_of(*run, true);
+    if (combination == 0 || repetition != 0) continue;
+    // The first repetition's entry stands for (cell, combination): gather every repetition.
+    std::vector<std::pair<std::string, std::vector<double>>> differences;
+    std::size_t pairs = 0;
+    for (int rep = 0; rep < info.repetitions; ++rep) {
+      const auto a = at.find({cell, combination, rep}), b = at.find({cell, 0, rep});
+      if (a == at.end() || b == at.end() || !a->second->metrics || !b->second->metrics) continue;
+      ++pairs;
+      NumericFields x, y;
+      a->second->metrics->visit(x);
+      b->second->metrics->visit(y);
+      if (differences.empty())
+        for (const auto& [name, v] : x.out) differences.emplace_back(name, std::vector<double>{});
+      for (std::size_t m = 0; m < x.out.size(); ++m)
+        if (x.out[m].second && y.out[m].second)
+          differences[m].second.push_back(*x.out[m].second - *y.out[m].second);
+    }
+    ordered_json metrics = ordered_json::object();
+    for (const auto& [name, d] : differences) metrics[name] = mean(d);
+    comparisons.push_back({{"cell", values_of(*run, false)},
+                           {"values", values_of(*run, true)},
+                           {"pairs", pairs},
+                           {"differences", std::move(metrics)}});
+  }
+  return {{"axes",
+           [&] {
+             ordered_json axes = ordered_json::array();
+             for (std::size_t k = 0; k < info.sweep.size(); ++k)
+               if (info.paired[k]) axes.push_back(info.sweep[k]);
+             return axes;
+           }()},
+          {"reference", reference},
+          {"interval",
+           "95% Student t interval of the mean paired difference: for each repetition k of a "
+           "cell (the other sweep values) where both runs have the metric, d_k = m(values, k) "
+           "- m(reference, k); mean +- t(0.975, n-1) sd / sqrt(n)"},
+          {"comparisons", std::move(comparisons)}};
+}
+
 }  // namespace
 
 std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& records) {
+  const bool paired = is_paired(info);
   std::vector<std::string> row = {"run", "point", "repetition", "seed"};
+  if (paired) row.insert(row.end(), {"replicate", "pair_key"});
   row.insert(row.end(), info.sweep.begin(), info.sweep.end());
   const std::vector<std::string> metrics = metric_names();
   row.insert(row.end(), metrics.begin(), metrics.end());
@@ -205,6 +300,8 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
   for (const auto& r : records) {
     row = {std::to_string(r.run), std::to_string(r.point), std::to_string(r.repetition),
            std::to_string(r.seed)};
+    if (paired)
+      row.insert(row.end(), {std::to_string(r.repetition), std::to_string(pair_key(info, r))});
     for (const auto& path : info.sweep)
       row.push_back(r.values.contains(path) ? r.values[path].dump() : "");
     const auto fields = r.metrics ? metric_fields(*r.metrics)
@@ -268,6 +365,7 @@ ordered_json campaign_summary(const CampaignInfo& info, const std::vector<RunRec
     points.push_back(std::move(p));
   }
   j["points"] = std::move(points);
+  if (is_paired(info)) j["paired"] = paired_differences(info, records);
   return j;
 }
 

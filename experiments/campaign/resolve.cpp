@@ -42,6 +42,7 @@ void draw_into(ordered_json& target, const Randomization& rnd, core::RandomStrea
 }
 
 void place(const Campaign& c, ResolvedRun& r) {
+  const Placement placement = c.placement_at(r.point);
   ordered_json without_attacks = r.scenario;
   without_attacks.erase("attacks");
   const Scenario topology = parse_scenario(nlohmann::json(without_attacks), c.scenario_file,
@@ -49,8 +50,8 @@ void place(const Campaign& c, ResolvedRun& r) {
   core::RandomStream random(r.seed,
                             {static_cast<std::uint64_t>(core::Stream::campaign), kPlacement});
   const auto adversaries =
-      place_adversaries(*c.placement, topology.simulation->agents(),
-                        placement_reference_edges(topology, *c.placement), random);
+      place_adversaries(placement, topology.simulation->agents(),
+                        placement_reference_edges(topology, placement), random);
   const auto templates = r.scenario.find("attacks");
   if (templates == r.scenario.end() || !templates->is_array() || templates->empty())
     throw std::invalid_argument(
@@ -67,8 +68,8 @@ void place(const Campaign& c, ResolvedRun& r) {
 }  // namespace
 
 std::uint64_t run_seed(const Campaign& c, std::size_t point, int repetition) {
-  return core::derive_seed(c.seed, {static_cast<std::uint64_t>(core::Stream::campaign), point,
-                                    static_cast<std::uint64_t>(repetition)});
+  return core::derive_seed(c.seed, {static_cast<std::uint64_t>(core::Stream::campaign),
+                                    c.cell(point), static_cast<std::uint64_t>(repetition)});
 }
 
 namespace {
@@ -84,7 +85,8 @@ ResolvedRun resolve_with(const Campaign& c, std::size_t run, bool placed) {
   r.values = c.point_values(r.point);
   r.scenario = c.base;
   try {
-    for (const auto& axis : c.sweep) axis.path.find(r.scenario) = r.values[axis.path.text()];
+    for (const auto& axis : c.sweep)
+      if (!axis.placement) axis.path.find(r.scenario) = r.values[axis.path.text()];
     r.scenario["seed"] = r.seed;
     for (std::size_t k = 0; k < c.randomize.size(); ++k) {
       core::RandomStream random(

@@ -249,7 +249,9 @@ CampaignInfo describe_campaign(const Campaign& c) {
           c.repetitions,
           c.sweep_paths(),
           c.checks ? check_labels(c.checks->dynamics) : std::vector<std::string>{},
-          c.inputs};
+          c.inputs,
+          c.sweep_sizes(),
+          c.paired_axes()};
 }
 
 ResultsStore::ResultsStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -270,6 +272,8 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& dir,
                              "continue it, or choose another --out directory");
     refuse_other_campaign(path, stored.info, info, stored.has_inputs);
     impl->info = std::move(stored.info);
+    impl->info.sweep_sizes = info.sweep_sizes;  // the same campaign text: the same sweep
+    impl->info.paired = info.paired;
   } else {
     create_store(path, info);
     impl->info = info;

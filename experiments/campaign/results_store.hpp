@@ -29,6 +29,10 @@ struct CampaignInfo {
   // The files its scenarios name, with their sha256 (meta key "inputs"): --resume
   // refuses a store whose inputs changed, naming the file.
   std::vector<InputFile> inputs;
+  // From the campaign file (so not kept in the meta, whose text holds them): the sweep's
+  // value counts, and the axes "common_random_numbers" pairs.
+  std::vector<std::size_t> sweep_sizes;
+  std::vector<bool> paired;
 };
 
 CampaignInfo describe_campaign(const Campaign& campaign);

@@ -187,6 +187,7 @@ RunSummary run(const ResolvedScenario& resolved, const RunOptions& options) {
                : external.protocol && sc.detector.sampled_protocol() ? "none"
                                                                      : sc.detector.name();
   s.protocol = external.protocol_name;
+  s.detects = external.detector || sc.detector.observers();
   s.adversaries = sc.adversaries();
   for (int i = 0; i < s.agents; ++i)
     for (int ax = 0; ax < spec.dimension; ++ax) {

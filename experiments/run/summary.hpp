@@ -25,6 +25,7 @@ struct RunSummary {
   int agents = 0, dimension = 1;
   std::string detector;          // the defence's kind (or an external detector's name)
   std::string protocol;          // an external control law's name ("": the scenario's)
+  bool detects = false;          // the defence tests for attacks (residual tests, a detector)
   std::vector<int> adversaries;  // ascending
   // At the horizon, agent i's axis a at [i * dimension + a]; positions with the offsets.
   std::vector<double> final_position, final_velocity;

@@ -29,7 +29,12 @@ class CampaignResult:
     points
         the per-point summary as a DataFrame: ``point``, the swept values, ``runs``,
         ``failures`` and, per metric M, ``M`` (the mean), ``M_lo`` and ``M_hi`` (its 95%
-        interval).
+        interval);
+    paired
+        for a campaign with ``common_random_numbers``, the paired differences against the
+        reference values (summary.json's ``paired``) as a DataFrame, one row per comparison
+        and metric: the other swept values, the paired values, ``metric``, ``n``,
+        ``mean_difference``, ``sd``, ``lo`` and ``hi`` (its 95% interval); None otherwise.
     """
 
     def __init__(self, out: "os.PathLike[str] | str", report: Optional[dict] = None):
@@ -47,6 +52,7 @@ class CampaignResult:
             self.summary: dict = json.load(f)
         self.results = _read_results(os.path.join(self.out, "results.csv"), list(self.summary["sweep"]))
         self.points = _points(self.summary)
+        self.paired = _paired(self.summary["paired"]) if "paired" in self.summary else None
 
     def __repr__(self) -> str:
         s = self.summary
@@ -54,8 +60,8 @@ class CampaignResult:
 
 
 def _read_results(path: str, swept: list) -> pd.DataFrame:
-    df = pd.read_csv(path, dtype={"seed": np.uint64, "fingerprint": "string", "error": "string"},
-                     float_precision="round_trip")
+    strings = {name: "string" for name in ("fingerprint", "graph_fingerprint", "dos_fingerprint", "error")}
+    df = pd.read_csv(path, dtype={"seed": np.uint64, **strings}, float_precision="round_trip")
     df["error"] = df["error"].fillna("")
     for column in df.columns:
         if column.startswith("check:"):
@@ -63,6 +69,16 @@ def _read_results(path: str, swept: list) -> pd.DataFrame:
         elif column in swept and df[column].dtype == object:  # JSON values that are not numbers
             df[column] = [json.loads(v) if isinstance(v, str) else v for v in df[column]]
     return df
+
+
+def _paired(paired: dict) -> pd.DataFrame:
+    rows = []
+    for c in paired["comparisons"]:
+        for metric, d in c["differences"].items():
+            lo, hi = d.get("ci95") or (None, None)
+            rows.append({**c["cell"], **c["values"], "metric": metric, "n": d["n"],
+                         "mean_difference": d["mean"], "sd": d["sd"], "lo": lo, "hi": hi})
+    return pd.DataFrame(rows)
 
 
 def _points(summary: dict) -> pd.DataFrame:
