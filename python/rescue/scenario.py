@@ -71,12 +71,12 @@ class Scenario:
             raise input_error(where, "graphs", "expected a networkx graph or a non-empty list of them")
         modes, nodes = [], None
         for m, g in enumerate(graphs):
-            name = "graphs" if single else f"graphs[{m}]"
-            edges, order = graph_edges(g, where, name)
+            argument = "graphs" if single else f"graphs[{m}]"
+            edges, order = graph_edges(g, where, argument)
             if nodes is None:
                 nodes = order
             elif order != nodes:
-                raise input_error(where, name, "expected the nodes of graphs[0]")
+                raise input_error(where, argument, "expected the nodes of graphs[0]")
             modes.append({"edges": sorted(sorted(e) for e in edges)})
         if isinstance(dwell, (list, tuple)):
             dwells = [number(x, where, f"dwell[{k}]") for k, x in enumerate(dwell)]

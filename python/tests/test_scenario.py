@@ -52,6 +52,14 @@ def test_from_networkx_builds_periodic_modes_in_sorted_node_order(tmp_path):
     assert e.value.path == "agents.position"
 
 
+@pytest.mark.parametrize("graphs", [nx.path_graph(3), [nx.path_graph(3), nx.cycle_graph(3)]],
+                         ids=["one graph", "two modes"])
+def test_from_networkx_keeps_the_name_given(graphs):
+    sc = rescue.Scenario.from_networkx(graphs, position=[0, 1, 2], name="x")
+    assert sc.name == "x" and sc.to_dict()["name"] == "x"
+    assert rescue.Scenario.from_networkx(graphs, position=[0, 1, 2]).name == "networkx"
+
+
 @pytest.mark.parametrize("values, path, expected", [
     ({"attacks[9].signal.slope": 1}, "attacks[9].signal.slope", "attacks has 2 elements"),
     ({"control.gamma.x": 1}, "control.gamma.x", "control.gamma is"),
