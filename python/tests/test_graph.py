@@ -71,22 +71,22 @@ def test_bad_graphs_raise_input_error(bad, expected):
     assert (e.value.file, e.value.path) == ("rescue.graph.metrics", "graph")
 
 
-GENERATED = [
-    ("gnp", {"nodes": 30, "p": 0.2}, ["-n", 30, "-p", 0.2]),
-    ("geometric", {"nodes": 40, "radius": 0.3}, ["-n", 40, "--radius", 0.3]),
-    ("geometric-torus", {"nodes": 40, "radius": 0.25}, ["-n", 40, "--radius", 0.25]),
-    ("regular", {"nodes": 20, "degree": 4}, ["-n", 20, "-k", 4]),
-    ("pa-robust", {"nodes": 30, "r": 3}, ["-n", 30, "-r", 3]),
-    ("circulant", {"nodes": 12, "k": 3}, ["-n", 12, "-k", 3]),
-    ("bipartite", {"a": 3, "b": 4}, ["-a", 3, "-b", 4]),
-    ("leblanc-fig6", {}, []),
+GENERATED = [  # (the name in Python and scenario files, its parameters, the command line's name and options)
+    ("erdos_renyi", {"nodes": 30, "p": 0.2}, "gnp", ["-n", 30, "-p", 0.2]),
+    ("random_geometric", {"nodes": 40, "radius": 0.3}, "geometric", ["-n", 40, "--radius", 0.3]),
+    ("random_geometric_torus", {"nodes": 40, "radius": 0.25}, "geometric-torus", ["-n", 40, "--radius", 0.25]),
+    ("random_regular", {"nodes": 20, "k": 4}, "regular", ["-n", 20, "-k", 4]),
+    ("preferential_attachment", {"nodes": 30, "r": 3}, "pa-robust", ["-n", 30, "-r", 3]),
+    ("circulant", {"nodes": 12, "k": 3}, "circulant", ["-n", 12, "-k", 3]),
+    ("complete_bipartite", {"a": 3, "b": 4}, "bipartite", ["-a", 3, "-b", 4]),
+    ("leblanc_fig6", {}, "leblanc-fig6", []),
 ]
 
 
-@pytest.mark.parametrize("kind, kwargs, options", GENERATED, ids=[g[0] for g in GENERATED])
-def test_generated_graphs_equal_the_command_lines_files(kind, kwargs, options, tmp_path):
+@pytest.mark.parametrize("kind, kwargs, command, options", GENERATED, ids=[g[0] for g in GENERATED])
+def test_generated_graphs_equal_the_command_lines_files(kind, kwargs, command, options, tmp_path):
     f = tmp_path / "g.json"
-    r = cli("graph", "generate", kind, *options, "--seed", 11, "-o", f)
+    r = cli("graph", "generate", command, *options, "--seed", 11, "-o", f)
     assert r.status == 0, r.err
     g = rescue.graph.generate(kind, seed=11, **kwargs)
     assert sorted(g.nodes()) == list(range(json.loads(f.read_text())["nodes"]))
@@ -101,10 +101,13 @@ def test_generator_errors_are_the_command_lines():
     with pytest.raises(rescue.InputError) as e:
         rescue.graph.generate("circulant", nodes=4, k=3)
     assert e.value.expected == r.err.rstrip().split(": ", 3)[-1]
-    with pytest.raises(rescue.InputError, match="expected one of gnp, geometric"):
+    with pytest.raises(rescue.InputError, match="expected one of erdos_renyi, random_geometric"):
         rescue.graph.generate("smallworld", nodes=4)
-    with pytest.raises(rescue.InputError, match="expected radius= for a geometric graph"):
-        rescue.graph.generate("geometric", nodes=4)
+    with pytest.raises(rescue.InputError, match="expected radius= for a random_geometric graph"):
+        rescue.graph.generate("random_geometric", nodes=4)
+    with pytest.raises(rescue.InputError) as e:
+        rescue.graph.generate("random_regular", nodes=5, k=3)  # 5 x 3 is odd
+    assert e.value.path == "random_regular"
 
 
 def test_a_weighted_adjacency_is_refused_as_its_npy_file_is(tmp_path):
@@ -120,4 +123,4 @@ def test_generate_refuses_parameters_the_kind_does_not_take():
     with pytest.raises(rescue.InputError, match="a path graph takes nodes, not p="):
         rescue.graph.generate("path", nodes=5, p=0.3)
     with pytest.raises(rescue.InputError, match="takes no parameters, not nodes="):
-        rescue.graph.generate("leblanc-fig6", nodes=5)
+        rescue.graph.generate("leblanc_fig6", nodes=5)
