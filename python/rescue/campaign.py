@@ -5,14 +5,16 @@ from __future__ import annotations
 import json
 import os
 import sys
+import tempfile
 import time
-from typing import Optional
+from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 import pandas as pd
 
 from . import _core
-from .errors import flag, integer
+from .errors import InputError, flag, input_error, integer
+from .scenario import _json_text
 
 
 class CampaignResult:
@@ -121,24 +123,34 @@ class _Bar:
             print(file=sys.stderr)
 
 
-def run(campaign: "os.PathLike[str] | str", out: "os.PathLike[str] | str", *, jobs: Optional[int] = None,
-        resume: bool = False, traces: bool = False, progress: bool = True, protocol=None, detector=None,
-        isolate: bool = True) -> CampaignResult:
-    """Runs every run of a campaign file on ``jobs`` threads (default: the cores), as
+def run(campaign: Union["os.PathLike[str]", str, Mapping[str, Any]], out: "os.PathLike[str] | str", *,
+        jobs: Optional[int] = None, resume: bool = False, traces: bool = False, progress: bool = True,
+        protocol=None, detector=None, isolate: bool = True, base_dir: "os.PathLike[str] | str" = ".",
+        file: str = "<dict>") -> CampaignResult:
+    """Runs every run of a campaign on ``jobs`` threads (default: the cores), as
     ``rescue campaign run CAMPAIGN --out OUT``, and returns its outputs (with ``.report``:
-    runs, skipped, ran, failed, jobs, wall_time_s). Each finished run is committed to
-    OUT/results.sqlite as it finishes; with ``resume`` only the runs missing from OUT
-    run; ``traces`` writes OUT/traces/run-K.jsonl for every run (``--traces``).
-    ``progress`` draws a bar (in a notebook or on a terminal). ``protocol``, ``detector``
-    and ``isolate`` take part in every run as in :func:`rescue.run`; the runs then go one
-    at a time on one thread (``jobs`` must be 1 or None), since every run calls the same
-    objects (their ``start`` method is called at the start of each run).
+    runs, skipped, ran, failed, jobs, wall_time_s). ``campaign`` is a campaign file, or a
+    dict holding what such a file holds (docs/campaign.md): then it is read as if it were
+    a file in ``base_dir`` (its relative file names resolve there), and ``file`` names it
+    in error messages. Each finished
+    run is committed to OUT/results.sqlite as it finishes; with ``resume`` only the runs
+    missing from OUT run; ``traces`` writes OUT/traces/run-K.jsonl for every run
+    (``--traces``). ``progress`` draws a bar (in a notebook or on a terminal).
+    ``protocol``, ``detector`` and ``isolate`` take part in every run as in
+    :func:`rescue.run`; the runs then go one at a time on one thread (``jobs`` must be 1
+    or None), since every run calls the same objects (their ``start`` method is called at
+    the start of each run).
 
     Ctrl-C raises KeyboardInterrupt once the runs in progress finish: those already
     finished stay stored, results.csv and summary.json are not written, and
     ``resume=True`` continues. A bad campaign or directory raises rescue.InputError
     before any run."""
     w = "rescue.campaign.run"
+    if not isinstance(campaign, (str, os.PathLike, Mapping)):
+        raise input_error(w, "campaign", "expected a campaign file name or a dict (the JSON of a campaign file), "
+                          f"got {type(campaign).__name__}")
+    if not isinstance(out, (str, os.PathLike)):
+        raise input_error(w, "out", f"expected a directory name, got {type(out).__name__}")
     jobs = 0 if jobs is None else integer(jobs, w, "jobs", 1, 4096)
     if jobs == 0 and (protocol is not None or detector is not None):
         jobs = 1  # Python participants: one run at a time
@@ -146,9 +158,60 @@ def run(campaign: "os.PathLike[str] | str", out: "os.PathLike[str] | str", *, jo
     resume, traces = flag(resume, w, "resume"), flag(traces, w, "traces")
     bar = _Bar() if flag(progress, w, "progress") else None
     try:
-        report = _core.run_campaign(os.fspath(campaign), os.fspath(out), jobs, resume, traces, bar, protocol,
-                                    detector, isolate)
+        if isinstance(campaign, Mapping):
+            report = _run_dict(campaign, out, os.fspath(base_dir), file,
+                               (jobs, resume, traces, bar, protocol, detector, isolate))
+        else:
+            report = _core.run_campaign(os.fspath(campaign), os.fspath(out), jobs, resume, traces, bar, protocol,
+                                        detector, isolate)
     finally:
         if bar is not None:
             bar.close()
     return CampaignResult(out, dict(report))
+
+
+def _run_dict(campaign: Mapping[str, Any], out, base_dir: str, file: str, options: tuple) -> dict:
+    """Runs a campaign given as a dict, from its text in a private temporary file: errors
+    name ``file``, not that file."""
+    text = _json_text(_absolute_files(campaign, os.path.abspath(base_dir)), file)
+    with tempfile.TemporaryDirectory(prefix="rescue-campaign-") as folder:
+        path = os.path.join(folder, "campaign.json")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        try:
+            return _core.run_campaign(path, os.fspath(out), *options)
+        except InputError as e:
+            def named(s: str) -> str:
+                return s.replace(path, file)
+
+            raise InputError(named(str(e)), named(e.file), e.path, named(e.expected)) from None
+
+
+def _absolute_files(campaign: Mapping[str, Any], base_dir: str) -> dict:
+    """A copy whose relative file names are joined to base_dir, as the campaign would
+    resolve them from a file in base_dir: its "scenario" file; with an inline scenario,
+    every "file" key inside it and the "set" and "sweep" values at paths ending in "file"
+    (with a scenario file, those resolve against its folder, which stays the same)."""
+    def joined(name):
+        return os.path.join(base_dir, name) if isinstance(name, str) and not os.path.isabs(name) else name
+
+    if not isinstance(campaign.get("scenario"), Mapping):
+        return {**campaign, "scenario": joined(campaign.get("scenario"))} if "scenario" in campaign else dict(campaign)
+
+    def inside(value):
+        if isinstance(value, Mapping):
+            return {k: joined(v) if k == "file" else inside(v) for k, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [inside(v) for v in value]
+        return value
+
+    def at_file(path) -> bool:
+        return isinstance(path, str) and (path == "file" or path.endswith(".file"))
+
+    d = {k: inside(v) for k, v in campaign.items()}
+    if isinstance(d.get("set"), Mapping):
+        d["set"] = {p: joined(v) if at_file(p) else v for p, v in d["set"].items()}
+    if isinstance(d.get("sweep"), Mapping):
+        d["sweep"] = {p: [joined(v) for v in vs] if at_file(p) and isinstance(vs, list) else vs
+                      for p, vs in d["sweep"].items()}
+    return d
