@@ -25,6 +25,23 @@ foreach(name ${package_sources})
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rescue/${name})
   list(APPEND package_copies ${package_dir}/${name})
 endforeach()
+# The example scenarios and campaigns with the files they name, as package data
+# (rescue.examples): each folder under its own name, so that a campaign's
+# "../paper/example1.json" still names its scenario from the package.
+set(example_folders paper planar zda campaigns docs)
+set(example_sources experiments/paper experiments/planar experiments/zda experiments/campaigns docs/examples)
+foreach(folder source IN ZIP_LISTS example_folders example_sources)
+  file(GLOB example_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${source}/*.json
+       ${PROJECT_SOURCE_DIR}/${source}/*.csv)
+  set(example_files_${folder} ${example_files})
+  foreach(file ${example_files})
+    get_filename_component(name ${file} NAME)
+    add_custom_command(OUTPUT ${package_dir}/examples/${folder}/${name}
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${package_dir}/examples/${folder}/${name}
+                       DEPENDS ${file})
+    list(APPEND package_copies ${package_dir}/examples/${folder}/${name})
+  endforeach()
+endforeach()
 add_custom_target(rescue_python_package ALL DEPENDS ${package_copies})
 add_dependencies(_core rescue_python_package)
 
@@ -34,6 +51,10 @@ set(RESCUE_PYTHON_SITE ${default_site} CACHE PATH "Where `cmake --install --comp
 install(TARGETS _core LIBRARY DESTINATION ${RESCUE_PYTHON_SITE}/rescue COMPONENT python)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/rescue/ DESTINATION ${RESCUE_PYTHON_SITE}/rescue
         COMPONENT python FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+foreach(folder ${example_folders})
+  install(FILES ${example_files_${folder}} DESTINATION ${RESCUE_PYTHON_SITE}/rescue/examples/${folder}
+          COMPONENT python)
+endforeach()
 
 # The Python tests (pytest) against the package in this tree and the `rescue` built beside
 # it: one ctest entry per test file, so that ctest -j spreads them over the cores.

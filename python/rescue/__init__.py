@@ -5,7 +5,7 @@ consensus (Bahrami & Jafarnejadsani, RESCUE), over the same C++ libraries as the
 A tour (docs/python.md has more)::
 
     import rescue
-    sc = rescue.Scenario.load("experiments/paper/example1.json")
+    sc = rescue.Scenario.load(rescue.examples.path("example1"))  # shipped: any directory
     r = rescue.run(sc, samples=0.01, residuals=True, trace=True)
     r.summary["detections"]; r.samples; r.residuals; r.fingerprint
     rescue.plot.run(r, agent=6, pe=rescue.pe(sc, window=1.0))
@@ -23,11 +23,11 @@ from .scenario import Scenario
 from .participants import Detector, Protocol
 from .runs import RunResult, run
 from .analysis import PeResult, check, pe
-from . import graph, campaign
+from . import graph, campaign, examples
 
 __version__ = _core.version
 __all__ = ["Scenario", "run", "RunResult", "Protocol", "Detector", "pe", "PeResult", "check", "graph",
-           "campaign", "plot", "InputError", "RunError"]
+           "campaign", "examples", "plot", "InputError", "RunError"]
 
 
 def __getattr__(name):
