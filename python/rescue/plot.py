@@ -16,10 +16,13 @@ save = figures.save
 
 
 def run(result: RunResult, *, agent: Optional[int] = None, pe: Union[PeResult, dict, None] = None):
-    """Positions and velocities over time with DoS windows shaded and detections dotted; with recorded residuals, the |residuals|
-    of detector ``agent`` (default: the first that detected) against its threshold; with
-    ``pe`` (rescue.pe's result), mu(t) of the network and of the network without the
-    adversaries. Needs a run with ``samples=dt``."""
+    """Positions and velocities over time with DoS windows shaded and detections dotted in
+    the suspect's colour; with recorded residuals, the |residuals| of detector ``agent``
+    (default: the first that detected) against its threshold; each adversary's links not
+    isolated yet; with ``pe`` (rescue.pe's result), mu(t) of the network and of the
+    network without the adversaries, each window's value at its centre. One colour per
+    agent in every panel; a left column on the detection phase when it is short beside
+    the horizon (docs/outputs.md). Needs a run with ``samples=dt``."""
     if result._samples is None:
         raise PlotError("the run recorded no samples: run it with samples=dt")
     t = result.times.tolist()

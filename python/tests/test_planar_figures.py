@@ -165,10 +165,11 @@ def test_tools_plot_draws_the_team_and_the_time_series(hexagon, tmp_path):
         assert os.path.getsize(path) > 20000, path
     with Image.open(hexagon / "figure.png") as im:
         assert im.size[0] > 800 and im.size[1] > 600
-    # The time series of a run in the plane: one panel per axis, speeds, residuals.
+    # The time series of a run in the plane: one panel per axis, speeds, residuals, isolations.
     run = figures.read_run(str(hexagon))
     fig = figures.run_figure(*run.series())
-    assert [ax.get_ylabel() for ax in fig.axes] == ["position x", "position y", "speed |v|", "agent 3\n|residual|"]
+    assert [ax.get_ylabel() for ax in fig.axes] == ["position x", "position y", "speed |v|", "agent 3\n|residual|",
+                                                    "adversary links\nnot isolated"]
     matplotlib.pyplot.close(fig)
     # --at: one panel per instant; an instant outside the run is refused.
     r = plot("run", hexagon, "--at", "1,3.2", "-o", tmp_path / "at")

@@ -24,8 +24,8 @@ def test_run_figure_equals_the_one_tools_plot_draws_from_the_files(tmp_path):
     r = rescue.run(path, samples=0.01, residuals=True, residual_agents=[6], trace=True)
     pe = rescue.pe(path, window=1.0)
     fig = rescue.plot.run(r, agent=6, pe=pe)
-    assert len(fig.axes) == 4
-    assert "9 detections, 0 false alarms" in fig.axes[0].get_title()
+    assert len(fig.axes) == 5  # positions, velocities, residuals, isolations, mu(t)
+    assert "9 detections, 0 false alarms" in fig._suptitle.get_text()
     # The same data through the files tools/plot reads.
     d = tmp_path / "run"
     assert cli("run", path, "--out", d, "--trace", d / "trace.jsonl", "--samples", d / "samples.csv",

@@ -1,6 +1,6 @@
 """Drawing the figures of rescue-sim (matplotlib) from a run's model (`Run`, model.py) or a
-campaign's summary: the figures return matplotlib figures; `save` writes one as PNG and
-PDF."""
+campaign's summary (the run over time is time_series.py's): the figures return matplotlib
+figures; `save` writes one as PNG and PDF."""
 import bisect
 import collections
 import json
@@ -11,101 +11,9 @@ import textwrap
 
 import matplotlib.pyplot as plt
 
-from .model import (AXES, PlotError, default_instants, event_log, frame_indices, in_dos, isolations,
-                    links_at, positions_at, residuals_of)
+from .colours import adversary_dash, agent_colours
+from .model import PlotError, default_instants, event_log, frame_indices, in_dos, isolations, links_at, positions_at
 
-
-def _shade(ax, windows):
-    for a, b in windows:
-        ax.axvspan(a, b, color="0.85", lw=0, zorder=0)
-
-def _mark(ax, detections):
-    for d in detections:
-        ax.axvline(d["time"], color="tab:red", lw=0.6, ls=":", zorder=1)
-
-def run_figure(summary, t, pos, vel, windows=(), residual_rows=None, agent=None, pe=None):
-    """Positions and velocities over time (DoS windows shaded, detections dotted), with
-    residual rows the |residuals| of detector `agent` (default: the first that detected)
-    against its threshold, and with `pe` (the JSON of `rescue graph pe --json`) mu(t).
-    With agents in the plane or in space (pos[i][k]: agent i along axis k), one panel of
-    positions per axis and one of speeds |v| instead of the two."""
-    adversaries = set(summary.get("adversaries", []))
-    detections = summary.get("detections", [])
-    d = len(pos[0]) if pos and pos[0] and isinstance(pos[0][0], (list, tuple)) else 1
-    if d == 1:
-        strips = ((pos, "position p"), (vel, "velocity v"))
-    else:
-        speeds = [[math.sqrt(sum(v[k][j] ** 2 for k in range(d))) for j in range(len(t))] for v in vel]
-        strips = tuple(([p[k] for p in pos], f"position {AXES[k]}") for k in range(d)) + ((speeds, "speed |v|"),)
-    panels = len(strips) + (residual_rows is not None) + (pe is not None)
-    fig, axes = plt.subplots(panels, 1, figsize=(7.5, 2.3 * panels), sharex=True)
-    # One colour per agent in every panel: red (dashed) for adversaries only, viridis for
-    # the cooperative agents in id order.
-    coop = [i for i in range(len(pos)) if i not in adversaries]
-    cmap = plt.get_cmap("viridis")
-
-    def colour(i):
-        return "tab:red" if i in adversaries else cmap(0.9 * coop.index(i) / max(1, len(coop) - 1))
-
-    axes[0].set_title(f"{summary['scenario']}: {summary.get('detector', '')}, {len(detections)} "
-                      f"detections, {summary['false_alarms']} false alarms", fontsize=10)
-    for k, (series, label) in enumerate(strips):
-        ax = axes[k]
-        _shade(ax, windows)
-        _mark(ax, detections)
-        for i, s in enumerate(series):
-            bad = i in adversaries
-            ax.plot(t, s, lw=1.4 if bad else 0.9, ls="--" if bad else "-", color=colour(i),
-                    label=f"agent {i}" + (" (adv.)" if bad else ""))
-        ax.set_ylabel(label)
-        if adversaries and coop:  # the cooperative agents' range: an attacker's e^t would flatten them
-            lo = min(min(series[i]) for i in coop)
-            hi = max(max(series[i]) for i in coop)
-            pad = 0.5 * (hi - lo + 1e-9)
-            ax.set_ylim(lo - pad, hi + pad)
-    if len(pos) <= 12:
-        axes[0].legend(fontsize=6, ncol=4, loc="upper left")
-    row = len(strips)
-    if residual_rows is not None:
-        ax = axes[row]
-        row += 1
-        if agent is None:
-            agent = detections[0]["detector"] if detections else 0
-        res = residuals_of(residual_rows, agent)
-        if not res:
-            raise PlotError(f"no residuals of agent {agent} (the run recorded those of other detectors)")
-        _shade(ax, windows)
-        floor = 1e-4
-        for j, pts in sorted(res.items()):
-            bad = j in adversaries
-            ax.plot([p[0] for p in pts], [max(p[1], floor) for p in pts], ".", ms=1.8 if bad else 1.2,
-                    color=colour(j), label=f"|r| of {j}" + (" (adv.)" if bad else ""))
-        thr = sorted({(p[0], p[2]) for pts in res.values() for p in pts})
-        ax.plot([p[0] for p in thr], [p[1] for p in thr], "k-", lw=0.9, label="threshold")
-        ax.set_ylim(floor, 5 * max(p[1] for p in thr))
-        for d in detections:
-            if d["detector"] == agent:
-                ax.axvline(d["time"], color="tab:red", lw=0.8, ls=":")
-        ax.set_ylabel(f"agent {agent}\n|residual|")
-        ax.set_yscale("log")
-        ax.legend(fontsize=6, ncol=3, loc="best")
-    if pe is not None:
-        ax = axes[row]
-        _shade(ax, windows)
-        ax.plot([p[0] for p in pe["mu_t"]], [p[1] for p in pe["mu_t"]], lw=1.0, label="mu(t), network")
-        if pe.get("induced", {}).get("mu_t"):
-            ax.plot([p[0] for p in pe["induced"]["mu_t"]], [p[1] for p in pe["induced"]["mu_t"]], lw=1.0,
-                    label="mu(t), without adversaries")
-        ax.set_ylabel(f"mu(t), T = {pe['window']} s")
-        ax.legend(fontsize=6, loc="upper left")
-    axes[-1].set_xlabel("time (s)")
-    return fig
-
-def _colours(n, adversaries):
-    """One colour per agent, as in run_figure: red for adversaries, viridis for the others."""
-    coop = [i for i in range(n) if i not in adversaries]
-    cmap = plt.get_cmap("viridis")
-    return ["tab:red" if i in adversaries else cmap(0.9 * coop.index(i) / max(1, len(coop) - 1)) for i in range(n)]
 
 def view_limits(run):
     """[(lo, hi), ...] per axis: the whole team's extent over the run, cut at twice the
@@ -163,6 +71,19 @@ def _draw_team(ax, run, when, colours, cut, trail=True, fontsize=6):
         ax.text(*p, f"  {i}", fontsize=fontsize, color="darkred" if bad else "k", va="bottom", zorder=5)
     return links
 
+def _adversary_keys(adversaries, colours, limit, ms=6, ls="--"):
+    """Legend keys of the adversaries: one each, in its colour (one for them all past
+    `limit`)."""
+    from matplotlib.lines import Line2D
+
+    def key(i, label):
+        return Line2D([], [], marker="X", ms=ms, color=colours[i], mec="k", mew=0.4,
+                      ls=adversary_dash(i, adversaries) if ls != "none" else "none", label=label)
+
+    if len(adversaries) > limit:
+        return [key(adversaries[0], f"{len(adversaries)} adversaries (X, a colour each)")]
+    return [key(i, f"agent {i} (adversary)") for i in adversaries]
+
 def team_figure(run, at=None):
     """A run in the plane (d = 2) or in space (d = 3), from `read_run`: the agents'
     trajectories (cooperative agents one colour each, adversaries red dashed; start circle,
@@ -183,7 +104,7 @@ def team_figure(run, at=None):
             raise PlotError(f"--at {when:g}: outside the samples [{run.t[0]:g}, {horizon:g}] s")
     adversaries = set(summary.get("adversaries", []))
     n = len(run.pos)
-    colours = _colours(n, adversaries)
+    colours = agent_colours(n, adversaries)
     cut = isolations(run)
     limits = view_limits(run)
     proj = {"projection": "3d"} if d == 3 else {}
@@ -200,7 +121,8 @@ def team_figure(run, at=None):
     main = fig.add_subplot(grid[:, 0] if len(at) <= 1 else grid[:, :2], **proj)
     for i, axes in enumerate(run.pos):
         bad = i in adversaries
-        main.plot(*axes, color=colours[i], lw=1.3 if bad else 1.0, ls="--" if bad else "-", zorder=2)
+        main.plot(*axes, color=colours[i], lw=1.3 if bad else 1.0, ls=adversary_dash(i, adversaries) if bad else "-",
+                  zorder=2)
         main.plot(*[[s[0]] for s in axes], marker="o", ms=5, mfc="white", mec=colours[i], mew=1.0, ls="none",
                   zorder=3)
         main.plot(*[[s[-1]] for s in axes], marker="X" if bad else "s", ms=7 if bad else 4.5, color=colours[i],
@@ -220,7 +142,7 @@ def team_figure(run, at=None):
     from matplotlib.lines import Line2D
     keys = [Line2D([], [], marker="o", mfc="white", mec="0.3", ls="none", label="start"),
             Line2D([], [], marker="s", color="0.3", ls="none", label="end"),
-            Line2D([], [], marker="X", color="tab:red", mec="k", mew=0.4, ls="--", label="adversary"),
+            *_adversary_keys(sorted(adversaries), colours, limit=6, ls="--"),
             Line2D([], [], color="0.35", lw=1.0, label="link in use"),
             Line2D([], [], color="tab:red", ls=(0, (3, 2)), label="isolated link")]
     main.legend(handles=keys, fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.07),
@@ -272,7 +194,7 @@ def team_animation(run, frames=200, trail=1.5):
     summary = run.summary
     adversaries = set(summary.get("adversaries", []))
     n = len(run.pos)
-    colours = _colours(n, adversaries)
+    colours = agent_colours(n, adversaries)
     cut = isolations(run)
     log = event_log(run)
     limits = view_limits(run)
@@ -317,7 +239,7 @@ def team_animation(run, frames=200, trail=1.5):
                         bbox=dict(boxstyle="round,pad=0.25", fc="#fbe4e4", ec="darkred"))
     keys = [Line2D([], [], marker="o", color=colours[min(set(range(n)) - adversaries, default=0)], mec="k",
                    mew=0.5, ls="none", label="cooperative agent"),
-            Line2D([], [], marker="X", ms=8, color="tab:red", mec="k", mew=0.5, ls="none", label="adversary"),
+            *_adversary_keys(sorted(adversaries), colours, limit=3, ms=8, ls="none"),
             Line2D([], [], color="0.35", lw=1.1, label="link in use"),
             Line2D([], [], color="tab:red", lw=1.0, ls=(0, (3, 2)), label="isolated link"),
             Line2D([], [], color="tab:red", lw=3.5, label="just isolated")]
