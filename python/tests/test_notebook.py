@@ -22,4 +22,4 @@ def test_the_paper_notebook_executes_from_a_copy_outside_the_repository(monkeypa
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
     assert errors == []
     figures = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if "image/png" in o.get("data", {})]
-    assert len(figures) == 4  # Example 1, Example 2, mu(t), the campaign
+    assert len(figures) == 5  # Example 1, Example 2, isolation and consensus, mu(t), the campaign
