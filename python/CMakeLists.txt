@@ -28,8 +28,9 @@ endforeach()
 # The example scenarios and campaigns with the files they name, as package data
 # (rescue.examples): each folder under its own name, so that a campaign's
 # "../paper/example1.json" still names its scenario from the package.
-set(example_folders paper planar zda campaigns docs)
-set(example_sources experiments/paper experiments/planar experiments/zda experiments/campaigns docs/examples)
+set(example_folders paper planar zda campaigns compare docs)
+set(example_sources experiments/paper experiments/planar experiments/zda experiments/campaigns
+    experiments/compare docs/examples)
 foreach(folder source IN ZIP_LISTS example_folders example_sources)
   file(GLOB example_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${source}/*.json
        ${PROJECT_SOURCE_DIR}/${source}/*.csv)

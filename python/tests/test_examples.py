@@ -12,7 +12,7 @@ import rescue
 from conftest import ROOT
 
 SOURCES = {"paper": "experiments/paper", "planar": "experiments/planar", "zda": "experiments/zda",
-           "campaigns": "experiments/campaigns", "docs": "docs/examples"}
+           "campaigns": "experiments/campaigns", "compare": "experiments/compare", "docs": "docs/examples"}
 
 
 def repository_examples():

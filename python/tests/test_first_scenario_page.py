@@ -22,7 +22,7 @@ VARYING = [  # (what, its pattern, the placeholder)
     ("a run's or campaign's wall time", re.compile(r'"wall_time_s":[0-9.e+-]+'), '"wall_time_s":WALL'),
     ("the campaign's default jobs: the cores", re.compile(r'"jobs":\d+'), '"jobs":CORES'),
     ("the campaign's progress line's time", re.compile(r"in this session in [0-9.]+ s"), "in this session in WALL s"),
-    ("results.csv's wall_time_s column", re.compile(r"([0-9a-f]{64},[^,\n]*,)[0-9.e+-]+$", re.M), r"\1WALL"),
+    ("results.csv's wall_time_s column", re.compile(r"^(\d+,\d+,\d+,\d+,.*,)[0-9.e+-]+$", re.M), r"\1WALL"),
 ]
 
 

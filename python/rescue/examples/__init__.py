@@ -1,13 +1,13 @@
 """rescue.examples: the example scenarios and campaigns shipped inside the package (the
 paper's Examples 1 and 2 and their variants, the planar and zero-dynamics examples, the
-campaigns of experiments/campaigns and the documentation's examples), so that a notebook
+campaigns of experiments/campaigns and experiments/compare, and the documentation's examples), so that a notebook
 or a script finds them from any directory::
 
     sc = rescue.Scenario.load(rescue.examples.path("example1"))
     rescue.campaign.run(rescue.examples.path("first_campaign"), "out")
 
 Each is named by its file name without ".json". They keep the repository's folders
-(paper/, planar/, zda/, campaigns/, docs/), so the names inside them still resolve."""
+(paper/, planar/, zda/, campaigns/, compare/, docs/), so the names inside them still resolve."""
 from __future__ import annotations
 
 import os
