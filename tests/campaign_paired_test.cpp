@@ -120,4 +120,15 @@ TEST(PairedCampaign, TheSummaryHoldsThePairedDifferencesOfResultsCsv) {
     // No defence detects nothing: its detection rate does not apply, so no pair has one.
     EXPECT_EQ(c["differences"]["detection_rate"]["n"], 0);
   }
+  // Nor does the per-point rate: null and marked, where RESCUE's is a number.
+  for (const json& p : summary["points"]) {
+    const json& rate = p["metrics"]["detection_rate"];
+    if (p["values"]["detector"]["kind"] == "none") {
+      EXPECT_TRUE(rate["mean"].is_null()) << rate;
+      EXPECT_EQ(rate["applicable"], false);
+    } else {
+      EXPECT_TRUE(rate["mean"].is_number()) << rate;
+      EXPECT_FALSE(rate.contains("applicable"));
+    }
+  }
 }

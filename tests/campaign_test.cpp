@@ -462,7 +462,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
                           0.1,
                           "ff",
                           std::nullopt,
-                          false,
+                          true,  // detects: its rates apply
                           std::nullopt,
                           std::nullopt,
                           std::nullopt,
@@ -480,7 +480,7 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
   std::getline(lines, row0);
   std::getline(lines, row1);
   EXPECT_EQ(header.substr(0, 38), "run,point,repetition,seed,network.dos,");
-  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,0,4,2,0,5,0,1,1.5,2,0.1,0,,,,ff,,,,0.5)");
+  EXPECT_EQ(row0, R"(0,0,0,0,"{""windows"":[[1,2]]}",4,3,0,4,2,0,5,0,1,1.5,2,0.1,1,,,,ff,,,,0.5)");
   EXPECT_EQ(
       row1,
       R"(1,1,0,18446744073709551615,"""a \""b\""""",,,,,,,,,,,,,,,,,,,,"boom, with comma",0)");

@@ -191,6 +191,18 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
     j[name] = mean(samples);
   }
   add_check_rates(j, checks, runs);
+  // A defence that tests for nothing (a sampled protocol, none) has no detection or alarm
+  // rates: not 0, which would read as a detector that never fires.
+  const bool detects =
+      std::any_of(runs.begin(), runs.end(), [](const RunMetrics* m) { return m->detects; });
+  if (!runs.empty() && !detects)
+    for (const char* name : {"detection_rate", "false_alarm_rate", "false_alarm_rate_with_early",
+                             "false_alarm_run_rate", "isolation_rate", "first_detection_time",
+                             "mean_time_to_detection"}) {
+      j[name]["mean"] = nullptr;
+      j[name]["ci95"] = nullptr;
+      j[name]["applicable"] = false;
+    }
   return j;
 }
 

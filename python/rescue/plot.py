@@ -69,15 +69,22 @@ def animation(result: RunResult, path: str, *, fps: int = 20, frames: int = 200)
     return os.fspath(path)
 
 
-def campaign(out: Union[str, CampaignResult], x: str, y: Optional[str] = None, *, roc: bool = False):
+def campaign(out: Union[str, CampaignResult], x: str, y=None, *, roc: bool = False, labels=None):
     """A campaign's metric ``y`` (mean and 95% interval) against the swept path ``x``, one
     line per value of the other swept paths; or, with ``roc`` and ``x`` a swept detector
     threshold, the ROC curve and the time-to-detection distribution (``rescue campaign
-    plot``)."""
+    plot``). When ``x``'s values are not numbers (methods), ``y`` is a list of metrics or
+    ``labels`` ({value: name}) is given, a comparison: one panel per metric, methods as
+    named categories, "n/a" where a metric does not apply, and for a paired campaign the
+    paired differences to the first method (tools/plot --help says all)."""
     directory = out.out if isinstance(out, CampaignResult) else os.fspath(out)
     summary, rows = figures.read_campaign_dir(directory)
     if roc:
         return figures.roc_figure(summary, rows, x)
     if not y:
         raise PlotError("y: a metric of summary.json is required (or roc=True)")
-    return figures.metric_figure(summary, x, y)
+    metrics = [y] if isinstance(y, str) else list(y)
+    categorical = any(not isinstance(p["values"].get(x), (int, float)) for p in summary["points"])
+    if len(metrics) > 1 or categorical or labels:
+        return figures.comparison_figure(summary, x, metrics, labels)
+    return figures.metric_figure(summary, x, metrics[0])
