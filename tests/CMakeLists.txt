@@ -94,3 +94,8 @@ if(RESCUE_HAVE_MPI AND RESCUE_MPIEXEC)
 else()
   target_compile_definitions(campaign_checks_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
+
+# "did you mean": misspelt subcommands and JSON keys.
+rescue_test(suggestions_tests suggestions_test.cpp)
+target_link_libraries(suggestions_tests PRIVATE rescue_scenario)
+add_dependencies(suggestions_tests rescue)

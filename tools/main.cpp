@@ -10,6 +10,7 @@
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 #include "tools/option_values.hpp"
+#include "tools/unknown_subcommand.hpp"
 
 int main(int argc, char** argv) {
   rescue::core::remove_temporaries_on_signal();  // no .tmp.PID left behind by Ctrl-C or kill
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    if (const auto unknown = rescue::tools::unknown_subcommand(app)) {
+      std::fprintf(stderr, "rescue: command line: %s\n", unknown->c_str());
+      return 2;
+    }
     // One line like every other bad input (CLI11 would add a second, "Run with --help").
     std::fprintf(stderr, "rescue: command line: %s (see --help)\n", e.what());
     return 2;

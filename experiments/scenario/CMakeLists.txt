@@ -1,6 +1,7 @@
 # rescue_scenario: a scenario file -> an immutable, validated experiments::Scenario.
-# Strict JSON reading that names file and path in every error (json_reader), dotted
-# paths into scenario JSON (json_path), the loader (scenario, network, attacks), the
+# Strict JSON reading that names file and path in every error (json_reader; the closest
+# allowed key for an unknown one: closest_name), dotted paths into scenario JSON
+# (json_path), the loader (scenario, network, attacks), the
 # visitors of declared parameters that read, document and write them in JSON
 # (parameter_visitors), the defences and the signals through their registries
 # (defences_json, signal_kinds), the
@@ -9,6 +10,7 @@
 # readers, generators). Nothing here runs a simulation.
 add_library(rescue_scenario
   json_reader.cpp
+  closest_name.cpp
   json_path.cpp
   scenario.cpp
   parameter_visitors.cpp

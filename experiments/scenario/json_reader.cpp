@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "experiments/scenario/closest_name.hpp"
 
 namespace rescue::experiments {
 namespace {
@@ -203,7 +204,11 @@ void JsonReader::allow_only(const std::vector<std::string>& keys) const {
     if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
     std::string list;
     for (const auto& a : keys) list += (list.empty() ? "" : ", ") + a;
-    JsonReader(v, file_, child(k)).fail("unknown key \"" + k + "\" (allowed here: " + list + ")");
+    const auto meant = closest_name(k, keys);
+    JsonReader(v, file_, child(k))
+        .fail("unknown key \"" + k + "\" (" +
+              (meant ? "did you mean \"" + *meant + "\"? " : std::string()) +
+              "allowed here: " + list + ")");
   }
 }
 
