@@ -62,4 +62,12 @@ class InputError : public std::runtime_error {
   std::string file_, where_, expected_;
 };
 
+// Valid but suspicious input (docs/scenario.md, "Warnings"): the run goes ahead, and the
+// front end shows what() as "warning: FILE: WHERE: MESSAGE", placed as an InputError is.
+struct InputWarning {
+  std::string file, where, message;
+  std::string what() const { return InputError(file, where, message).what(); }
+  bool operator==(const InputWarning&) const = default;
+};
+
 }  // namespace rescue::core

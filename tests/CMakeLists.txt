@@ -95,6 +95,11 @@ else()
   target_compile_definitions(campaign_checks_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
 
+# Warnings about suspicious input (tests/suspicious_inputs/), the CLI and the loaders.
+rescue_test(warnings_tests warnings_test.cpp)
+target_link_libraries(warnings_tests PRIVATE rescue_campaign)
+add_dependencies(warnings_tests rescue)
+
 # "did you mean": misspelt subcommands and JSON keys.
 rescue_test(suggestions_tests suggestions_test.cpp)
 target_link_libraries(suggestions_tests PRIVATE rescue_scenario)

@@ -9,6 +9,7 @@ add_executable(rescue
   check_command.cpp
   reference_command.cpp
   unknown_subcommand.cpp
+  warnings.cpp
 )
 target_compile_definitions(rescue PRIVATE RESCUE_PYTHON="/usr/bin/python3"
                                           RESCUE_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot")

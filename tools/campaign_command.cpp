@@ -12,6 +12,7 @@
 #include "experiments/campaign/results_store.hpp"
 #include "experiments/campaign/runner.hpp"
 #include "tools/commands.hpp"
+#include "tools/warnings.hpp"
 
 extern char** environ;
 
@@ -29,6 +30,7 @@ struct CampaignRunArgs {
 void run_campaign_file(CampaignRunArgs& a) {
   a.options.out_dir = a.out;
   a.options.progress = !a.quiet;
+  a.options.on_warnings = report_warnings;
   experiments::CampaignRunReport report;
   try {
     report = experiments::run_campaign(a.options);
@@ -133,6 +135,7 @@ void add_campaign_commands(CLI::App& app) {
               "Continue the campaign stored in DIR: run only the runs it lacks");
   r->add_flag("--traces", run_args->options.traces, "Write DIR/traces/run-K.jsonl for every run");
   r->add_flag("--quiet", run_args->quiet, "No progress on stderr");
+  add_warnings_as_errors_flag(*r);
   r->callback([run_args] { run_campaign_file(*run_args); });
 
   auto show_dir = std::make_shared<std::string>();

@@ -6,6 +6,7 @@
 
 #include "experiments/checks/checks.hpp"
 #include "tools/commands.hpp"
+#include "tools/warnings.hpp"
 
 namespace rescue::tools {
 namespace {
@@ -62,6 +63,7 @@ const char* kHelp =
 
 void run_check(CheckArgs& a, const CLI::App& cmd) {
   const auto sc = experiments::load_scenario(a.scenario);
+  report_warnings(sc.warnings);
   auto& o = a.options;
   if (cmd.count("--window")) o.window = a.window;
   if (cmd.count("--F")) o.F = a.F;
@@ -126,6 +128,7 @@ void add_check_command(CLI::App& app) {
   cmd->add_flag("--graph-only", args->graph_only,
                 "Only the graph checks (no attack-free run; the two dynamic checks are left out)");
   cmd->add_flag("--json", args->json, "Print JSON: {scenario, window, delta, checks, violations}");
+  add_warnings_as_errors_flag(*cmd);
   cmd->callback([args, cmd] { run_check(*args, *cmd); });
 }
 

@@ -11,6 +11,7 @@
 #include "tools/commands.hpp"
 #include "tools/option_values.hpp"
 #include "tools/unknown_subcommand.hpp"
+#include "tools/warnings.hpp"
 
 int main(int argc, char** argv) {
   rescue::core::remove_temporaries_on_signal();  // no .tmp.PID left behind by Ctrl-C or kill
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
                  "Log verbosity on stderr: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
+  rescue::tools::add_warnings_as_errors_flag(app);
   app.set_version_flag("--version", std::string("rescue-sim ") + rescue::experiments::version());
   app.parse_complete_callback([&] {
     auto logger = spdlog::stderr_color_st("rescue");

@@ -8,6 +8,7 @@
 #include "experiments/run/pe_report.hpp"
 #include "tools/commands.hpp"
 #include "tools/option_values.hpp"
+#include "tools/warnings.hpp"
 
 namespace rescue::tools {
 namespace {
@@ -23,6 +24,7 @@ struct PeArgs {
 
 void run_pe(const PeArgs& a) {
   const auto sc = experiments::load_scenario(a.scenario);
+  report_warnings(sc.warnings);
   experiments::PeRequest request;
   request.window = a.window;
   request.delta = a.delta;
@@ -83,6 +85,7 @@ void add_pe_command(CLI::App& graph) {
                      "Adversary set A, comma-separated ids (default: the scenario's attackers)")
       ->each([args](const std::string&) { args->adversaries_given = true; });
   cmd->add_flag("--json", args->json, "Print JSON (keys: docs/graphs.md)");
+  add_warnings_as_errors_flag(*cmd);
   cmd->callback([args] { run_pe(*args); });
 }
 

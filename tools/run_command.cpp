@@ -12,6 +12,7 @@
 #include "experiments/run/run.hpp"
 #include "tools/commands.hpp"
 #include "tools/option_values.hpp"
+#include "tools/warnings.hpp"
 
 namespace rescue::tools {
 namespace {
@@ -72,6 +73,7 @@ void run_scenario_file(const RunArgs& a) {
                                      {summary_path, "--out"}})
     if (!path.empty()) files.emplace_back(path, option);
   core::refuse_same_file(files);
+  report_warnings(sc.warnings);
   // Every output is opened before the run: a path that cannot be written stops us now.
   OutDirectory out_dir(a.out_dir);
   std::optional<core::OutputFile> trace, samples, residuals, summary_file;
@@ -140,6 +142,7 @@ void add_run_command(CLI::App& app) {
                   "to 400 states)")
       ->check(CLI::IsMember({"auto", "dense", "cascade", "sparse"}))
       ->capture_default_str();
+  add_warnings_as_errors_flag(*cmd);
   cmd->callback([args] { run_scenario_file(*args); });
 }
 

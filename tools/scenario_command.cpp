@@ -9,6 +9,7 @@
 #include "experiments/scenario/scale_scenario.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "tools/commands.hpp"
+#include "tools/warnings.hpp"
 
 namespace rescue::tools {
 
@@ -50,6 +51,7 @@ void add_scenario_commands(CLI::App& app) {
       ->check(CLI::IsMember({"geometric", "attachment"}))
       ->capture_default_str();
   gen->add_option("-o,--output", *out, "Scenario file to write")->required()->check(kOutputName);
+  add_warnings_as_errors_flag(*gen);
   gen->callback([o, out] {
     core::OutputFile file(*out, "--output");  // checked before the generation
     nlohmann::ordered_json sc;
@@ -60,13 +62,17 @@ void add_scenario_commands(CLI::App& app) {
     }
     const std::string text = sc.dump(1) + "\n";
     // What we write, `rescue run` loads: the same loader, before the file exists.
+    std::vector<core::InputWarning> warnings;
     try {
-      experiments::scenario_from_text(text, *out, std::filesystem::path(*out).parent_path());
+      warnings =
+          experiments::scenario_from_text(text, *out, std::filesystem::path(*out).parent_path())
+              .warnings;
     } catch (const core::InputError& e) {
       throw core::InputError(core::kCommandLine, experiments::scale_option_at(*o, e.where()),
                              "the scenario these options make would not load (" + e.where() + ": " +
                                  e.expected() + ")");
     }
+    report_warnings(warnings);
     file.stream() << text;
     file.commit();
   });

@@ -135,7 +135,31 @@ Scenario parse_resolved(const Campaign& c, const ResolvedRun& r) {
   }
 }
 
-void validate_campaign(Campaign& c) {
+namespace {
+
+// The warnings every sweep point has (at the same place; worded as the first point words
+// them): those of the base scenario and its "set". One that only some points have comes
+// from the swept values, which a sweep chooses on purpose (a never-switching dwell to
+// compare with switching, thresholds down into the noise for an ROC curve).
+std::vector<core::InputWarning> campaign_warnings(
+    const std::vector<std::vector<core::InputWarning>>& by_point) {
+  std::vector<core::InputWarning> out;
+  if (by_point.empty()) return out;
+  for (const auto& w : by_point.front()) {
+    const auto same_place = [&](const core::InputWarning& o) {
+      return o.file == w.file && o.where == w.where;
+    };
+    if (std::all_of(by_point.begin(), by_point.end(), [&](const auto& warnings) {
+          return std::any_of(warnings.begin(), warnings.end(), same_place);
+        }))
+      out.push_back(w);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<core::InputWarning> validate_campaign(Campaign& c) {
   c.inputs.clear();
   c.input_bytes.clear();
   // Every file is read here, once, before anything parses it. Draws ("randomize") may
@@ -143,9 +167,11 @@ void validate_campaign(Campaign& c) {
   const std::size_t step = c.randomize.empty() ? static_cast<std::size_t>(c.repetitions) : 1;
   for (std::size_t run = 0; run < c.runs(); run += step)
     pin_files(c, resolve_with(c, run, false).scenario);
+  std::vector<std::vector<core::InputWarning>> warnings;
   for (std::size_t point = 0; point < c.points(); ++point) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
+    warnings.push_back(scenario.warnings);
     try {  // the theorem threshold's premise, decided before any run
       resolve(scenario);
     } catch (const core::InputError& e) {
@@ -158,6 +184,7 @@ void validate_campaign(Campaign& c) {
                                  describe(r) + " has horizon " + ordered_json(horizon).dump() +
                                  " s");
   }
+  return campaign_warnings(warnings);
 }
 
 }  // namespace rescue::experiments

@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <vector>
 
+#include "core/input_error.hpp"
 #include "experiments/campaign/campaign.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -31,7 +33,9 @@ Scenario parse_resolved(const Campaign& campaign, const ResolvedRun& run);
 // Reads every file the runs' scenarios name once, into campaign.inputs (hashed, in order
 // of first appearance) and campaign.input_bytes (which every later parse uses), then
 // resolves and validates repetition 0 of every sweep point, so that a bad point fails
-// before any run. Throws core::InputError.
-void validate_campaign(Campaign& campaign);
+// before any run. Throws core::InputError. Returns the warnings (docs/scenario.md,
+// "Warnings") that every one of those scenarios has, once: those of the base scenario;
+// the swept values a sweep chooses on purpose.
+std::vector<core::InputWarning> validate_campaign(Campaign& campaign);
 
 }  // namespace rescue::experiments

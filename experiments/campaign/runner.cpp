@@ -237,7 +237,8 @@ CampaignRunReport run_campaign(const CampaignRunOptions& options) {
                            "run calls the same objects, one run at a time, in one process");
   try {
     campaign.emplace(load_campaign(options.campaign_file));
-    validate_campaign(*campaign);
+    const auto warnings = validate_campaign(*campaign);
+    if (root && options.on_warnings) options.on_warnings(warnings);
   } catch (...) {
     error = std::current_exception();
   }

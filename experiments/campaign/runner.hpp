@@ -8,7 +8,9 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "core/input_error.hpp"
 #include "experiments/campaign/campaign.hpp"
 #include "experiments/campaign/record.hpp"
 #include "experiments/run/assembly.hpp"
@@ -28,6 +30,10 @@ struct CampaignRunOptions {
   // further run starts, the running ones finish and are stored, and results.csv and
   // summary.json are not written (resume continues).
   std::function<void(std::size_t done, std::size_t failed, std::size_t total)> on_progress;
+  // Called on rank 0 with the campaign's warnings (validate_campaign) once it is validated,
+  // before the output directory is touched; it may throw (an InputError: nothing is
+  // written, no run starts).
+  std::function<void(const std::vector<core::InputWarning>&)> on_warnings;
   // Participants in place of each run's defence (the Python package's rescue.Protocol and
   // rescue.Detector): the runs then go one at a time (jobs must be 1, one process), since
   // every run calls the same objects.

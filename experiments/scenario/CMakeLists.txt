@@ -1,7 +1,8 @@
 # rescue_scenario: a scenario file -> an immutable, validated experiments::Scenario.
 # Strict JSON reading that names file and path in every error (json_reader; the closest
 # allowed key for an unknown one: closest_name), dotted paths into scenario JSON
-# (json_path), the loader (scenario, network, attacks), the
+# (json_path), the loader (scenario, network, attacks) and its warnings about valid but
+# suspicious values (warnings), the
 # visitors of declared parameters that read, document and write them in JSON
 # (parameter_visitors), the defences and the signals through their registries
 # (defences_json, signal_kinds), the
@@ -20,6 +21,7 @@ add_library(rescue_scenario
   attacks.cpp
   attacked_system.cpp
   zda.cpp
+  warnings.cpp
   scale_scenario.cpp
 )
 target_link_libraries(rescue_scenario

@@ -1,6 +1,10 @@
 #pragma once
 // Internal pieces of the scenario loader (one per part of the file).
 #include <filesystem>
+#include <vector>
+
+#include "core/input_error.hpp"
+#include "detectors/spec.hpp"
 
 #include "events/spec.hpp"
 #include "experiments/scenario/input_files.hpp"
@@ -27,5 +31,11 @@ void read_network(const JsonReader& r, const InputFiles& files, events::Simulati
 std::vector<events::AttackSpec> read_attacks(const JsonReader& r, const InputFiles& files,
                                              const events::SimulationSpec& spec,
                                              std::vector<ZdaUse>* zda, double* segments);
+
+// The warnings of a scenario read from `scenario` (its top level) into `spec` and
+// `detector` (warnings.cpp; docs/scenario.md, "Warnings").
+std::vector<core::InputWarning> scenario_warnings(const JsonReader& scenario,
+                                                  const events::SimulationSpec& spec,
+                                                  const detectors::DetectorSpec& detector);
 
 }  // namespace rescue::experiments::detail

@@ -252,6 +252,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
             "fastest rate of the dynamics (attack signal frequencies, feedback gains, alpha) is "
             "too "
             "large; shorten the horizon or slow the signals");
+  sc.warnings = detail::scenario_warnings(r, *spec, sc.detector);
   sc.simulation = std::move(spec);
   sc.sha256 = sha256_hex(j.dump());
   return sc;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.hpp"
 #include "core/parameters.hpp"
 #include "detectors/spec.hpp"
 #include "events/spec.hpp"
@@ -34,6 +35,8 @@ struct Scenario {
   // The files it names (graph files of modes, samples of attacks), absolute and
   // normalised, in order of appearance: a campaign's identity covers their contents.
   std::vector<std::string> input_files;
+  // Valid but suspicious values (docs/scenario.md, "Warnings"), for the front end to show.
+  std::vector<core::InputWarning> warnings;
 
   std::vector<int> adversaries() const;  // ascending agent ids with an attack
 };

@@ -18,7 +18,7 @@ failure raises rescue.RunError. Long calls release the GIL (Python threads run
 simulations in parallel) and stop on Ctrl-C (KeyboardInterrupt).
 """
 from . import _core
-from .errors import InputError, RunError
+from .errors import InputError, RunError, ScenarioWarning
 from .scenario import Scenario
 from .participants import Detector, Protocol
 from .runs import RunResult, run
@@ -27,7 +27,7 @@ from . import graph, campaign
 
 __version__ = _core.version
 __all__ = ["Scenario", "run", "RunResult", "Protocol", "Detector", "pe", "PeResult", "check", "graph",
-           "campaign", "plot", "InputError", "RunError"]
+           "campaign", "plot", "InputError", "RunError", "ScenarioWarning"]
 
 
 def __getattr__(name):

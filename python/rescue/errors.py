@@ -23,6 +23,21 @@ class InputError(ValueError):
         self.expected = expected
 
 
+class ScenarioWarning(UserWarning):
+    """Valid but suspicious input (docs/scenario.md, "Warnings"): a dwell or period longer
+    than the horizon, an attack that never starts, a threshold within the noise. The
+    scenario loads and runs as given. The text is the command line's line after
+    "warning: "; the attributes give its parts: ``file``, ``path`` (the JSON path) and
+    ``message`` (what and why).
+    """
+
+    def __init__(self, text: str, file: str = "", path: str = "", message: str = ""):
+        super().__init__(text)
+        self.file = file
+        self.path = path
+        self.message = message
+
+
 class RunError(RuntimeError):
     """The run failed numerically (a non-finite state): the message names the time and the
     last event. The command line's exit status 1."""

@@ -11,7 +11,7 @@ import os
 from typing import Any, Mapping, Optional, Sequence, Union
 
 from . import _core
-from .errors import input_error, number
+from .errors import ScenarioWarning, input_error, number
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -38,6 +38,7 @@ class Scenario:
         against the file's directory."""
         path = os.fspath(path)
         loaded = _core.load_scenario(path)
+        _warn_about(loaded)
         return cls(loaded, json.loads(loaded.source_json()), os.path.abspath(os.path.dirname(path) or "."))
 
     @classmethod
@@ -49,7 +50,9 @@ class Scenario:
             raise input_error(file, "(top level)", f"expected an object (a dict), got {type(d).__name__}")
         text = _json_text(d, file)
         base_dir = os.path.abspath(os.fspath(base_dir))
-        return cls(_core.scenario_from_text(text, str(file), base_dir), json.loads(text), base_dir)
+        loaded = _core.scenario_from_text(text, str(file), base_dir)
+        _warn_about(loaded)
+        return cls(loaded, json.loads(text), base_dir)
 
     @classmethod
     def from_networkx(cls, graphs, *, position: Sequence[float], velocity: Optional[Sequence[float]] = None,
@@ -196,6 +199,15 @@ def _input_hashes(loaded) -> tuple:
             raise input_error(path, "", f"cannot read: {e.strerror}") from None
         out.append((path, h.hexdigest()))
     return tuple(out)
+
+
+def _warn_about(loaded: "_core.LoadedScenario") -> None:
+    """Each warning of a scenario just loaded as a rescue.ScenarioWarning, attributed to
+    the caller of Scenario.load or Scenario.from_dict."""
+    import warnings
+
+    for file, path, message, text in loaded.warnings:
+        warnings.warn(ScenarioWarning(text, file, path, message), stacklevel=3)
 
 
 def as_scenario(scenario: Union[Scenario, PathLike, Mapping[str, Any]]) -> Scenario:

@@ -127,6 +127,13 @@ void bind_runs(py::module_& m) {
       .def_property_readonly("adversaries", &Scenario::adversaries)
       .def_property_readonly("observers", [](const Scenario& s) { return s.detector.observers(); })
       .def_property_readonly("input_files", [](const Scenario& s) { return s.input_files; })
+      .def_property_readonly(
+          "warnings",  // (file, path, message, the one line) of each
+          [](const Scenario& s) {
+            std::vector<std::tuple<std::string, std::string, std::string, std::string>> out;
+            for (const auto& w : s.warnings) out.emplace_back(w.file, w.where, w.message, w.what());
+            return out;
+          })
       .def("source_json", [](const Scenario& s) { return s.source.dump(); });
   m.def(
       "load_scenario",
