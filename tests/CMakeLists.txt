@@ -104,3 +104,8 @@ add_dependencies(warnings_tests rescue)
 rescue_test(suggestions_tests suggestions_test.cpp)
 target_link_libraries(suggestions_tests PRIVATE rescue_scenario)
 add_dependencies(suggestions_tests rescue)
+
+# Seeds written as JSON strings, read in either form.
+rescue_test(seeds_tests seeds_test.cpp)
+target_link_libraries(seeds_tests PRIVATE rescue_scenario)
+add_dependencies(seeds_tests rescue)

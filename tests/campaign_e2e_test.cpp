@@ -292,7 +292,7 @@ TEST_F(SmallCampaign, ShownScenarioRerunsToTheRowsFingerprint) {
         run_rescue("campaign show " + (dir() / "jobs1").string() + " --run " + std::to_string(run));
     ASSERT_EQ(shown.status, 0) << shown.err;
     const json scenario = json::parse(shown.out);
-    EXPECT_EQ(std::to_string(scenario["seed"].get<std::uint64_t>()), column(rows, run, "seed"));
+    EXPECT_EQ(scenario["seed"].get<std::string>(), column(rows, run, "seed"));
     EXPECT_TRUE(scenario["network"]["dos"].contains("bernoulli"));
     const auto file = dir() / ("run-" + std::to_string(run) + ".json");
     std::ofstream(file) << shown.out;

@@ -310,7 +310,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path) {
   c.name = r.at("name").string();
   if (auto d = r.find("description")) d->string();
   c.repetitions = static_cast<int>(r.at("repetitions").integer(1, kMaxRepetitions));
-  c.seed = r.at("seed").unsigned_integer();
+  c.seed = r.at("seed").seed();
 
   const JsonReader scenario = r.at("scenario");
   if (!scenario.json().is_object() && !scenario.json().is_string())

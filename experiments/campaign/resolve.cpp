@@ -85,7 +85,7 @@ ResolvedRun resolve_with(const Campaign& c, std::size_t run, bool placed) {
   r.scenario = c.base;
   try {
     for (const auto& axis : c.sweep) axis.path.find(r.scenario) = r.values[axis.path.text()];
-    r.scenario["seed"] = r.seed;
+    r.scenario["seed"] = std::to_string(r.seed);  // a string: jq keeps it whole
     for (std::size_t k = 0; k < c.randomize.size(); ++k) {
       core::RandomStream random(
           r.seed, {static_cast<std::uint64_t>(core::Stream::campaign), kRandomize, k});

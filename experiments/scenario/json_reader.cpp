@@ -1,6 +1,7 @@
 #include "experiments/scenario/json_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -287,9 +288,22 @@ std::int64_t JsonReader::integer(std::int64_t lo, std::int64_t hi) const {
   return x;
 }
 
-std::uint64_t JsonReader::unsigned_integer() const {
+std::uint64_t JsonReader::seed() const {
+  const char* expected =
+      "expected a non-negative integer (at most 18446744073709551615), or a string of its "
+      "decimal digits";
+  if (v_->is_string()) {
+    const std::string& text = v_->get_ref<const std::string&>();
+    std::uint64_t value = 0;
+    const bool digits =
+        !text.empty() && (text.size() == 1 || text[0] != '0') &&
+        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (!digits || ec != std::errc() || end != text.data() + text.size()) fail(expected + got());
+    return value;
+  }
   if (!v_->is_number_integer() || (!v_->is_number_unsigned() && v_->get<std::int64_t>() < 0))
-    fail("expected a non-negative integer" + got());
+    fail(expected + got());
   return v_->get<std::uint64_t>();
 }
 

@@ -49,7 +49,9 @@ class JsonReader {
   double number(double lo, double hi) const;  // closed range
   double positive(double hi) const;           // (0, hi]
   std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
-  std::uint64_t unsigned_integer() const;
+  // A seed, 0 to 2^64 - 1: a JSON integer, or a string of its decimal digits (as seeds are
+  // written, so that readers that hold numbers as doubles, jq, keep them whole).
+  std::uint64_t seed() const;
   std::string string() const;
   std::string one_of(std::initializer_list<const char*> choices) const;
   std::string one_of(const std::vector<std::string>& choices) const;

@@ -110,7 +110,7 @@ core::EdgeList generate_mode(const JsonReader& g, const events::SimulationSpec& 
              " in the modes before it, more than the limit of " + std::to_string(kMaxTotalLinks) +
              " links over all modes");
   };
-  if (g.has("seed")) seed = g.at("seed").unsigned_integer();
+  if (g.has("seed")) seed = g.at("seed").seed();
   try {
     if (kind == "erdos_renyi") {
       only({"kind", "p", "seed"});

@@ -47,7 +47,7 @@ std::vector<double> read_points(const JsonReader& r, int n, int d) {
 std::vector<double> generated_points(const JsonReader& r, int n, int d, std::uint64_t seed) {
   r.allow_only({"generate", "seed"});
   r.at("generate").one_of({"unit_cube"});
-  if (auto s = r.find("seed")) seed = s->unsigned_integer();
+  if (auto s = r.find("seed")) seed = s->seed();
   core::RandomStream rng(seed, {static_cast<std::uint64_t>(core::Stream::placement)});
   std::vector<double> v(static_cast<std::size_t>(n) * d);
   for (int i = 0; i < n; ++i)
@@ -194,7 +194,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   auto spec = std::make_shared<events::SimulationSpec>();
   const double horizon = r.at("horizon").positive(kMaxHorizon);
   spec->horizon = detail::grid_time(r.at("horizon"), horizon);
-  if (auto s = r.find("seed")) spec->seed = s->unsigned_integer();
+  if (auto s = r.find("seed")) spec->seed = s->seed();
 
   const JsonReader agents = r.at("agents");
   agents.allow_only({"count", "dimension", "position", "velocity", "formation"});
