@@ -203,11 +203,16 @@ def _input_hashes(loaded) -> tuple:
 
 def _warn_about(loaded: "_core.LoadedScenario") -> None:
     """Each warning of a scenario just loaded as a rescue.ScenarioWarning, attributed to
-    the caller of Scenario.load or Scenario.from_dict."""
+    the first caller outside the package (the user's Scenario.load or rescue.run line)."""
+    import sys
     import warnings
 
+    package = os.path.dirname(os.path.abspath(__file__))
+    level, frame = 2, sys._getframe(1)
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(package + os.sep):
+        level, frame = level + 1, frame.f_back
     for file, path, message, text in loaded.warnings:
-        warnings.warn(ScenarioWarning(text, file, path, message), stacklevel=3)
+        warnings.warn(ScenarioWarning(text, file, path, message), stacklevel=level)
 
 
 def as_scenario(scenario: Union[Scenario, PathLike, Mapping[str, Any]]) -> Scenario:

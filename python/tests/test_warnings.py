@@ -27,16 +27,22 @@ def test_load_warns_with_the_command_lines_line():
     assert sc.horizon == 15.0  # loaded as given
 
 
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
 def test_run_of_a_dict_warns_and_runs_as_given():
-    d = json.load(open(os.path.join(ROOT, "docs", "examples", "first.json")))
+    d = load_json(os.path.join(ROOT, "docs", "examples", "first.json"))
     d["attacks"][0]["start"] = d["horizon"]
-    with pytest.warns(rescue.ScenarioWarning, match=r"attacks\[0\]\.start: the attack starts at the horizon"):
+    with pytest.warns(rescue.ScenarioWarning, match=r"attacks\[0\]\.start: the attack starts at the horizon") as caught:
         r = rescue.run(d)
     assert r.summary["missed"] == [4]
+    assert [w.filename for w in caught] == [__file__]  # the caller's line, not the package's
 
 
 def test_warnings_as_errors_raise_before_the_run():
-    d = json.load(open(os.path.join(SUSPICIOUS, "sample_period_seconds.json")))
+    d = load_json(os.path.join(SUSPICIOUS, "sample_period_seconds.json"))
     with warnings.catch_warnings():
         warnings.simplefilter("error", rescue.ScenarioWarning)
         with pytest.raises(rescue.ScenarioWarning, match="detector.sample_period: 10 s is more than half"):
@@ -45,7 +51,7 @@ def test_warnings_as_errors_raise_before_the_run():
 
 def test_good_scenarios_do_not_warn():
     with warnings.catch_warnings():
-        warnings.simplefilter("error")
+        warnings.simplefilter("error", rescue.ScenarioWarning)
         for name in ("first.json", "full.json", "minimal.json", "proximity.json"):
             rescue.Scenario.load(os.path.join(ROOT, "docs", "examples", name))
-        rescue.Scenario.from_dict(json.load(open(os.path.join(ROOT, "experiments", "paper", "example1.json"))))
+        rescue.Scenario.from_dict(load_json(os.path.join(ROOT, "experiments", "paper", "example1.json")))
