@@ -3,7 +3,9 @@
 // than seconds. Each names the value's JSON path and what the run will do with it.
 #include <algorithm>
 #include <cstdio>
-#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "detectors/kinds.hpp"
 #include "experiments/scenario/parts.hpp"
@@ -128,7 +130,10 @@ void threshold_within_noise(const JsonReader& detector, const DefenceValues& val
                 "exceeds it at every residual test with probability at least 0.32, so false "
                 "alarms are certain",
                 level, detector.path().c_str(), values.noise_key.c_str(), values.noise_std);
-  warn(out, detector.at(values.threshold_key.c_str()).at(constant ? "value" : "floor"), text);
+  // Named at its key also when the threshold is a default.
+  out.push_back({detector.file(),
+                 detector.path() + "." + values.threshold_key + (constant ? ".value" : ".floor"),
+                 text});
 }
 
 void defence_warnings(const JsonReader& scenario, const events::SimulationSpec& spec,
