@@ -99,3 +99,18 @@ if(RESCUE_HAVE_MPI AND RESCUE_MPIEXEC)
 else()
   target_compile_definitions(campaign_checks_tests PRIVATE RESCUE_MPIEXEC="")
 endif()
+
+# Warnings about suspicious input (tests/suspicious_inputs/), the CLI and the loaders.
+rescue_test(warnings_tests warnings_test.cpp)
+target_link_libraries(warnings_tests PRIVATE rescue_campaign)
+add_dependencies(warnings_tests rescue)
+
+# "did you mean": misspelt subcommands and JSON keys.
+rescue_test(suggestions_tests suggestions_test.cpp)
+target_link_libraries(suggestions_tests PRIVATE rescue_scenario)
+add_dependencies(suggestions_tests rescue)
+
+# Seeds written as JSON strings, read in either form.
+rescue_test(seeds_tests seeds_test.cpp)
+target_link_libraries(seeds_tests PRIVATE rescue_scenario)
+add_dependencies(seeds_tests rescue)
