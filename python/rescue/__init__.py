@@ -21,13 +21,13 @@ from . import _core
 from .errors import InputError, RunError, ScenarioWarning
 from .scenario import Scenario
 from .participants import Detector, Protocol
-from .runs import RunResult, run
+from .runs import RunResult, metrics, run
 from .analysis import PeResult, check, pe
 from . import graph, campaign, examples
 
 __version__ = _core.version
 __all__ = ["Scenario", "run", "RunResult", "Protocol", "Detector", "pe", "PeResult", "check", "graph",
-           "campaign", "examples", "plot", "InputError", "RunError", "ScenarioWarning"]
+           "campaign", "examples", "metrics", "plot", "InputError", "RunError", "ScenarioWarning"]
 
 
 def __getattr__(name):

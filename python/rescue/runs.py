@@ -35,13 +35,16 @@ class RunResult:
         DataFrames of the summary's detections (time, crossing_time, detector, suspect)
         and isolated links (time, i, j);
     fingerprint
-        SHA-256 of the applied event sequence: equal fingerprints, equal runs.
+        SHA-256 of the applied event sequence: equal fingerprints, equal runs;
+    metrics
+        the run's per-run metrics, as a campaign's results.csv has them (:func:`metrics`).
     """
 
     def __init__(self, scenario: Scenario, raw: dict):
         self.scenario = scenario
         self._raw = raw
         self.summary: dict = json.loads(raw["summary"])
+        self.metrics: dict = json.loads(raw["metrics"])
         self._samples = raw.get("samples")
         self._residuals = raw.get("residuals")
         for a in [self._samples] + list((self._residuals or {}).values()):
@@ -197,3 +200,28 @@ def run(scenario: Union[Scenario, PathLike, Mapping[str, Any]], *, samples: Opti
     raw = _core.run(sc._loaded, sample_dt, residuals, agents, trace, threads, propagation, protocol,
                     detector, isolate)
     return RunResult(sc, raw)
+
+
+def metrics(result) -> dict:
+    """The per-run metrics of docs/campaign.md (results.csv's columns: detected_pairs,
+    early_detections, false_alarms, detection_rate, false_alarm_rate_with_early,
+    mean_time_to_detection, isolation_correct, cooperative_consensus_error, detects, ...)
+    of a :class:`RunResult`, or of a row of a campaign's ``results`` (a dict or a pandas
+    Series): one definition, computed by the same code as a campaign's. A metric that does
+    not apply (the detection rate of a defence that tests for nothing) is None."""
+    names = _core.metric_names()
+    if isinstance(result, RunResult):
+        return dict(result.metrics)
+    if isinstance(result, (Mapping, pd.Series)):
+        missing = [n for n in names if n not in result]
+        if missing:
+            raise input_error("rescue.metrics", "result", "expected a RunResult or a row of a campaign's results "
+                              f"(lacks {', '.join(missing)})")
+        out = {}
+        for n in names:
+            v = result[n]
+            out[n] = None if (isinstance(v, float) and np.isnan(v)) or v is pd.NA else v
+        return out
+    raise input_error("rescue.metrics", "result",
+                      f"expected a RunResult or a row of a campaign's results, got {type(result).__name__}")
+

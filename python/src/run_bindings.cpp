@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "experiments/campaign/record.hpp"
+#include "experiments/run/resolution.hpp"
 #include "core/parallel.hpp"
 #include "detectors/observer_parameters.hpp"
 #include "experiments/run/run.hpp"
@@ -80,15 +82,20 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
   }
   if (trace) options.trace = &trace_text;
   double call_s = 0;
+  std::string metrics;
   const std::string summary = without_gil([&](SignalPoll& poll) {
     options.interruption_point = [&poll] { poll(); };
     const auto start = std::chrono::steady_clock::now();
-    auto j = experiments::run_scenario(*sc, options);
+    const experiments::RunSummary typed = experiments::run(experiments::resolve(*sc), options);
+    auto j = experiments::summary_json(typed);
     call_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The campaign's per-run metrics, from the same typed summary (experiments/campaign/record.hpp).
+    metrics = experiments::metrics_to_json(experiments::run_metrics(typed, *sc)).dump();
     return j.dump();
   });
   py::dict out;
   out["summary"] = summary;
+  out["metrics"] = metrics;
   // The whole run_scenario call, as the command line makes it (its summary's wall_time_s
   // stops before the run's state is freed): bench/python/python_bench.py's baseline.
   out["run_scenario_s"] = call_s;
@@ -172,6 +179,7 @@ void bind_runs(py::module_& m) {
         py::arg("residual_agents"), py::arg("trace"), py::arg("threads"), py::arg("propagation"),
         py::arg("protocol") = py::none(), py::arg("detector") = py::none(),
         py::arg("isolate") = true);
+  m.def("metric_names", &experiments::metric_names);
 }
 
 }  // namespace rescue::python
