@@ -32,7 +32,8 @@ ordered_json paired_campaign(bool paired) {
 }
 
 std::vector<std::vector<std::string>> run_campaign(const ordered_json& campaign,
-                                                   const std::string& name, json* summary) {
+                                                   const std::string& name, json* summary,
+                                                   fs::path* out = nullptr) {
   const fs::path dir = scratch("campaign_paired_" + name);
   const fs::path file = dir / "campaign.json";
   std::ofstream(file) << campaign.dump(1);
@@ -40,6 +41,7 @@ std::vector<std::vector<std::string>> run_campaign(const ordered_json& campaign,
                             " --jobs 2 --quiet");
   EXPECT_EQ(r.status, 0) << r.err;
   *summary = read_json((dir / "out" / "summary.json").string());
+  if (out) *out = dir / "out";
   return csv_rows(dir / "out" / "results.csv");
 }
 
@@ -131,4 +133,51 @@ TEST(PairedCampaign, TheSummaryHoldsThePairedDifferencesOfResultsCsv) {
       EXPECT_FALSE(rate.contains("applicable"));
     }
   }
+}
+
+// The per-run rates of results.csv follow their definitions (docs/campaign.md), and are
+// empty for a defence that tests for nothing.
+TEST(PairedCampaign, PerRunRatesFollowTheirDefinitionsAndApplyOnlyToDetectors) {
+  json summary;
+  const auto rows = run_campaign(paired_campaign(true), "rates", &summary);
+  for (std::size_t run = 0; run + 1 < rows.size(); ++run) {
+    SCOPED_TRACE("run " + std::to_string(run));
+    const auto number = [&](const char* name) { return std::stod(column(rows, run, name)); };
+    if (column(rows, run, "detector").find("two_hop") == std::string::npos) {
+      EXPECT_EQ(column(rows, run, "detects"), "0");
+      for (const char* empty :
+           {"detection_rate", "false_alarm_rate_with_early", "isolation_correct"})
+        EXPECT_EQ(column(rows, run, empty), "") << empty;
+      continue;
+    }
+    EXPECT_EQ(column(rows, run, "detects"), "1");
+    EXPECT_DOUBLE_EQ(number("detection_rate"), number("detected_pairs") / number("true_pairs"));
+    EXPECT_DOUBLE_EQ(number("false_alarm_rate_with_early"),
+                     (number("false_alarms") + number("early_detections")) /
+                         (2 * number("cooperative_links") + number("pre_attack_links")));
+    EXPECT_EQ(number("isolation_correct"),
+              number("missed") == 0 && number("false_alarms") == 0 ? 1.0 : 0.0);
+  }
+}
+
+// `rescue campaign plot` over the swept defences draws the comparison (tools/plot), with
+// names from --labels; labels that are no JSON object are one line and exit 2.
+TEST(PairedCampaign, TheComparisonFigureIsDrawnAndBadLabelsRefused) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no matplotlib for /usr/bin/python3";
+  json summary;
+  fs::path out;
+  (void)run_campaign(paired_campaign(true), "plot", &summary, &out);
+  const std::string labels = source_dir() + "/experiments/compare/labels.json";
+  const auto r =
+      run_rescue("campaign plot " + out.string() +
+                 " --x detector --y detection_rate,cooperative_consensus_error --labels " + labels +
+                 " -o " + (out / "cmp").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(fs::file_size(out / "cmp.png"), 1000u);
+  const auto bad = run_rescue("campaign plot " + out.string() +
+                              " --x detector --y detection_rate --labels '[1]'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_NE(bad.err.find("expected a JSON object"), std::string::npos) << bad.err;
 }

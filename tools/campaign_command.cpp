@@ -77,7 +77,7 @@ void status(const std::string& dir) {
 }
 
 struct PlotArgs {
-  std::string dir, x, y, output;
+  std::string dir, x, y, output, labels;
   bool roc = false;
 };
 
@@ -95,6 +95,7 @@ void plot(const PlotArgs& a) {
   std::vector<std::string> args = {python, RESCUE_PLOT_SCRIPT, "campaign", a.dir, "--x", a.x};
   if (!a.y.empty()) args.insert(args.end(), {"--y", a.y});
   if (!a.output.empty()) args.insert(args.end(), {"-o", a.output});
+  if (!a.labels.empty()) args.insert(args.end(), {"--labels", a.labels});
   if (a.roc) args.push_back("--roc");
   std::vector<char*> argv;
   for (auto& s : args) argv.push_back(s.data());
@@ -155,8 +156,10 @@ void add_campaign_commands(CLI::App& app) {
   auto* p = campaign->add_subcommand(
       "plot",
       "Plot a metric of DIR/summary.json (mean and 95% interval) against a swept value, one "
-      "line per value of the other swept paths; or, with --roc, the ROC curve of a threshold "
-      "sweep and the time-to-detection distribution. Writes FILE.png and FILE.pdf.");
+      "line per value of the other swept paths; over methods (a swept detector, or several "
+      "metrics), the comparison figure: a panel per metric, n/a where one does not apply, "
+      "and the paired differences of a paired campaign; or, with --roc, the ROC curve of a "
+      "threshold sweep and the time-to-detection distribution. Writes FILE.png and FILE.pdf.");
   p->add_option("dir", plot_args->dir, "Campaign output directory")->required();
   p->add_option("--x", plot_args->x, "Swept path on the x axis (e.g. network.dos.bernoulli.p)")
       ->required();
@@ -164,7 +167,10 @@ void add_campaign_commands(CLI::App& app) {
                 "Metric of summary.json, e.g. detection_rate, false_alarm_rate, "
                 "mean_time_to_detection, cooperative_consensus_error, or with \"checks\" "
                 "check:LABEL (the rate at which a theorem check holds), e.g. "
-                "check:prop:graph_bounds");
+                "check:prop:graph_bounds; several separated by commas");
+  p->add_option("--labels", plot_args->labels,
+                "Names of the values at --x: a JSON object {\"value\": \"name\"}, or a file "
+                "holding one (e.g. experiments/compare/labels.json)");
   p->add_option("-o,--output", plot_args->output, "Output file stem (default DIR/<metric>)");
   p->add_flag("--roc", plot_args->roc, "ROC curve over the threshold swept at --x");
   p->callback([plot_args] { plot(*plot_args); });

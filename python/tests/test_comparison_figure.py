@@ -80,3 +80,15 @@ def test_labels_name_the_methods_and_tools_plot_draws_the_same(comparison, tmp_p
                           "detector", "--y", "detection_rate", "--labels", "[1]", "-o", str(tmp_path / "x")],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "expected a JSON object" in bad.stderr
+
+
+def test_a_numeric_sweep_names_the_other_values_shortly_beside_the_data(comparison):
+    fig = rescue.plot.campaign(comparison, "placement.F", "cooperative_consensus_error")
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "detector = two_hop", "detector = dp_msr F=1", "detector = dp_msr F=2", "detector = none"]
+    assert ax.get_yscale() == "log"
+    assert list(ax.get_xticks()) == [1, 2]
+    fig.canvas.draw()
+    assert ax.get_legend().get_window_extent().x0 >= ax.get_window_extent().x1
+    plt.close(fig)

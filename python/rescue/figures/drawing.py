@@ -12,6 +12,7 @@ import textwrap
 import matplotlib.pyplot as plt
 
 from .colours import adversary_dash, agent_colours
+from .comparison import short_labels
 from .model import PlotError, default_instants, event_log, frame_indices, in_dos, isolations, links_at, positions_at
 
 
@@ -343,11 +344,16 @@ def _groups(summary, x):
     for p in summary["points"]:
         groups.setdefault(tuple(_key(p["values"][o]) for o in others), []).append(p)
     numeric = all(isinstance(p["values"][x], (int, float)) for p in summary["points"])
+    # Short names of the other paths' values ("dp_msr F=1" for a defence object).
+    names = {}
+    for o in others:
+        values = list({_key(p["values"][o]): p["values"][o] for p in summary["points"]}.values())
+        names[o] = dict(zip((_key(v) for v in values), short_labels(values)))
     out = []
     for points in groups.values():
         if numeric:
             points.sort(key=lambda p: p["values"][x])
-        out.append((", ".join(f"{o} = {_label(points[0]['values'][o])}" for o in others), points))
+        out.append((", ".join(f"{o} = {names[o][_key(points[0]['values'][o])]}" for o in others), points))
     return out, numeric
 
 def _errors(metrics):
@@ -362,23 +368,33 @@ def metric_figure(summary, x, y):
     groups, numeric = _groups(summary, x)
     categories = [] if numeric else list(dict.fromkeys(_key(p["values"][x]) for p in summary["points"]))
     fig, ax = plt.subplots(figsize=(6.5, 4.0))
+    drawn = []
     for label, points in groups:
         xs = [p["values"][x] if numeric else categories.index(_key(p["values"][x])) for p in points]
         pts = [(xv, p["metrics"][y]) for xv, p in zip(xs, points) if p["metrics"][y]["mean"] is not None]
+        for xv, p in zip(xs, points):
+            if p["metrics"][y].get("applicable") is False:  # a defence that tests for nothing
+                ax.text(xv, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center", fontsize=7, color="0.4")
         if pts:
             ax.errorbar([a for a, _ in pts], [m["mean"] for _, m in pts], yerr=_errors([m for _, m in pts]),
                         marker="o", ms=4, capsize=3, lw=1.2, label=label or None)
+            drawn += [m["mean"] for _, m in pts]
+    positive = [v for v in drawn if v > 0]
+    if len(positive) >= 2 and len(positive) == len(drawn) and max(positive) / min(positive) > 100:
+        ax.set_yscale("log")  # values over decades
     if not numeric:
-        ax.set_xticks(range(len(categories)), [_label(json.loads(c)) for c in categories], rotation=20)
+        ax.set_xticks(range(len(categories)), short_labels([json.loads(c) for c in categories]), rotation=20)
+    elif all(isinstance(p["values"][x], int) for p in summary["points"]):
+        ax.set_xticks(sorted({p["values"][x] for p in summary["points"]}))  # counts: whole ticks
     interval = summary["points"][0]["metrics"][y]["interval"]
     interval = {"wilson": "Wilson", "student_t": "Student t"}.get(interval, interval)
     ax.set_xlabel(x)
     ax.set_ylabel(f"{y}\n(mean, 95% {interval} interval)")
     ax.set_title(f"{summary['campaign']}: {summary['finished']} runs", fontsize=10)
     if any(label for label, _ in groups):
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)  # beside the data
     ax.grid(alpha=0.3)
-    return fig
+    return fig  # saved with bbox_inches="tight": the legend beside the axes is kept
 
 def roc_figure(summary, rows, x):
     """The ROC curve over the threshold swept at x (detection rate against false-alarm rate,
@@ -410,7 +426,7 @@ def roc_figure(summary, rows, x):
     roc.set_title(f"ROC over {x} (95% Wilson intervals)", fontsize=9)
     roc.grid(alpha=0.3)
     if any(label for label, _ in groups):
-        roc.legend(fontsize=7)
+        roc.legend(fontsize=7, loc="lower right")
     times = {}
     for row in rows:
         value = row["mean_time_to_detection"]
