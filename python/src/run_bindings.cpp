@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
-#include "experiments/campaign/record.hpp"
-#include "experiments/run/resolution.hpp"
 #include "core/parallel.hpp"
 #include "detectors/observer_parameters.hpp"
+#include "experiments/campaign/record.hpp"
+#include "experiments/run/resolution.hpp"
 #include "experiments/run/run.hpp"
 #include "experiments/scenario/json_path.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -89,7 +89,8 @@ py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,
     const experiments::RunSummary typed = experiments::run(experiments::resolve(*sc), options);
     auto j = experiments::summary_json(typed);
     call_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The campaign's per-run metrics, from the same typed summary (experiments/campaign/record.hpp).
+    // The campaign's per-run metrics, from the same typed summary
+    // (experiments/campaign/record.hpp).
     metrics = experiments::metrics_to_json(experiments::run_metrics(typed, *sc)).dump();
     return j.dump();
   });

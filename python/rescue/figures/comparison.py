@@ -44,8 +44,23 @@ def _short(x):
     return text if len(text) <= 12 else text[:9] + "..."
 
 
-def _key(value):
+def value_key(value):
+    """A JSON value as a hashable key (objects with their keys sorted)."""
     return json.dumps(value, sort_keys=True)
+
+
+def check_campaign(summary, x, metrics=()):
+    """Refuses, as a PlotError, an x that is not swept, a summary without a finished point,
+    or a metric summary.json does not have."""
+    if x not in summary["sweep"]:
+        swept = ", ".join(summary["sweep"]) or "nothing"
+        raise PlotError(f"{x}: not a swept path of this campaign (swept: {swept})")
+    if not summary["points"]:
+        raise PlotError("summary.json holds no finished point")
+    known = summary["points"][0]["metrics"]
+    for m in metrics:
+        if m not in known:
+            raise PlotError(f"{m}: not a metric of summary.json (metrics: {', '.join(known)})")
 
 
 def _decades(values):
@@ -56,18 +71,12 @@ def _decades(values):
 def comparison_figure(summary, x, metrics, labels=None):
     """Each metric's mean and 95% interval for every value of the swept path `x`, grouped by
     the other swept values; "n/a" where a metric does not apply to a method."""
-    if x not in summary["sweep"]:
-        raise PlotError(f"{x}: not a swept path of this campaign (swept: {', '.join(summary['sweep']) or 'nothing'})")
-    if not summary["points"]:
-        raise PlotError("summary.json holds no finished point")
+    check_campaign(summary, x, metrics)
     known = summary["points"][0]["metrics"]
-    for m in metrics:
-        if m not in known:
-            raise PlotError(f"{m}: not a metric of summary.json (metrics: {', '.join(known)})")
-    methods = list({_key(p["values"][x]): p["values"][x] for p in summary["points"]}.values())
+    methods = list({value_key(p["values"][x]): p["values"][x] for p in summary["points"]}.values())
     names = short_labels(methods, labels)
     others = [s for s in summary["sweep"] if s != x]
-    groups = list(dict.fromkeys(tuple(_key(p["values"][o]) for o in others) for p in summary["points"]))
+    groups = list(dict.fromkeys(tuple(value_key(p["values"][o]) for o in others) for p in summary["points"]))
     group_names = [", ".join(f"{o} = {json.loads(g[k]) if not isinstance(json.loads(g[k]), (dict, list)) else g[k]}"
                              for k, o in enumerate(others)) for g in groups]
     paired = summary.get("paired") if summary.get("paired", {}).get("axes") == [x] else None
@@ -81,9 +90,9 @@ def comparison_figure(summary, x, metrics, labels=None):
         for g, group in enumerate(groups):
             offset = (g - (len(groups) - 1) / 2) * width
             for p in summary["points"]:
-                if tuple(_key(p["values"][o]) for o in others) != group:
+                if tuple(value_key(p["values"][o]) for o in others) != group:
                     continue
-                at = [_key(v) for v in methods].index(_key(p["values"][x]))
+                at = [value_key(v) for v in methods].index(value_key(p["values"][x]))
                 m = p["metrics"][metric]
                 if m.get("mean") is None:
                     ax.text(at + offset, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center",
@@ -113,7 +122,7 @@ def comparison_figure(summary, x, metrics, labels=None):
 def _paired_panel(ax, paired, x, metric, methods, names, groups, others, colours, width):
     """Each method's mean paired difference to the reference, per group, with its interval."""
     reference = paired["reference"][x]
-    ref_at = [_key(m) for m in methods].index(_key(reference))
+    ref_at = [value_key(m) for m in methods].index(value_key(reference))
     ax.text(ref_at, 0.5, "reference", transform=ax.get_xaxis_transform(), ha="center", va="center", fontsize=7,
             color="0.4", rotation=90)
     metric = PER_RUN.get(metric, metric)
@@ -123,9 +132,9 @@ def _paired_panel(ax, paired, x, metric, methods, names, groups, others, colours
         return
     values = []
     for c in paired["comparisons"]:
-        group = tuple(_key(c["cell"].get(o)) for o in others)
+        group = tuple(value_key(c["cell"].get(o)) for o in others)
         g = groups.index(group) if group in groups else 0
-        at = [_key(m) for m in methods].index(_key(c["values"][x]))
+        at = [value_key(m) for m in methods].index(value_key(c["values"][x]))
         d = c["differences"].get(metric)
         offset = (g - (len(groups) - 1) / 2) * width
         if not d or d.get("mean") is None:
@@ -149,6 +158,6 @@ def _paired_panel(ax, paired, x, metric, methods, names, groups, others, colours
         ax.set_ylim(lo * 2, hi * 2)
     ax.set_xticks(range(len(methods)), names, rotation=25, ha="right", fontsize=8)
     ax.set_xlim(-0.6, len(methods) - 0.4)
-    ref = names[[_key(m) for m in methods].index(_key(reference))]
+    ref = names[[value_key(m) for m in methods].index(value_key(reference))]
     ax.set_title(f"paired difference to {ref}\n(mean over replicates, 95% Student t)", fontsize=8)
     ax.grid(alpha=0.3, axis="y")

@@ -12,7 +12,7 @@ import textwrap
 import matplotlib.pyplot as plt
 
 from .colours import adversary_dash, agent_colours
-from .comparison import short_labels
+from .comparison import check_campaign as _check, short_labels, value_key
 from .model import PlotError, default_instants, event_log, frame_indices, in_dos, isolations, links_at, positions_at
 
 
@@ -320,40 +320,26 @@ def save_animation(animation, path, fps=20, dpi=100):
         raise
     return [path]
 
-def _key(value):
-    return json.dumps(value, sort_keys=True)
-
 def _label(value):
     return value if isinstance(value, str) else json.dumps(value)
-
-def _check(summary, x, metrics=()):
-    if x not in summary["sweep"]:
-        swept = ", ".join(summary["sweep"]) or "nothing"
-        raise PlotError(f"{x}: not a swept path of this campaign (swept: {swept})")
-    if not summary["points"]:
-        raise PlotError("summary.json holds no finished point")
-    known = summary["points"][0]["metrics"]
-    for m in metrics:
-        if m not in known:
-            raise PlotError(f"{m}: not a metric of summary.json (metrics: {', '.join(known)})")
 
 def _groups(summary, x):
     """Points grouped by the values of the other swept paths, each group sorted along x."""
     others = [p for p in summary["sweep"] if p != x]
     groups = {}
     for p in summary["points"]:
-        groups.setdefault(tuple(_key(p["values"][o]) for o in others), []).append(p)
+        groups.setdefault(tuple(value_key(p["values"][o]) for o in others), []).append(p)
     numeric = all(isinstance(p["values"][x], (int, float)) for p in summary["points"])
     # Short names of the other paths' values ("dp_msr F=1" for a defence object).
     names = {}
     for o in others:
-        values = list({_key(p["values"][o]): p["values"][o] for p in summary["points"]}.values())
-        names[o] = dict(zip((_key(v) for v in values), short_labels(values)))
+        values = list({value_key(p["values"][o]): p["values"][o] for p in summary["points"]}.values())
+        names[o] = dict(zip((value_key(v) for v in values), short_labels(values)))
     out = []
     for points in groups.values():
         if numeric:
             points.sort(key=lambda p: p["values"][x])
-        out.append((", ".join(f"{o} = {names[o][_key(points[0]['values'][o])]}" for o in others), points))
+        out.append((", ".join(f"{o} = {names[o][value_key(points[0]['values'][o])]}" for o in others), points))
     return out, numeric
 
 def _errors(metrics):
@@ -366,11 +352,11 @@ def metric_figure(summary, x, y):
     the other swept paths."""
     _check(summary, x, [y])
     groups, numeric = _groups(summary, x)
-    categories = [] if numeric else list(dict.fromkeys(_key(p["values"][x]) for p in summary["points"]))
+    categories = [] if numeric else list(dict.fromkeys(value_key(p["values"][x]) for p in summary["points"]))
     fig, ax = plt.subplots(figsize=(6.5, 4.0))
     drawn = []
     for label, points in groups:
-        xs = [p["values"][x] if numeric else categories.index(_key(p["values"][x])) for p in points]
+        xs = [p["values"][x] if numeric else categories.index(value_key(p["values"][x])) for p in points]
         pts = [(xv, p["metrics"][y]) for xv, p in zip(xs, points) if p["metrics"][y]["mean"] is not None]
         for xv, p in zip(xs, points):
             if p["metrics"][y].get("applicable") is False:  # a defence that tests for nothing
@@ -433,10 +419,10 @@ def roc_figure(summary, rows, x):
         if row["error"] or value in ("", None) or (isinstance(value, float) and math.isnan(value)):
             continue
         x_value = row[x] if not isinstance(row[x], str) else json.loads(row[x])
-        times.setdefault(_key(x_value), []).append(float(value))
+        times.setdefault(value_key(x_value), []).append(float(value))
     points = sorted(summary["points"], key=lambda p: p["values"][x]) if numeric else summary["points"]
-    values = list({_key(p["values"][x]): p["values"][x] for p in points}.values())
-    shown = [(v, times[_key(v)]) for v in values if times.get(_key(v))]
+    values = list({value_key(p["values"][x]): p["values"][x] for p in points}.values())
+    shown = [(v, times[value_key(v)]) for v in values if times.get(value_key(v))]
     if shown:
         ttd.boxplot([d for _, d in shown], labels=[_label(v) for v, _ in shown], showmeans=True)
     ttd.set_xlabel(x)
