@@ -32,6 +32,10 @@ struct AttackInput {
   Exosystem exo;
   double kp = 0, kv = 0;
   std::vector<Eigen::VectorXd> axis_initial;
+  // The exosystem's start on each shadow column (events::SimulationSpec::shadows): the
+  // part of axis_initial that is linear in the state (a feedback law's anchor); empty:
+  // zero, the law being pure forcing.
+  std::vector<Eigen::VectorXd> shadow_initial;
   const Eigen::VectorXd& initial(int axis) const {
     return axis_initial.empty() ? exo.initial : axis_initial[axis];
   }

@@ -140,8 +140,8 @@ void ObserverDefence::network_changed(events::Context& c) {
     if (new_nodes) {
       // Re-initialise from the measurement: positions and own velocity, others 0.
       const int d = static_cast<int>(o.model.nodes.size());
-      std::vector<Eigen::VectorXd> axes(c.dimension());
-      for (int a = 0; a < c.dimension(); ++a) {
+      std::vector<Eigen::VectorXd> axes(c.state_axes());
+      for (int a = 0; a < c.state_axes(); ++a) {
         Eigen::VectorXd& x = axes[a] = Eigen::VectorXd::Zero(2 * d);
         for (int q = 0; q < d; ++q) x[q] = c.position(o.model.nodes[q], a);
         x[d] = c.velocity(o.agent, a);
@@ -355,6 +355,14 @@ void ObserverDefence::sample(events::Context& c) {
     for (int k = 1; k <= o.model.one_hop; ++k) {
       const int j = o.model.nodes[k];
       const double r = residuals_[first_residual_[q] + k - 1];
+      if (test_sink_) {
+        ResidualTest test{
+            .time = t, .detector = o.agent, .neighbour = j, .residual = r, .threshold = eps};
+        for (int a = 0; a < dims; ++a) test.axes.push_back(axis_residual(o, k, a));
+        for (int a = dims; a < c.state_axes(); ++a)
+          test.columns.push_back(c.position(j, a) - c.block_state(o.block, a)[k]);
+        test_sink_(test);
+      }
       if (sink_) sink_(t, o.agent, j, r, eps);
       if (!(std::abs(r) > eps)) continue;
       if (!detected_.insert({o.agent, j}).second) continue;

@@ -18,6 +18,19 @@ namespace rescue::detectors {
 // Receives every tested residual: (time, detector, neighbour, r, threshold).
 using ResidualSink = std::function<void(events::Time, int, int, double, double)>;
 
+// One residual test as `rescue reach` needs it (docs/reach.md): the tested residual's
+// axes and, per shadow column (events::SimulationSpec::shadows), that column's residual,
+// so the residual of every initial state is axes + columns * perturbation. The sink may
+// throw to stop the run before the test decides.
+struct ResidualTest {
+  events::Time time = 0;
+  int detector = 0, neighbour = 0;
+  double residual = 0, threshold = 0;  // as tested: |r| on a line, ||r|| in R^d
+  std::vector<double> axes;            // r_a, measurement noise included
+  std::vector<double> columns;         // one per shadow column, noise-free
+};
+using ResidualTestSink = std::function<void(const ResidualTest&)>;
+
 class ObserverDefence final : public Defence {
  public:
   ObserverDefence(const ObserverParameters& detector, Measured measured,
@@ -29,6 +42,7 @@ class ObserverDefence final : public Defence {
   const std::vector<Detection>& detections() const override { return detections_; }
   const std::vector<Isolation>& isolations() const override { return isolations_; }
   void set_residual_sink(ResidualSink sink) { sink_ = std::move(sink); }
+  void set_residual_test_sink(ResidualTestSink sink) { test_sink_ = std::move(sink); }
 
   // For tests and checks: the observers' current local models and last
   // re-initialisation times.
@@ -96,6 +110,7 @@ class ObserverDefence final : public Defence {
   std::vector<std::vector<int>> adjacency_;  // and its neighbour lists
   bool configured_ = false;
   ResidualSink sink_;
+  ResidualTestSink test_sink_;
   //@}
 
   /// @name Memo of what depends on the graph alone (no result depends on it)

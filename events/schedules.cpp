@@ -151,7 +151,7 @@ void PacketLossSchedule::slot_begins(Context& c) {
 
 void AttackSchedule::start(Context& c) {
   const auto& attacks = c.spec().attacks;
-  captured_position_.assign(attacks.size(), std::vector<double>(c.dimension(), 0.0));
+  captured_position_.assign(attacks.size(), std::vector<double>(c.state_axes(), 0.0));
   for (std::size_t k = 0; k < attacks.size(); ++k) {
     const AttackSpec& a = attacks[k];
     const int attack = static_cast<int>(k);
@@ -215,16 +215,18 @@ core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) co
                             {f.kp, pos},
                             {f.kv, vel},
                             {f.kp, core::exosystem_at(core::Signal{core::Polynomial{{0.0}}}, s)}});
-    for (std::size_t q = 0; q < a.direction.size(); ++q) {
+    for (std::size_t q = 0; q < captured_position_[k].size(); ++q) {
+      // A shadow column starts only the anchor, the part that is linear in the state.
+      const double u = q < a.direction.size() ? a.direction[q] : 0.0;
       Eigen::VectorXd x0(in.exo.dim());
-      x0 << a.direction[q] * ff.initial, a.direction[q] * pos.initial, a.direction[q] * vel.initial,
-          captured_position_[k][q];
-      in.axis_initial.push_back(std::move(x0));
+      x0 << u * ff.initial, u * pos.initial, u * vel.initial, captured_position_[k][q];
+      (q < a.direction.size() ? in.axis_initial : in.shadow_initial).push_back(std::move(x0));
     }
     return in;
   }
   if (a.laws.size() == 1) {
     in.exo = axis_exosystem(a.laws[0], captured_position_[k][0], s);
+    add_shadow_anchors(c, in, k, a.laws[0], 0, s);
     return in;
   }
   // In R^d: the axes' exosystems stacked, the output their sum; axis a starts its own
@@ -233,18 +235,40 @@ core::AttackInput AttackSchedule::input_at(const Context& c, int k, double s) co
   for (std::size_t q = 0; q < a.laws.size(); ++q)
     axes.emplace_back(1.0, axis_exosystem(a.laws[q], captured_position_[k][q], s));
   in.exo = core::weighted_sum(axes);
+  int first_feedback = -1, first_at = 0;
   for (int q = 0, at = 0; q < static_cast<int>(axes.size()); ++q) {
     const int d = axes[q].second.dim();
     in.axis_initial.push_back(Eigen::VectorXd::Zero(in.exo.dim()));
     in.axis_initial.back().segment(at, d) = axes[q].second.initial;
+    if (first_feedback < 0 && std::holds_alternative<Feedback>(a.laws[q])) {
+      first_feedback = q;
+      first_at = at;
+    }
     at += d;
   }
+  // Every axis's anchor enters its input as kp times itself (kp is shared): a shadow
+  // column's anchor goes in the first feedback law's block.
+  if (first_feedback >= 0) add_shadow_anchors(c, in, k, a.laws[first_feedback], first_at, s);
   return in;
+}
+
+// Shadow columns (SimulationSpec::shadows) start law q's block at offset `at` with their
+// own anchor and no forcing: the exosystem's start is affine in the anchor, so that part
+// is its start with the anchor less its start with 0. A signal has no anchor: nothing.
+void AttackSchedule::add_shadow_anchors(const Context& c, core::AttackInput& in, int k,
+                                        const AttackLaw& law, int at, double s) const {
+  if (!std::holds_alternative<Feedback>(law)) return;
+  const Eigen::VectorXd zero = axis_exosystem(law, 0.0, s).initial;
+  for (int col = c.dimension(); col < c.state_axes(); ++col) {
+    in.shadow_initial.push_back(Eigen::VectorXd::Zero(in.exo.dim()));
+    in.shadow_initial.back().segment(at, zero.size()) =
+        axis_exosystem(law, captured_position_[k][col], s).initial - zero;
+  }
 }
 
 void AttackSchedule::activate(Context& c, int attack) {
   const AttackSpec& a = c.spec().attacks[attack];
-  for (int axis = 0; axis < c.dimension(); ++axis)
+  for (int axis = 0; axis < c.state_axes(); ++axis)
     captured_position_[attack][axis] = c.position(a.agent, axis);
   c.set_attack(attack, input_at(c, attack, to_seconds(c.now() - a.start)));
   c.record({.time = c.now(),

@@ -67,7 +67,9 @@ class AttackSchedule final : public Participant {
   //@}
   core::AttackInput input_at(const Context&, int k, double s) const;
   core::Exosystem axis_exosystem(const AttackLaw& law, double anchor, double s) const;
-  std::vector<std::vector<double>> captured_position_;  // p~_i(start) per axis (feedback)
+  void add_shadow_anchors(const Context& c, core::AttackInput& in, int k, const AttackLaw& law,
+                          int at, double s) const;
+  std::vector<std::vector<double>> captured_position_;  // p~_i(start) per state axis (feedback)
 };
 
 // Calls the trace sink's sample() every `dt` (record phase) and once at the horizon.

@@ -38,7 +38,7 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec, core::ExecutionSett
       attacks_(spec_->attacks.size()),
       layout_(spec_->protocol, pointers(attacks_)) {
   const int n = spec_->agents();
-  state_.resize(spec_->dimension);
+  state_.resize(spec_->dimension + spec_->shadows.size());
   for (int a = 0; a < spec_->dimension; ++a) {
     Eigen::VectorXd& plant = state_[a].plant;
     plant = Eigen::VectorXd::Zero(layout_.dim());
@@ -47,6 +47,11 @@ Context::Context(std::shared_ptr<const SimulationSpec> spec, core::ExecutionSett
       plant[layout_.position(i)] = spec_->position[at] - spec_->formation[at];
       plant[layout_.velocity(i)] = spec_->velocity[at];
     }
+  }
+  for (std::size_t k = 0; k < spec_->shadows.size(); ++k) {
+    Eigen::VectorXd& plant = state_[spec_->dimension + k].plant;
+    plant = Eigen::VectorXd::Zero(layout_.dim());
+    plant[spec_->shadows[k]] = 1;
   }
   digest_ = std::shared_ptr<void>(EVP_MD_CTX_new(),
                                   [](void* p) { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(p)); });
@@ -120,14 +125,17 @@ void Context::set_attack(int k, core::AttackInput input) {
     return core::PlantLayout(spec_->protocol, after);
   }();
   const int base = (spec_->protocol.sampled ? 3 : 2) * spec_->agents();
-  for (int a = 0; a < dimension(); ++a) {
+  for (int a = 0; a < state_axes(); ++a) {
     Eigen::VectorXd& plant = state_[a].plant;
     Eigen::VectorXd next = Eigen::VectorXd::Zero(next_layout.dim());
     next.head(base) = plant.head(base);
     for (std::size_t q = 0; q < attacks_.size(); ++q) {
       const int slot = static_cast<int>(q);
-      if (slot == k)
+      if (slot == k && a < dimension())
         next.segment(next_layout.exo(slot), input.exo.dim()) = input.initial(a);
+      else if (slot == k && !input.shadow_initial.empty())
+        next.segment(next_layout.exo(slot), input.exo.dim()) =
+            input.shadow_initial[a - dimension()];
       else if (attacks_[q])
         next.segment(next_layout.exo(slot), attacks_[q]->exo.dim()) =
             plant.segment(old.exo(slot), attacks_[q]->exo.dim());

@@ -134,7 +134,12 @@ class Context {
   /// Every axis follows the same model (the team's system is the Kronecker product with
   /// I_d), so an axis is one more right-hand side of the same propagation.
   //@{
-  int dimension() const { return static_cast<int>(state_.size()); }
+  int dimension() const { return spec_->dimension; }
+  // The state's copies: the dimension() axes, then one per shadow column (spec().shadows).
+  // A shadow follows the same model with no forcing, so a participant that writes the
+  // state (an observer's reset, a held input) writes every copy by the same linear map;
+  // decisions read the first dimension() only.
+  int state_axes() const { return static_cast<int>(state_.size()); }
   const core::PlantLayout& layout() const { return layout_; }
   double position(int i, int axis = 0) const { return state_[axis].plant[layout_.position(i)]; }
   double velocity(int i, int axis = 0) const { return state_[axis].plant[layout_.velocity(i)]; }

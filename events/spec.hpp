@@ -86,6 +86,11 @@ struct SimulationSpec {
   DosSpec dos;
   PacketLossSpec packet_loss;
   std::vector<AttackSpec> attacks;
+  // Columns of the state-transition map propagated alongside the run (`rescue reach`,
+  // docs/reach.md): shadow k is the run's response, without forcing, to a unit change of
+  // plant coordinate shadows[k] (p~ or v of one agent, the same on every axis). Empty for
+  // an ordinary run.
+  std::vector<int> shadows;
 
   int agents() const { return protocol.agents; }
   // Index of agent i's axis a in position, velocity and formation.

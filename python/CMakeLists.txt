@@ -10,7 +10,7 @@ pybind11_add_module(_core
   src/participants.cpp
 )
 target_include_directories(_core PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_core PRIVATE rescue_campaign)
+target_link_libraries(_core PRIVATE rescue_campaign rescue_reach)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/rescue)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 set_target_properties(_core PROPERTIES RESCUE_SHARED_DEPS ON)  # rescue_dependency, top CMakeLists

@@ -22,6 +22,7 @@ add_subdirectory(defences)
 add_subdirectory(schema)
 add_subdirectory(proximity)
 add_subdirectory(planar)
+add_subdirectory(reach)
 
 rescue_test(events_tests events_test.cpp)
 target_link_libraries(events_tests PRIVATE rescue_events)

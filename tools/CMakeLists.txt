@@ -7,13 +7,14 @@ add_executable(rescue
   scenario_command.cpp
   campaign_command.cpp
   check_command.cpp
+  reach_command.cpp
   reference_command.cpp
   unknown_subcommand.cpp
   warnings.cpp
 )
 target_compile_definitions(rescue PRIVATE RESCUE_PYTHON="/usr/bin/python3"
                                           RESCUE_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/tools/plot")
-target_link_libraries(rescue PRIVATE rescue_campaign CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(rescue PRIVATE rescue_campaign rescue_reach CLI11::CLI11 spdlog::spdlog)
 # The command line's own code is cold (parsing options, printing): -O1 compiles it in
 # half the time of -O3, and every hot path it calls lives in the libraries, built -O3.
 # (Optimisation levels do not change results: no fast-math, no FMA contraction.)

@@ -18,6 +18,7 @@ void add_pe_command(CLI::App& graph);
 void add_scenario_commands(CLI::App& app);
 void add_campaign_commands(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_reach_command(CLI::App& app);
 void add_reference_command(CLI::App& app);
 
 }  // namespace rescue::tools

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   rescue::tools::add_scenario_commands(app);
   rescue::tools::add_campaign_commands(app);
   rescue::tools::add_check_command(app);
+  rescue::tools::add_reach_command(app);
   rescue::tools::add_reference_command(app);
   try {
     rescue::tools::read_values_strictly(app);  // every option declared above

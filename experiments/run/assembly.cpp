@@ -70,13 +70,14 @@ Assembly assemble(const ResolvedScenario& resolved, const AssemblyOptions& optio
   a.scenario_ = resolved.scenario;
   a.file_ = scenario.file;
   const ExternalDefences& external = options.external;
-  if (options.attacks && !(options.defence && external.protocol)) {
+  if (options.attacks && !(options.defence && external.protocol) && options.shadows.empty()) {
     a.spec_ = scenario.simulation;
   } else {
     auto spec = std::make_shared<events::SimulationSpec>(*scenario.simulation);
     if (!options.attacks) spec->attacks.clear();
     // An external control law is sampled with zero-order hold: the plant holds inputs.
     if (options.defence && external.protocol) spec->protocol.sampled = true;
+    spec->shadows = options.shadows;
     a.spec_ = std::move(spec);
   }
   refuse_dense_beyond_limit(scenario, *a.spec_, options);

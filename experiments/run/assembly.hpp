@@ -48,6 +48,9 @@ struct AssemblyOptions {
   bool attacks = true;  // false: the scenario with its attacks removed (everyone cooperates)
   bool defence = true;  // false: no defence at all (neither the scenario's nor `external`)
   ExternalDefences external;
+  // Columns of the state-transition map propagated with the run (events::SimulationSpec::
+  // shadows; experiments/reach).
+  std::vector<int> shadows;
 };
 
 class Assembly {

@@ -22,11 +22,11 @@ from .errors import InputError, RunError, ScenarioWarning
 from .scenario import Scenario
 from .participants import Detector, Protocol
 from .runs import RunResult, metrics, run
-from .analysis import PeResult, check, pe
+from .analysis import PeResult, check, pe, reach
 from . import graph, campaign, examples
 
 __version__ = _core.version
-__all__ = ["Scenario", "run", "RunResult", "Protocol", "Detector", "pe", "PeResult", "check", "graph",
+__all__ = ["Scenario", "run", "RunResult", "Protocol", "Detector", "pe", "PeResult", "check", "reach", "graph",
            "campaign", "examples", "metrics", "plot", "InputError", "RunError", "ScenarioWarning"]
 
 

@@ -98,3 +98,21 @@ def check(scenario: ScenarioLike, *, window: Optional[float] = None, delta: floa
     sc = as_scenario(scenario)
     text = _core.check(sc._loaded, *args)
     return json.loads(text)
+
+
+def reach(scenario: ScenarioLike, *, ball: Optional[float] = None, box: Optional[Mapping[str, Any]] = None,
+          positions_only: bool = False, sample_dt: Optional[float] = None, threads: int = 1,
+          propagation: str = "auto") -> dict:
+    """The scenario run for every initial state of a set at once, as ``rescue reach SCENARIO
+    --json`` gives it (docs/reach.md): ``ball`` a radius around the scenario's x(0) (positions
+    and velocities), or ``box`` half-widths ``{"position": ..., "velocity": ...}`` in the
+    scenario's agents form; ``positions_only`` keeps the velocities. The dict has
+    ``decisions`` ("certified" or {"undecided": ...} with two witnesses), ``pairs``,
+    ``disagreement`` and ``speed``, each maximum with its time and ``worst_x0``."""
+    w = "rescue.reach"
+    sc = as_scenario(scenario)
+    text = _core.reach(sc._loaded, None if ball is None else number(ball, w, "ball"),
+                       None if box is None else json.dumps(box), flag(positions_only, w, "positions_only"),
+                       None if sample_dt is None else number(sample_dt, w, "sample_dt"),
+                       integer(threads, w, "threads"), propagation)
+    return json.loads(text)

@@ -6,6 +6,7 @@
 
 #include "core/input_error.hpp"
 #include "experiments/checks/checks.hpp"
+#include "experiments/reach/reach_json.hpp"
 #include "experiments/run/graph_json.hpp"
 #include "experiments/run/pe_report.hpp"
 #include "graph/generator_catalogue.hpp"
@@ -84,9 +85,47 @@ std::string check(const ScenarioPtr& sc, const experiments::CheckOptions& option
   });
 }
 
+// rescue.reach: the JSON of `rescue reach --json` for a ball of `radius` or a box of
+// half-widths (JSON text in the agents form).
+std::string reach(const ScenarioPtr& sc, std::optional<double> radius,
+                  std::optional<std::string> box, bool positions_only,
+                  std::optional<double> sample_dt, int threads, const std::string& propagation) {
+  const char* source = "rescue.reach";
+  namespace rx = experiments::reach;
+  rx::ReachOptions o;
+  if (radius.has_value() == box.has_value())
+    throw core::InputError(source, "ball", "exactly one of ball (a radius) and box (half-widths)");
+  if (radius) {
+    if (!(*radius > 0) || !std::isfinite(*radius))
+      throw core::InputError(source, "ball", "a radius > 0");
+    o.set.radius = *radius;
+    o.set.positions_only = positions_only;
+  } else {
+    o.set = rx::read_box(nlohmann::json::parse(*box), "rescue.reach(box=...)",
+                         sc->simulation->agents(), sc->simulation->dimension, positions_only);
+  }
+  if (sample_dt) {
+    if (!(*sample_dt > 0) || !std::isfinite(*sample_dt) || events::from_seconds(*sample_dt) < 1)
+      throw core::InputError(source, "sample_dt", "seconds >= 1e-9");
+    o.sample_dt = events::from_seconds(*sample_dt);
+  }
+  if (threads < 1 || threads > 256) throw core::InputError(source, "threads", "1 to 256");
+  const auto method = core::propagation_method(propagation);
+  if (!method) throw core::InputError(source, "propagation", "one of auto, dense, cascade, sparse");
+  o.propagation = *method;
+  o.execution.threads = threads;
+  return without_gil([&](SignalPoll&) {
+    const auto result = rx::reach(experiments::resolve(*sc), o);
+    return rx::reach_json(result, *sc->simulation, o.set).dump();
+  });
+}
+
 }  // namespace
 
 void bind_analysis(py::module_& m) {
+  m.def("reach", &reach, py::arg("scenario"), py::arg("ball"), py::arg("box"),
+        py::arg("positions_only"), py::arg("sample_dt"), py::arg("threads"),
+        py::arg("propagation"));
   m.def("graph_metrics", &metrics, py::arg("nodes"), py::arg("edges"), py::arg("time_limit"));
   m.def(
       "read_graph_file",

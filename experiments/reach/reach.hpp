@@ -1,0 +1,91 @@
+#pragma once
+// `rescue reach`: one run for every initial state of a set at once (docs/reach.md).
+//
+// Between events the dynamics are linear and the events are exact, so for a fixed
+// sequence of events every state, residual and distance is affine in x(0): x(t) =
+// x̄(t) + Phi(t) (x(0) - x̄(0)). The run propagates the columns of Phi as shadow copies of
+// the state (events::SimulationSpec::shadows), through every reset and attack, and at
+// each residual test decides the test for the whole set: all flag, none flags, or
+// undecided. While every test is decided the run's events are those of every x(0) in
+// the set, so its envelopes are exact; at the first undecided test it stops, with two
+// initial states of the set that decide it differently.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "core/propagator.hpp"
+#include "events/time.hpp"
+#include "experiments/reach/initial_set.hpp"
+#include "experiments/run/resolution.hpp"
+
+namespace rescue::experiments::reach {
+
+struct ReachOptions {
+  InitialSet set;
+  core::PropagationMethod propagation = core::PropagationMethod::automatic;
+  core::ExecutionSettings execution;
+  // The team's envelopes every sample_dt (0: kDefaultTeamSamples over the horizon).
+  events::Time sample_dt = 0;
+  bool keep_tests = false;  // every test's envelope in ReachResult::tests (for CSV)
+};
+inline constexpr int kDefaultTeamSamples = 500;
+
+// An initial state in the scenario's layout (axis a of agent i at a * agents + i),
+// absolute: what the scenario's `agents` take.
+struct InitialState {
+  std::vector<double> position, velocity;
+};
+
+struct Maximum {
+  double value = 0;
+  events::Time time = 0;
+  InitialState x0;  // attains it
+};
+
+struct PairMaximum {
+  int detector = 0, neighbour = 0;
+  Maximum max;
+};
+
+struct Undecided {
+  events::Time time = 0;
+  int detector = 0, neighbour = 0;
+  double threshold = 0, min = 0, max = 0;  // the residual's range over the set
+  InitialState flags, passes;              // |r| > threshold, and not
+};
+
+struct TestEnvelope {
+  events::Time time = 0;
+  int detector = 0, neighbour = 0;
+  double nominal = 0, min = 0, max = 0, threshold = 0;
+};
+
+struct TeamEnvelope {
+  events::Time time = 0;
+  double spread = 0, spread_max = 0;  // max_ij ||p~_i - p~_j|| over cooperative agents
+  double speed = 0, speed_max = 0;    // max_i ||v_i|| over cooperative agents
+};
+
+struct ReachResult {
+  std::optional<Undecided> undecided;  // empty: every decision certified
+  events::Time end = 0;                // the horizon, or the undecided test's instant
+  int columns = 0;                     // shadow columns propagated
+  std::string fingerprint;             // of the events applied: every x(0)'s while certified
+  std::vector<PairMaximum> pairs;      // every tested pair, by (detector, neighbour)
+  Maximum disagreement, speed;
+  std::int64_t tests = 0, flagged = 0;       // residual tests decided, of which all flag
+  std::vector<TestEnvelope> test_envelopes;  // with keep_tests
+  std::vector<TeamEnvelope> team;
+};
+
+// Throws core::InputError (exit status 2) before the run for a set or a scenario reach
+// cannot decide: a proximity topology (its link changes are decisions on distances), a
+// sampled or external control law, a threshold that depends on x(0) (kind theorem).
+ReachResult reach(const ResolvedScenario& scenario, const ReachOptions& options);
+
+// x̄(0) + delta, delta per shadow column and axis (initial_set.hpp).
+InitialState perturbed(const events::SimulationSpec& spec, const SetGeometry& geometry,
+                       const Eigen::MatrixXd& delta);
+
+}  // namespace rescue::experiments::reach
