@@ -155,7 +155,7 @@ endif()
 # The rooms and the libraries each links, for the layout test (tests/layout): a room's
 # sources may include only headers of the rooms it links, directly or through them.
 set(rescue_rooms rescue_core rescue_graph rescue_events rescue_detectors rescue_scenario
-                 rescue_run rescue_reach rescue_checks rescue_campaign rescue)
+                 rescue_run rescue_checks rescue_reach rescue_campaign rescue)
 if(TARGET _core)
   list(APPEND rescue_rooms _core)
 endif()

@@ -15,6 +15,7 @@ add_library(rescue_core
   output_file.cpp
   zero_dynamics.cpp
   convergence_bounds.cpp
+  initial_set.cpp
   linalg.cpp
   linalg_svd.cpp
 )

@@ -19,6 +19,8 @@ ObserverDefence::ObserverDefence(const ObserverParameters& detector, Measured me
       protocol_(spec.protocol),
       seed_(spec.seed),
       cache_(spec.protocol, detector.hv) {
+  if (detector.threshold.kind == Threshold::Kind::envelope && !detector.threshold.envelope)
+    throw std::logic_error("an envelope threshold's table is filled by the resolution stage");
   for (int i = 0; i < spec.agents(); ++i)
     if (!spec.malicious(i)) {
       index_[i] = observers_.size();
@@ -313,8 +315,9 @@ void ObserverDefence::sample(events::Context& c) {
   // A residual is a few flops: only very large teams repay a parallel region here.
   const int workers = c.execution().workers_for_items(first_residual_[n] / kResidualsPerItem);
   // Counted from the start, the threshold is one number for every observer.
+  const detectors::EnvelopeTable* envelope = detector_.threshold.envelope.get();
   const bool shared = detector_.threshold.kind != Threshold::Kind::theorem &&
-                      detector_.threshold.since != Threshold::Since::reset;
+                      detector_.threshold.since != Threshold::Since::reset && !envelope;
   const double common = shared && n > 0 ? threshold_at(observers_[0], t) : 0.0;
   const int dims = c.dimension();
   // Axis a's measured residual; axis 0's noise stream is the one-dimensional one.
@@ -351,13 +354,17 @@ void ObserverDefence::sample(events::Context& c) {
   std::vector<std::pair<int, int>> flagged;
   for (int q = 0; q < n; ++q) {
     const Observer& o = observers_[q];
-    const double eps = thresholds_[q];
     for (int k = 1; k <= o.model.one_hop; ++k) {
       const int j = o.model.nodes[k];
       const double r = residuals_[first_residual_[q] + k - 1];
+      // The envelope threshold is the pair's own (a table of the test instants).
+      const double eps = envelope ? envelope->at(o.agent, j, t) : thresholds_[q];
       if (test_sink_) {
-        ResidualTest test{
-            .time = t, .detector = o.agent, .neighbour = j, .residual = r, .threshold = eps};
+        ResidualTest& test = test_;  // reused: its vectors keep their storage
+        test.time = t, test.detector = o.agent, test.neighbour = j, test.residual = r;
+        test.threshold = eps;
+        test.axes.clear();
+        test.columns.clear();
         for (int a = 0; a < dims; ++a) test.axes.push_back(axis_residual(o, k, a));
         for (int a = dims; a < c.state_axes(); ++a)
           test.columns.push_back(c.position(j, a) - c.block_state(o.block, a)[k]);
@@ -366,7 +373,9 @@ void ObserverDefence::sample(events::Context& c) {
       if (sink_) sink_(t, o.agent, j, r, eps);
       if (!(std::abs(r) > eps)) continue;
       if (!detected_.insert({o.agent, j}).second) continue;
-      detections_.push_back({t, crossing_time(c, o, k, t), o.agent, j});
+      // The envelope is defined at the test instants only: the detection is at its test.
+      detections_.push_back(
+          {t, envelope ? events::to_seconds(t) : crossing_time(c, o, k, t), o.agent, j});
       flagged.emplace_back(o.agent, j);
     }
   }

@@ -124,6 +124,7 @@ class ObserverDefence final : public Defence {
   static constexpr int kResidualsPerItem = 32;  // a batch of residual tests is one item
   std::vector<int> first_residual_;             // observer q's residuals start here
   std::vector<double> residuals_, thresholds_;
+  ResidualTest test_;  // what the test sink is handed
   //@}
 };
 

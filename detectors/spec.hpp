@@ -1,20 +1,33 @@
 #pragma once
 // What the cooperative agents run to defend themselves (docs/model.md, "Local detector"
 // and "Baselines"): a kind from the registry (detectors/kinds.hpp) and its parameters.
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/convergence_bounds.hpp"
 #include "events/time.hpp"
 
 namespace rescue::detectors {
 
+// The envelope threshold's values: eps*(t) of each (detector, neighbour) at each test
+// instant t = k * period, k = 0, 1, ...
+struct EnvelopeTable {
+  events::Time period = 1;
+  std::map<std::pair<int, int>, std::vector<double>> by_pair;
+  // std::logic_error for a pair or instant the resolution run did not test.
+  double at(int detector, int neighbour, events::Time t) const;
+};
+
 struct Threshold {
   enum class Kind {
     constant,     // value
     exponential,  // k exp(-rate (t - t0)) + floor
     theorem,      // eps^{i,j}_sigma of eq. res_threshold, per observer (observers.cpp)
+    envelope,     // the largest attack-free residual over a ball of x(0), per pair and test
   };
   enum class Since { start, reset };  // t0 of the exponential: run start or last re-initialisation
   Kind kind = Kind::constant;
@@ -25,6 +38,13 @@ struct Threshold {
   // the state bound of prop:convergence_PE_like, set there before the run.
   double window = 0;
   core::StateBound state;
+  // envelope: the ball ||x(0) - center|| <= radius (velocities fixed with positions_only),
+  // center the scenario's x(0) unless given (p and v in the spec's layout), and the table
+  // the resolution stage fills (experiments/run/envelope_threshold.hpp).
+  double radius = 0;
+  bool positions_only = false;
+  std::vector<double> center_position, center_velocity;  // empty: the scenario's x(0)
+  std::shared_ptr<const EnvelopeTable> envelope;
 
   // constant and exponential only.
   double at(double t, double t0) const;

@@ -3,11 +3,11 @@
 # libraries below experiments/, never the rooms after it):
 #   scenario/  reading and validating scenario JSON into a Scenario (and ZDA construction)
 #   run/       one assembly of a Scenario into a simulator, one run, its outputs
-#   reach/     one run for every initial state of a set (exact envelopes, certified tests)
 #   checks/    the paper's theorem checks on a scenario
+#   reach/     one run for every initial state of a set (exact envelopes, certified tests)
 #   campaign/  Monte-Carlo campaigns: files, resolution, runners, the results store, reports
 add_subdirectory(scenario)
 add_subdirectory(run)
-add_subdirectory(reach)
 add_subdirectory(checks)
+add_subdirectory(reach)
 add_subdirectory(campaign)

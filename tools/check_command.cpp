@@ -125,6 +125,9 @@ void add_check_command(CLI::App& app) {
                   "beta of eq. PD_aux (> 0; default: the best pair, see below)");
   cmd->add_option("--lambda-x", args->lambda_x,
                   "lambda_x of eq. state_bounds (> 0; default: the best for beta)");
+  cmd->add_flag("--for-all", args->options.for_all,
+                "prop:convergence_PE_like and thm:detectability_local for every x(0) at once "
+                "(docs/checks.md, For every initial state)");
   cmd->add_flag("--graph-only", args->graph_only,
                 "Only the graph checks (no attack-free run; the two dynamic checks are left out)");
   cmd->add_flag("--json", args->json, "Print JSON: {scenario, window, delta, checks, violations}");

@@ -8,6 +8,7 @@
 
 #include "core/input_error.hpp"
 #include "core/output_file.hpp"
+#include "experiments/reach/paper_for_all.hpp"
 #include "experiments/reach/reach_json.hpp"
 #include "tools/commands.hpp"
 #include "tools/warnings.hpp"
@@ -33,7 +34,10 @@ const char* kReachHelp =
     "Output (--json): decisions (\"certified\" or {\"undecided\": ...}), pairs (the largest\n"
     "residual of every tested (detector, neighbour) over the set and the run, with the\n"
     "worst x(0)), disagreement (max ||p~_i - p~_j|| over cooperative agents) and speed\n"
-    "(max ||v_i||), each with its time and worst x(0). docs/reach.md has the method.\n"
+    "(max ||v_i||), each with its time and worst x(0); paper: prop:convergence_PE_like and\n"
+    "thm:detectability_local for every x(0) (as rescue check --for-all): holds_for_all, a\n"
+    "counterexample, and the ratio paper bound / exact maximum (min, median, max).\n"
+    "docs/reach.md has the method.\n"
     "Not certified yet (refused, exit 2): proximity networks, sampled or external control\n"
     "laws, the theorem threshold (it scales with ||x(0)||).";
 
@@ -105,10 +109,21 @@ void run_reach(const ReachArgs& a, const CLI::App& cmd) {
     experiments::reach::write_team_envelopes(team->stream(), result);
     team->commit();
   }
-  if (a.json)
-    std::cout << experiments::reach::reach_json(result, *sc.simulation, options.set).dump() << "\n";
-  else
+  const auto paper = experiments::reach::paper_json(experiments::reach::paper_checks(sc));
+  if (a.json) {
+    auto out = experiments::reach::reach_json(result, *sc.simulation, options.set);
+    out["paper"] = paper;
+    std::cout << out.dump() << "\n";
+  } else {
     print_text(result);
+    for (const auto& [label, v] : paper.items())
+      std::printf("%s for every x(0): %s\n", label.c_str(),
+                  v.contains("not_applicable")
+                      ? ("not applicable: " + v["not_applicable"].get<std::string>()).c_str()
+                  : v["holds_for_all"].get<bool>()
+                      ? ("holds; bound / exact max " + v["ratio"].dump()).c_str()
+                      : "VIOLATED: see --json for the counterexample");
+  }
 }
 
 }  // namespace

@@ -98,6 +98,7 @@ CheckReport run_checks(const ResolvedScenario& resolved, const CheckOptions& opt
   in.F = opt.F;
   in.beta = opt.beta;
   in.lambda_x = opt.lambda_x;
+  in.for_all = opt.for_all;
   in.pieces = switching_signal(resolved, /*with_defence=*/false);
   graph::MetricsOptions metrics;
   metrics.time_limit = opt.time_limit;
@@ -113,6 +114,9 @@ CheckReport run_checks(const ResolvedScenario& resolved, const CheckOptions& opt
   checks::Shared shared(resolved, in);
   for (const auto& kind : check_kinds()) {
     if (kind.dynamics && !opt.dynamics) continue;
+    if (!opt.only.empty() &&
+        std::find(opt.only.begin(), opt.only.end(), kind.label) == opt.only.end())
+      continue;
     CheckResult c = kind.evaluate(in, shared);
     c.status = decide_status(c);
     shared.results.push_back(std::move(c));

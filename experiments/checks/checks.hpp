@@ -70,7 +70,13 @@ struct CheckOptions {
   std::optional<double> beta;      // > 0; lambda_x then the best for this beta
   std::optional<double> lambda_x;  // > 0
   bool dynamics = true;            // false: only the graph checks (no simulation)
-  core::ArgumentNames names;       // how errors name the options above
+  // prop:convergence_PE_like and thm:detectability_local for every x(0) at once
+  // (parts.hpp: for_all_run), each with its conservatism and any counterexample.
+  bool for_all = false;
+  // Only these labels, in report order (empty: all); a check listed without one it rests
+  // on is an error.
+  std::vector<std::string> only;
+  core::ArgumentNames names;  // how errors name the options above
 };
 
 struct CheckReport {

@@ -63,6 +63,8 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
   StateSample at;
   std::string quantity;
   long long over = 0;
+  std::vector<double> position_ratios, velocity_ratios;  // bound / measured, for_all
+  double bound_at_worst = 0;
   for (const auto& s : in.states) {
     const double b = k.kappa_x * std::exp(-k.lambda_x * s.t) * in.x0;
     for (const auto& [what, measured, bound] :
@@ -70,9 +72,19 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
           std::tuple{"velocity", s.speed, b}}) {
       const double allowed = bound * (1 + 1e-9) + 1e-12 * in.x0;
       const double ratio = allowed > 0 ? measured / allowed : (measured > 0 ? INFINITY : 0.0);
-      if (ratio > worst) worst = ratio, at = s, quantity = what;
+      if (ratio > worst) worst = ratio, at = s, quantity = what, bound_at_worst = bound;
       over += measured > allowed;
+      if (in.for_all && measured > 0)
+        (what == std::string("position") ? position_ratios : velocity_ratios)
+            .push_back(bound / measured);
     }
+  }
+  if (in.for_all) {
+    std::vector<double> all = position_ratios;
+    all.insert(all.end(), velocity_ratios.begin(), velocity_ratios.end());
+    n["conservatism"] = {{"position", ratio_summary(position_ratios)},
+                         {"velocity", ratio_summary(velocity_ratios)},
+                         {"all", ratio_summary(all)}};
   }
   n["samples"] = in.states.size();
   n["above_bound"] = over;
@@ -80,7 +92,8 @@ core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResul
   if (!quantity.empty())
     n["worst_at"] = {{"t", at.t},
                      {"quantity", quantity},
-                     {"measured", quantity == "position" ? at.spread : at.speed}};
+                     {"measured", quantity == "position" ? at.spread : at.speed},
+                     {"bound", bound_at_worst}};
   c.conclusion = over == 0 ? Conclusion::holds : Conclusion::violated;
   if (over) c.reason = "the attack-free run leaves the bound of eq. formation_consensus_expo";
   return k;
@@ -105,6 +118,9 @@ CheckResult convergence_pe_like(const Input& in, const RecordedRun& run,
   c.states = run.states;
   c.beta = in.beta;
   c.lambda_x = in.lambda_x;
+  c.for_all = run.for_all;
+  if (run.for_all)
+    res.numbers["evaluated"] = "every x(0): the exact maximum over ||x(0)|| <= 1 at every sample";
   constants = convergence_of(c, res);
   return res;
 }

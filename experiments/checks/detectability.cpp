@@ -50,6 +50,7 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   ResidualSample at_worst;
   double bound_at_worst = 0;
   long long over = 0;
+  std::vector<double> ratios;  // eps / |r|, for_all
   for (const auto& s : in.residuals) {
     auto& b = bounds[s.detector];
     const auto& list = in.changes.at(s.detector);
@@ -68,7 +69,9 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
     const double ratio = allowed > 0 ? s.r / allowed : (s.r > 0 ? INFINITY : 0.0);
     if (ratio > worst) worst = ratio, at_worst = s, bound_at_worst = eps;
     over += s.r > allowed;
+    if (in.for_all && s.r > 0) ratios.push_back(eps / s.r);
   }
+  if (in.for_all) num["conservatism"] = ratio_summary(ratios);
   num["residuals_tested"] = in.residuals.size();
   num["above_bound"] = over;
   num["worst_ratio"] = worst;
@@ -117,7 +120,9 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
   CheckResult res;
   res.label = "thm:detectability_local";
   auto& num = res.numbers;
-  num["evaluated"] = "eq. res_threshold on the attack-free run (A = {})";
+  num["evaluated"] = run.for_all ? "eq. res_threshold for every x(0): the exact maximum of each "
+                                   "residual over ||x(0)|| <= 1, attack-free (A = {})"
+                                 : "eq. res_threshold on the attack-free run (A = {})";
   for (const auto& f : convergence.premise_failed)
     res.fail_premise("prop:convergence_PE_like: " + f);
   if (!run.observers) {
@@ -140,6 +145,7 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
   r.x0 = run.x0;
   r.changes = run.changes;
   r.residuals = run.residuals;
+  r.for_all = run.for_all;
   residual_bound_of(r, res);
   if (!attacked) return res;
   // With attacks: eq. detectability_local_st2 on the attacked run, where it applies.

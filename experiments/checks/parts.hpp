@@ -29,6 +29,7 @@ struct Input {
   graph::PeReport pe;                    // pe_analysis of pieces with `adversaries`
   std::optional<double> beta, lambda_x;  // overrides of prop:convergence_PE_like's pair
   double mu_attack_free = 0;             // experiments/run/resolution.hpp attack_free_mu (dynamics)
+  bool for_all = false;                  // the bounded checks for every x(0) (for_all_run)
 };
 
 // The F-total / F-local part of a premise (thm:robustness-to-disconection,
@@ -36,6 +37,9 @@ struct Input {
 // (kappa-1)-total or (r-1)-local for the PE graph's kappa and certified r. Adds the
 // numbers to `c` and fails its premise when neither holds.
 void require_adversary_bound(const Input& in, CheckResult& c);
+
+// {min, median, max} of the ratios (null when there are none): a bound's conservatism.
+nlohmann::ordered_json ratio_summary(std::vector<double> ratios);
 
 // ---- prop:graph_bounds -------------------------------------------------------------------
 // The chain on one graph (JSON entry); the failed inequalities go to `failed`.
@@ -100,8 +104,26 @@ struct RecordedRun {
   std::vector<detectors::Detection> detections;
   std::vector<detectors::Isolation> isolations;
   std::vector<graph::Piece> pieces;  // the applied network signal
+  bool for_all = false;              // made by for_all_run: every value a max over x(0)
 };
 RecordedRun recorded_run(const ResolvedScenario& scenario, double window, bool attacks);
+
+// Every x(0) at once (`rescue check --for-all`, docs/checks.md). Attack-free, the run is
+// linear in x(0), and the paper's bounds are proportional to ||x(0)||: the theorem for every
+// x(0) is the theorem on the unit ball ||x(0)|| <= 1 centred at 0. The run carries the
+// columns of the state-transition map (events::SimulationSpec::shadows), with observers
+// that do not isolate (a false alarm would make the dynamics depend on x(0)); each
+// spread, speed and |r| it records is the exact maximum over that ball (the norm of the
+// columns' linear map), and x0 is 1. The unit x(0) that attains one recorded value is
+// found by a second run that captures it.
+struct Capture {
+  double t = 0;
+  enum class What { spread, speed, residual } what = What::spread;
+  int detector = -1, neighbour = -1;  // residual
+};
+RecordedRun for_all_run(const ResolvedScenario& scenario, double window);
+// The x(0) of norm 1, [p~(0); v(0)] on the first axis, that attains the captured value.
+Eigen::VectorXd worst_unit_x0(const ResolvedScenario& scenario, double window, const Capture& at);
 
 // ---- prop:convergence_PE_like ------------------------------------------------------------
 struct ConvergenceInput {
@@ -113,6 +135,7 @@ struct ConvergenceInput {
   double x0 = 0;
   std::vector<StateSample> states;
   std::optional<double> beta, lambda_x;  // overrides
+  bool for_all = false;                  // states from for_all_run: adds the bound's conservatism
 };
 // Fills premise, conclusion and numbers; returns the constants (the pair used).
 core::ConvergenceConstants convergence_of(const ConvergenceInput& in, CheckResult& c);
@@ -124,6 +147,7 @@ struct ResidualBoundInput {
   double kappa_u = 0;     // of eq. state_bounds: w_I at a reset adds kappa_u sup ||u_a||
   std::map<int, std::vector<ObserverChange>> changes;
   std::vector<ResidualSample> residuals;
+  bool for_all = false;  // residuals from for_all_run: adds the bound's conservatism
 };
 // eps^{i,j}_sigma(t) of eq. res_threshold (eq. detectability_local_st2 with sup_attack)
 // replayed along each observer's changes; checks every residual against it. Adds the
@@ -139,6 +163,14 @@ class Shared {
   const RecordedRun& attack_free();
   const RecordedRun* attacked();  // null without adversaries
   const RecordedRun& attacked_or_free() { return attacked() ? *attacked() : attack_free(); }
+  const RecordedRun& for_all();  // for_all_run
+  // for_all()'s premises and signal without its samples: what a check reports when its
+  // constants say there is nothing to bound (so the run is not made).
+  const RecordedRun& for_all_stub(const Input& in);
+  // Adds to a bounded check made on for_all() its counterexample: the unit x(0) of its
+  // worst sample when the conclusion is violated (else null), in the scenario's agents
+  // form with p = p* + p~(0).
+  void add_counterexample(CheckResult& c, const Capture& worst);
   core::ConvergenceConstants constants;
   // The result of an earlier check of this report (std::logic_error if it has not run).
   const CheckResult& result(const std::string& label) const;
@@ -147,7 +179,7 @@ class Shared {
  private:
   const ResolvedScenario& scenario_;
   const Input& in_;
-  std::optional<RecordedRun> free_, attacked_;
+  std::optional<RecordedRun> free_, attacked_, for_all_, stub_;
 };
 
 // ---- the checks, in report order ---------------------------------------------------------

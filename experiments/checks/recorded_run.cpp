@@ -19,8 +19,20 @@ namespace {
 
 class Recorder final : public events::Participant {
  public:
-  Recorder(RecordedRun& out, detectors::ObserverDefence* observers, double hv, events::Time dt)
-      : out_(out), observers_(observers), hv_(hv), dt_(dt) {}
+  Recorder(RecordedRun& out, detectors::ObserverDefence* observers, double hv, events::Time dt,
+           const Capture* capture = nullptr, Eigen::VectorXd* worst = nullptr)
+      : out_(out), observers_(observers), hv_(hv), dt_(dt), capture_(capture), worst_(worst) {}
+
+  // for_all_run's |r|: the norm of the residual's linear map (one column per coordinate).
+  void residual_for_all(const detectors::ResidualTest& test) {
+    const Eigen::Map<const Eigen::VectorXd> h(test.columns.data(),
+                                              static_cast<Eigen::Index>(test.columns.size()));
+    const double t = events::to_seconds(test.time), r = h.norm();
+    out_.residuals.push_back({t, test.detector, test.neighbour, r});
+    if (captures(Capture::What::residual, t) && capture_->detector == test.detector &&
+        capture_->neighbour == test.neighbour && r > 0)
+      *worst_ = h / r;
+  }
 
   void start(events::Context& c) override {
     c.schedule(0, events::Phase::record, &Recorder::sample, this);
@@ -42,9 +54,51 @@ class Recorder final : public events::Participant {
     if (c.now() + dt_ < c.spec().horizon)
       c.schedule(c.now() + dt_, events::Phase::record, &Recorder::sample, this);
   }
+  bool captures(Capture::What what, double t) const {
+    return capture_ && capture_->what == what && capture_->t == t;
+  }
+  // for_all_run's spread and speed: the largest norm over pairs (agents) of the difference
+  // of their rows (their row) of the transition map.
+  void sample_for_all(const events::Context& c, StateSample& s) {
+    const auto& coop = out_.cooperative;
+    const int n = static_cast<int>(coop.size()), d = c.dimension(), cols = c.state_axes() - d;
+    p_.resize(n, cols);
+    v_.resize(n, cols);
+    for (int k = 0; k < cols; ++k)
+      for (int q = 0; q < n; ++q)
+        p_(q, k) = c.position(coop[q], d + k), v_(q, k) = c.velocity(coop[q], d + k);
+    int fastest = 0;
+    for (int q = 0; q < n; ++q)
+      if (const double m = v_.row(q).norm(); m > s.speed) s.speed = m, fastest = q;
+    // ||p_q - p_r||^2 = G_qq + G_rr - 2 G_qr with G = P P^T (one matrix product); the pairs
+    // within rounding of the largest are measured again directly, and the largest kept.
+    gram_.noalias() = p_ * p_.transpose();
+    double top = 0;
+    for (int q = 0; q < n; ++q)
+      for (int r = q + 1; r < n; ++r)
+        top = std::max(top, gram_(q, q) + gram_(r, r) - 2 * gram_(q, r));
+    const double margin = 1e-6 * top + 1e-300;
+    int far_q = 0, far_r = 0;
+    for (int q = 0; q < n; ++q)
+      for (int r = q + 1; r < n; ++r)
+        if (gram_(q, q) + gram_(r, r) - 2 * gram_(q, r) >= top - margin)
+          if (const double m = (p_.row(q) - p_.row(r)).norm(); m > s.spread)
+            s.spread = m, far_q = q, far_r = r;
+    if (captures(Capture::What::spread, s.t) && s.spread > 0)
+      *worst_ = (p_.row(far_q) - p_.row(far_r)).transpose() / s.spread;
+    if (captures(Capture::What::speed, s.t) && s.speed > 0)
+      *worst_ = v_.row(fastest).transpose() / s.speed;
+  }
   void sample_state(const events::Context& c) {
     const double t = events::to_seconds(c.now());
     if (!out_.states.empty() && out_.states.back().t == t) return;
+    if (out_.for_all) {
+      StateSample s;
+      s.t = t;
+      sample_for_all(c, s);
+      out_.states.push_back(s);
+      return;
+    }
     const auto& coop = out_.cooperative;
     const int n = static_cast<int>(coop.size());
     StateSample s;
@@ -100,6 +154,9 @@ class Recorder final : public events::Participant {
   detectors::ObserverDefence* observers_;
   double hv_;
   events::Time dt_;
+  const Capture* capture_;
+  Eigen::VectorXd* worst_;
+  Eigen::MatrixXd p_, v_, gram_;  // sample_for_all's scratch
   events::Time piece_start_ = 0;
   core::EdgeList edges_;
   std::map<int, detectors::LocalModel> models_;
@@ -113,25 +170,43 @@ class Recorder final : public events::Participant {
 
 }  // namespace
 
-RecordedRun recorded_run(const ResolvedScenario& resolved, double window, bool attacks) {
-  const Scenario& sc = resolved.source();
+namespace {
+
+// The scenario's run, or (for_all) its attack-free run for every x(0), observed.
+RecordedRun record(const ResolvedScenario& given, double window, bool attacks, bool for_all,
+                   const Capture* capture, Eigen::VectorXd* worst) {
+  ResolvedScenario resolved = given;
   AssemblyOptions options;
   options.attacks = attacks;
+  if (for_all) {
+    if (resolved.detector.observers()) {
+      auto quiet = std::make_shared<detectors::ObserverParameters>(
+          resolved.detector.as<detectors::ObserverParameters>());
+      quiet->isolate = false;
+      resolved.detector = detectors::DetectorSpec(*resolved.detector.kind, std::move(quiet));
+    }
+    for (int k = 0; k < 2 * resolved.spec().agents(); ++k) options.shadows.push_back(k);
+  }
+  const Scenario& sc = resolved.source();
   Assembly a = assemble(resolved, options);
   const auto& spec = a.spec();
   RecordedRun out;
+  out.for_all = for_all;
   for (int i = 0; i < spec.agents(); ++i)
     if (!spec.malicious(i)) out.cooperative.push_back(i);
-  out.x0 = initial_state_norm(spec);
+  out.x0 = for_all ? 1.0 : initial_state_norm(spec);
   auto* observers = a.observers();
   out.observers = observers != nullptr;
   const auto* parameters =
       sc.detector.observers() ? &resolved.detector.as<detectors::ObserverParameters>() : nullptr;
   const events::Time dt =
       parameters ? parameters->sample_period : std::max<events::Time>(1, spec.horizon / 1000);
-  Recorder recorder(out, observers, parameters ? parameters->hv : 0.0, dt);
+  Recorder recorder(out, observers, parameters ? parameters->hv : 0.0, dt, capture, worst);
   a.add(recorder);  // after the defence: sees each observer's new model and reset time
-  if (observers)
+  if (observers && for_all)
+    observers->set_residual_test_sink(
+        [&recorder](const detectors::ResidualTest& t) { recorder.residual_for_all(t); });
+  else if (observers)
     observers->set_residual_sink([&out](events::Time t, int i, int j, double r, double) {
       out.residuals.push_back({events::to_seconds(t), i, j, std::abs(r)});
     });
@@ -143,6 +218,22 @@ RecordedRun recorded_run(const ResolvedScenario& resolved, double window, bool a
   const double horizon = events::to_seconds(spec.horizon);
   out.mu = graph::pe_mu(graph::SwitchingSignal(spec.agents(), out.pieces, horizon), window).mu;
   return out;
+}
+
+}  // namespace
+
+RecordedRun recorded_run(const ResolvedScenario& resolved, double window, bool attacks) {
+  return record(resolved, window, attacks, false, nullptr, nullptr);
+}
+
+RecordedRun for_all_run(const ResolvedScenario& resolved, double window) {
+  return record(resolved, window, /*attacks=*/false, true, nullptr, nullptr);
+}
+
+Eigen::VectorXd worst_unit_x0(const ResolvedScenario& resolved, double window, const Capture& at) {
+  Eigen::VectorXd worst = Eigen::VectorXd::Zero(2 * resolved.spec().agents());
+  record(resolved, window, /*attacks=*/false, true, &at, &worst);
+  return worst;
 }
 
 }  // namespace rescue::experiments::checks

@@ -1,7 +1,10 @@
 // The registration table of the theorem checks (checks.hpp: CheckKind): one entry per
 // check in report order, each with its label, what it says, whether it needs the runs and
 // how it is evaluated from what the report shares.
+#include <algorithm>
 #include <stdexcept>
+
+#include "experiments/scenario/agents_form.hpp"
 
 #include "experiments/checks/parts.hpp"
 
@@ -30,13 +33,36 @@ const std::vector<CheckKind>& check_kinds() {
       {"prop:convergence_PE_like",
        "eq. formation_consensus_expo on the attack-free run, with the paper's constants", true,
        [](const checks::Input& in, Shared& s) {
-         return checks::convergence_pe_like(in, s.attack_free(), s.constants);
+         if (!in.for_all) return checks::convergence_pe_like(in, s.attack_free(), s.constants);
+         // The constants first: without them there is nothing to bound, and no run is made.
+         CheckResult c = checks::convergence_pe_like(in, s.for_all_stub(in), s.constants);
+         if (s.constants.feasible) c = checks::convergence_pe_like(in, s.for_all(), s.constants);
+         if (c.numbers.contains("worst_at")) {
+           const auto& w = c.numbers["worst_at"];
+           s.add_counterexample(c, {w["t"].get<double>(), w["quantity"] == "position"
+                                                              ? checks::Capture::What::spread
+                                                              : checks::Capture::What::speed});
+         }
+         return c;
        }},
       {"thm:detectability_local", "eq. res_threshold bounds every residual of the attack-free run",
        true,
        [](const checks::Input& in, Shared& s) {
-         return checks::detectability_local(in, s.attack_free(), s.attacked(),
-                                            s.result("prop:convergence_PE_like"), s.constants);
+         if (!in.for_all)
+           return checks::detectability_local(in, s.attack_free(), s.attacked(),
+                                              s.result("prop:convergence_PE_like"), s.constants);
+         // For every x(0) the attack-free theorem alone (the attacked run's bound is
+         // evaluated on the scenario's x(0) only).
+         const bool bounded = s.constants.feasible && s.constants.lambda_x > 0;
+         CheckResult c =
+             checks::detectability_local(in, bounded ? s.for_all() : s.for_all_stub(in), nullptr,
+                                         s.result("prop:convergence_PE_like"), s.constants);
+         if (c.numbers.contains("worst_at") && c.numbers.contains("residuals_tested")) {
+           const auto& w = c.numbers["worst_at"];
+           s.add_counterexample(c, {w["t"].get<double>(), checks::Capture::What::residual,
+                                    w["detector"].get<int>(), w["neighbour"].get<int>()});
+         }
+         return c;
        }},
       {"alg:rescue",
        "the attacked run's outcome: adversaries isolated, no false flags, still PE connected, "
@@ -72,6 +98,55 @@ const RecordedRun* Shared::attacked() {
   if (in_.adversaries.empty()) return nullptr;
   if (!attacked_) attacked_ = recorded_run(scenario_, in_.window, /*attacks=*/true);
   return &*attacked_;
+}
+
+const RecordedRun& Shared::for_all() {
+  if (!for_all_) for_all_ = for_all_run(scenario_, in_.window);
+  return *for_all_;
+}
+
+const RecordedRun& Shared::for_all_stub(const Input& in) {
+  if (!stub_) {
+    stub_.emplace();
+    stub_->for_all = true;
+    stub_->x0 = 1;
+    stub_->mu = in.mu_attack_free;  // its signal: the attack-free one, never an isolation
+    stub_->observers = in.scenario.detector.observers();
+  }
+  return *stub_;
+}
+
+void Shared::add_counterexample(CheckResult& c, const Capture& worst) {
+  if (c.conclusion != Conclusion::violated) {
+    c.numbers["counterexample"] = nullptr;
+    return;
+  }
+  const Eigen::VectorXd x = worst_unit_x0(scenario_, in_.window, worst);
+  const auto& spec = scenario_.spec();
+  const int n = spec.agents();
+  std::vector<double> position = spec.formation, velocity(spec.velocity.size(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    position[spec.coordinate(i, 0)] += x[i];
+    velocity[spec.coordinate(i, 0)] = x[n + i];
+  }
+  const auto& w = c.numbers["worst_at"];
+  const bool residual = worst.what == Capture::What::residual;
+  c.numbers["counterexample"] = {
+      {"x0", initial_state_json(spec, position, velocity)},
+      {"time", worst.t},
+      {"bound", residual ? w["eps"].get<double>() : w["bound"].get<double>()},
+      {"value", residual ? w["residual"].get<double>() : w["measured"].get<double>()},
+      {"reproduce",
+       "the scenario without its attacks, with these agents (||x(0)|| = 1) and "
+       "\"isolate\": false"}};
+}
+
+nlohmann::ordered_json ratio_summary(std::vector<double> ratios) {
+  if (ratios.empty()) return nullptr;
+  std::sort(ratios.begin(), ratios.end());
+  const std::size_t m = ratios.size() / 2;
+  const double median = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
+  return {{"min", ratios.front()}, {"median", median}, {"max", ratios.back()}};
 }
 
 const CheckResult& Shared::result(const std::string& label) const {

@@ -29,6 +29,14 @@ void refuse_undecidable(const ResolvedScenario& resolved) {
                                d.name() +
                                "\": its decisions (trimming, held inputs) are not certified yet");
   if (d.observers() &&
+      d.as<detectors::ObserverParameters>().threshold.kind ==
+          detectors::Threshold::Kind::envelope &&
+      d.as<detectors::ObserverParameters>().threshold.center_position.empty())
+    throw core::InputError(scenario.file, "detector.threshold.center",
+                           "the envelope's center for reach: without it the envelope moves with "
+                           "the scenario's x(0), so a witness run alone would test another "
+                           "threshold");
+  if (d.observers() &&
       d.as<detectors::ObserverParameters>().threshold.kind == detectors::Threshold::Kind::theorem)
     throw core::InputError(scenario.file, "detector.threshold.kind",
                            "a threshold that does not depend on x(0) for reach (constant or "
@@ -174,6 +182,7 @@ ReachResult reach(const ResolvedScenario& resolved, const ReachOptions& options)
       if (min > t.threshold) {
         detected.insert(key);
         ++result.flagged;
+        result.detections.push_back({t.time, t.detector, t.neighbour});
         return;
       }
       if (!(max > t.threshold)) return;

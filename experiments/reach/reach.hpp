@@ -9,17 +9,31 @@
 // undecided. While every test is decided the run's events are those of every x(0) in
 // the set, so its envelopes are exact; at the first undecided test it stops, with two
 // initial states of the set that decide it differently.
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/initial_set.hpp"
 #include "core/parallel.hpp"
 #include "core/propagator.hpp"
 #include "events/time.hpp"
-#include "experiments/reach/initial_set.hpp"
 #include "experiments/run/resolution.hpp"
 
 namespace rescue::experiments::reach {
+
+using core::Extreme;
+using core::InitialSet;
+using core::SetGeometry;
+using core::shadow_coordinates;
+
+// A box from a JSON file {"position": W, "velocity": W} of half-widths (>= 0) in the
+// scenario's `agents` form (velocity absent with positions_only). Throws core::InputError.
+InitialSet read_box(const std::string& path, int agents, int dimension, bool positions_only);
+// The same from parsed JSON; `source` names it in errors.
+InitialSet read_box(const nlohmann::json& j, const std::string& source, int agents, int dimension,
+                    bool positions_only);
 
 struct ReachOptions {
   InitialSet set;
@@ -67,6 +81,12 @@ struct TeamEnvelope {
   double speed = 0, speed_max = 0;    // max_i ||v_i|| over cooperative agents
 };
 
+// A detection every x(0) of the set makes: the first test with min |r| > threshold.
+struct GuaranteedDetection {
+  events::Time time = 0;
+  int detector = 0, neighbour = 0;
+};
+
 struct ReachResult {
   std::optional<Undecided> undecided;  // empty: every decision certified
   events::Time end = 0;                // the horizon, or the undecided test's instant
@@ -74,8 +94,9 @@ struct ReachResult {
   std::string fingerprint;             // of the events applied: every x(0)'s while certified
   std::vector<PairMaximum> pairs;      // every tested pair, by (detector, neighbour)
   Maximum disagreement, speed;
-  std::int64_t tests = 0, flagged = 0;       // residual tests decided, of which all flag
-  std::vector<TestEnvelope> test_envelopes;  // with keep_tests
+  std::int64_t tests = 0, flagged = 0;          // residual tests decided, of which all flag
+  std::vector<GuaranteedDetection> detections;  // the flagged ones, in time order
+  std::vector<TestEnvelope> test_envelopes;     // with keep_tests
   std::vector<TeamEnvelope> team;
 };
 

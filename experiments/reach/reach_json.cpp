@@ -1,25 +1,13 @@
 #include "experiments/reach/reach_json.hpp"
 
+#include <algorithm>
 #include <cstdio>
+
+#include "experiments/scenario/agents_form.hpp"
 
 namespace rescue::experiments::reach {
 
 namespace {
-
-nlohmann::ordered_json agents_form(const events::SimulationSpec& spec,
-                                   const std::vector<double>& values) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (int i = 0; i < spec.agents(); ++i) {
-    if (spec.dimension == 1) {
-      out.push_back(values[i]);
-      continue;
-    }
-    nlohmann::ordered_json axes = nlohmann::ordered_json::array();
-    for (int a = 0; a < spec.dimension; ++a) axes.push_back(values[spec.coordinate(i, a)]);
-    out.push_back(std::move(axes));
-  }
-  return out;
-}
 
 nlohmann::ordered_json maximum_json(const events::SimulationSpec& spec, const Maximum& m) {
   return {{"max", m.value},
@@ -42,7 +30,7 @@ void row(std::ostream& out, std::initializer_list<double> values) {
 
 nlohmann::ordered_json initial_state_json(const events::SimulationSpec& spec,
                                           const InitialState& x) {
-  return {{"position", agents_form(spec, x.position)}, {"velocity", agents_form(spec, x.velocity)}};
+  return experiments::initial_state_json(spec, x.position, x.velocity);
 }
 
 nlohmann::ordered_json reach_json(const ReachResult& r, const events::SimulationSpec& spec,
@@ -77,6 +65,23 @@ nlohmann::ordered_json reach_json(const ReachResult& r, const events::Simulation
   }
   out["tests"] = r.tests;
   out["flagged_for_all"] = r.flagged;
+  // Per adversary, the first test at which every x(0) of the set detects it.
+  nlohmann::ordered_json detections = nlohmann::ordered_json::array();
+  std::vector<int> adversaries;
+  for (const auto& a : spec.attacks) adversaries.push_back(a.agent);
+  std::sort(adversaries.begin(), adversaries.end());
+  adversaries.erase(std::unique(adversaries.begin(), adversaries.end()), adversaries.end());
+  for (int agent : adversaries) {
+    nlohmann::ordered_json d = {{"adversary", agent}, {"first_guaranteed", nullptr}};
+    for (const auto& g : r.detections)
+      if (g.neighbour == agent) {
+        d["first_guaranteed"] = events::to_seconds(g.time);
+        d["detector"] = g.detector;
+        break;
+      }
+    detections.push_back(std::move(d));
+  }
+  out["detections"] = std::move(detections);
   nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
   for (const auto& p : r.pairs) {
     nlohmann::ordered_json j = {{"detector", p.detector}, {"neighbour", p.neighbour}};

@@ -17,6 +17,7 @@ add_library(rescue_run
   trace.cpp
   switching.cpp
   theorem_threshold.cpp
+  envelope_threshold.cpp
   resolution.cpp
   summary.cpp
   graph_json.cpp

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "experiments/run/envelope_threshold.hpp"
 #include "experiments/run/switching.hpp"
 #include "experiments/run/theorem_threshold.hpp"
 
@@ -34,6 +35,8 @@ ResolvedScenario resolve(std::shared_ptr<const Scenario> scenario, const Resolve
   }
   if (theorem)
     r.detector = resolve_theorem_threshold(sc, attack_free_mu(r, r.pe_window), r.pe_window);
+  if (observers && observers->threshold.kind == detectors::Threshold::Kind::envelope)
+    r.detector = resolve_envelope_threshold(r);
   return r;
 }
 

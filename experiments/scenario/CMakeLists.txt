@@ -11,6 +11,7 @@
 # readers, generators). Nothing here runs a simulation.
 add_library(rescue_scenario
   json_reader.cpp
+  agents_form.cpp
   closest_name.cpp
   json_path.cpp
   scenario.cpp

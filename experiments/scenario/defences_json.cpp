@@ -36,6 +36,7 @@ detectors::DetectorSpec read_defence(const JsonReader& r, const events::Simulati
   detail::ParameterContext context;
   context.horizon = events::to_seconds(spec.horizon);
   context.agents = spec.agents();
+  context.dimension = spec.dimension;
   detail::read_declared(r, *parameters, context, {"kind"});
   if (kind->check)
     if (const auto error = kind->check(*parameters, spec)) {

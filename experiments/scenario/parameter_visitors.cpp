@@ -1,5 +1,7 @@
 #include "experiments/scenario/parameter_visitors.hpp"
 
+#include "experiments/scenario/agents_form.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -151,8 +153,19 @@ void Reader::threshold(const char* key, Threshold& value, const Rule& rule) {
   if (!v) return;
   const JsonReader& r = *v;
   Threshold t;
-  const std::string kind = r.at("kind").one_of({"constant", "exponential", "theorem"});
-  if (kind == "theorem") {
+  const std::string kind = r.at("kind").one_of({"constant", "exponential", "theorem", "envelope"});
+  if (kind == "envelope") {
+    // The table comes from an attack-free run (experiments/run/envelope_threshold.hpp).
+    r.allow_only({"kind", "radius", "positions_only", "center"});
+    t.kind = Threshold::Kind::envelope;
+    t.radius = r.at("radius").positive(kMaxMagnitude);
+    if (auto p = r.find("positions_only")) t.positions_only = p->boolean();
+    if (auto c = r.find("center")) {
+      c->allow_only({"position", "velocity"});
+      t.center_position = read_agents_form(c->at("position"), context_.agents, context_.dimension);
+      t.center_velocity = read_agents_form(c->at("velocity"), context_.agents, context_.dimension);
+    }
+  } else if (kind == "theorem") {
     // The constants come from the scenario (experiments/run/theorem_threshold.hpp).
     r.allow_only({"kind", "window"});
     t.kind = Threshold::Kind::theorem;

@@ -18,7 +18,7 @@ namespace rescue::experiments::detail {
 // need.
 struct ParameterContext {
   double horizon = 0;  // seconds
-  int agents = 0;
+  int agents = 0, dimension = 1;
   SignalContext signals;
 };
 

@@ -1,5 +1,7 @@
 #include "experiments/scenario/scenario.hpp"
 
+#include "experiments/scenario/agents_form.hpp"
+
 #include <openssl/evp.h>
 
 #include <algorithm>
@@ -20,27 +22,6 @@ using detectors::DetectorSpec;
 
 // n entries, each a number (d = 1) or a list of d numbers ([x, y] in the plane; [x] is
 // the number x), stored axis by axis (events::SimulationSpec::coordinate).
-std::vector<double> read_points(const JsonReader& r, int n, int d) {
-  r.size(n, n);
-  std::vector<double> v(static_cast<std::size_t>(n) * d);
-  for (int i = 0; i < n; ++i) {
-    const JsonReader entry = r[i];
-    if (d == 1 && !entry.json().is_array()) {
-      v[i] = entry.number(-kMaxMagnitude, kMaxMagnitude);
-      continue;
-    }
-    if (!entry.json().is_array())
-      entry.fail("expected a list of " + std::to_string(d) + " numbers (agents.dimension is " +
-                 std::to_string(d) + ")");
-    if (entry.json().size() != static_cast<std::size_t>(d))
-      entry.fail("expected " + std::to_string(d) + " coordinates (agents.dimension is " +
-                 std::to_string(d) + "), got " + std::to_string(entry.json().size()));
-    for (int a = 0; a < d; ++a)
-      v[static_cast<std::size_t>(a) * n + i] = entry[a].number(-kMaxMagnitude, kMaxMagnitude);
-  }
-  return v;
-}
-
 // {"generate": "unit_cube", "seed": k}: n points uniform in [0, 1)^d (the unit interval,
 // square or cube), axis by axis as read_points stores them; without "seed", from the
 // scenario's seed.
@@ -205,9 +186,9 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   spec->dimension = d;
   spec->position = agents.at("position").json().is_object()
                        ? generated_points(agents.at("position"), n, d, spec->seed)
-                       : read_points(agents.at("position"), n, d);
-  spec->velocity = read_points(agents.at("velocity"), n, d);
-  spec->formation = agents.has("formation") ? read_points(agents.at("formation"), n, d)
+                       : read_agents_form(agents.at("position"), n, d);
+  spec->velocity = read_agents_form(agents.at("velocity"), n, d);
+  spec->formation = agents.has("formation") ? read_agents_form(agents.at("formation"), n, d)
                                             : std::vector<double>(static_cast<std::size_t>(n) * d);
 
   const JsonReader control = r.at("control");

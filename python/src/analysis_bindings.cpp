@@ -6,6 +6,7 @@
 
 #include "core/input_error.hpp"
 #include "experiments/checks/checks.hpp"
+#include "experiments/reach/paper_for_all.hpp"
 #include "experiments/reach/reach_json.hpp"
 #include "experiments/run/graph_json.hpp"
 #include "experiments/run/pe_report.hpp"
@@ -116,7 +117,9 @@ std::string reach(const ScenarioPtr& sc, std::optional<double> radius,
   o.execution.threads = threads;
   return without_gil([&](SignalPoll&) {
     const auto result = rx::reach(experiments::resolve(*sc), o);
-    return rx::reach_json(result, *sc->simulation, o.set).dump();
+    auto out = rx::reach_json(result, *sc->simulation, o.set);
+    out["paper"] = rx::paper_json(rx::paper_checks(*sc));
+    return out.dump();
   });
 }
 

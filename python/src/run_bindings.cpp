@@ -41,12 +41,17 @@ void refuse_replaced_outputs(const Scenario& sc, const experiments::ExternalDefe
     throw core::InputError("rescue.run", "residuals",
                            "expected residuals=False with detector=: the Python detector takes "
                            "the place of the scenario's observers, which record the residuals");
-  if (external.protocol && sc.detector.observers() &&
-      sc.detector.as<detectors::ObserverParameters>().threshold.kind ==
-          detectors::Threshold::Kind::theorem)
-    throw core::InputError(sc.file, "detector.threshold",
-                           "kind \"theorem\" bounds the residuals of the scenario's own continuous "
-                           "protocol, not of a Python protocol (protocol=)");
+  const auto kind = sc.detector.observers()
+                        ? sc.detector.as<detectors::ObserverParameters>().threshold.kind
+                        : detectors::Threshold::Kind::constant;
+  if (external.protocol &&
+      (kind == detectors::Threshold::Kind::theorem || kind == detectors::Threshold::Kind::envelope))
+    throw core::InputError(
+        sc.file, "detector.threshold",
+        std::string("kind \"") +
+            (kind == detectors::Threshold::Kind::theorem ? "theorem" : "envelope") +
+            "\" bounds the residuals of the scenario's own continuous "
+            "protocol, not of a Python protocol (protocol=)");
 }
 
 py::dict run(const ScenarioPtr& sc, double sample_dt, bool residuals,

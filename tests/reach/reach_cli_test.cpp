@@ -25,8 +25,10 @@ TEST(ReachCli, TheJsonHasTheContractsKeysAndEachWitnessReproducesItsSideWithResc
   const ts::Command c = ts::run_rescue("reach " + file + " --ball 1 --json");
   ASSERT_EQ(c.status, 0) << c.err;
   const json out = json::parse(c.out);
-  for (const char* key : {"decisions", "pairs", "disagreement", "speed", "fingerprint"})
+  for (const char* key : {"decisions", "pairs", "disagreement", "speed", "fingerprint", "paper"})
     EXPECT_TRUE(out.contains(key)) << key;
+  for (const char* label : {"prop:convergence_PE_like", "thm:detectability_local"})
+    EXPECT_TRUE(out["paper"].contains(label)) << out["paper"].dump();
   ASSERT_TRUE(out["decisions"].is_object()) << "radius 1 should leave a test undecided";
   const json u = out["decisions"]["undecided"];
   for (const char* key : {"time", "detector", "neighbour", "witnesses"})

@@ -13,6 +13,14 @@
 namespace rescue::reach_test {
 
 using nlohmann::json;
+
+// Points of a set run plainly per soundness test: 500 in the Release pass; the sanitizers
+// make every run ~10x slower, so their pass runs a fifth of them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kPoints = 100;
+#else
+constexpr int kPoints = 500;
+#endif
 namespace rx = experiments::reach;
 
 // Six agents on a line: two modes switching every 0.5 s, a DoS window, agent 5 an additive

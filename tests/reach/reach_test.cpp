@@ -67,11 +67,11 @@ TEST(Reach, EveryPointOfABallStaysInsideTheEnvelopesAndAppliesTheSameEvents) {
   const auto spec = parse(scenario).simulation;
   std::mt19937_64 rng(11);
   int compared = 0;
-  for (int k = 0; k < 500; ++k)
+  for (int k = 0; k < kPoints; ++k)
     expect_inside(r,
                   run_plain(with_initial_state(scenario, random_point(*spec, set, rng)), kTeamDt),
                   compared);
-  EXPECT_GT(compared, 500 * 100);
+  EXPECT_GT(compared, kPoints * 100);
 }
 
 TEST(Reach, EveryPointAndVertexOfABoxInThePlaneStaysInsideTheEnvelopes) {
@@ -88,7 +88,7 @@ TEST(Reach, EveryPointAndVertexOfABoxInThePlaneStaysInsideTheEnvelopes) {
   ASSERT_GT(r.flagged, 0);
   std::mt19937_64 rng(12);
   int compared = 0;
-  for (int k = 0; k < 500; ++k)
+  for (int k = 0; k < kPoints; ++k)
     expect_inside(
         r,
         run_plain(with_initial_state(scenario, random_point(*spec, set, rng, k % 2 == 0)), kTeamDt),

@@ -1,9 +1,9 @@
-#include "experiments/reach/initial_set.hpp"
+#include "core/initial_set.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rescue::experiments::reach {
+namespace rescue::core {
 
 std::vector<int> shadow_coordinates(int agents, bool positions_only) {
   std::vector<int> out;
@@ -100,4 +100,4 @@ Extreme SetGeometry::argmin(const double* nominal, const double* linear) const {
   return e;
 }
 
-}  // namespace rescue::experiments::reach
+}  // namespace rescue::core

@@ -7,14 +7,12 @@
 // the run in R^d (a residual, p~_i - p~_j, v_i) is then
 //   value_a(delta) = nominal_a + sum_k linear_k delta(k, a),
 // the same linear part on every axis (the team's system is the Kronecker product with
-// I_d), which makes its extremes over a ball or a box closed forms (extremes.cpp).
+// I_d), which makes its extremes over a ball or a box closed forms (initial_set.cpp).
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
-#include <string>
 #include <vector>
 
-namespace rescue::experiments::reach {
+namespace rescue::core {
 
 struct InitialSet {
   enum class Kind { ball, box };
@@ -25,13 +23,6 @@ struct InitialSet {
   std::vector<double> position_half_width, velocity_half_width;
   bool positions_only = false;  // the velocities stay at x̄'s
 };
-
-// A box from a JSON file {"position": W, "velocity": W} of half-widths (>= 0) in the
-// scenario's `agents` form (velocity absent with positions_only). Throws core::InputError.
-InitialSet read_box(const std::string& path, int agents, int dimension, bool positions_only);
-// The same from parsed JSON; `source` names it in errors.
-InitialSet read_box(const nlohmann::json& j, const std::string& source, int agents, int dimension,
-                    bool positions_only);
 
 // The plant coordinates the set perturbs: the positions 0..N-1, then (unless
 // positions_only) the velocities N..2N-1.
@@ -69,4 +60,4 @@ class SetGeometry {
   std::vector<int> coordinates_;
 };
 
-}  // namespace rescue::experiments::reach
+}  // namespace rescue::core

@@ -1,0 +1,126 @@
+// The envelope threshold (detector.threshold kind "envelope"): no x(0) of its ball raises a
+// false alarm attack-free, 1% lower at the worst x(0)'s test it does; `rescue reach`
+// reports when every x(0) of a ball detects the attacker.
+#include <gtest/gtest.h>
+
+#include "detectors/observer_parameters.hpp"
+#include "reach_support.hpp"
+
+namespace rescue::reach_test {
+namespace {
+
+constexpr double kRadius = 0.05;
+
+json envelope_line(bool attacks) {
+  json j = line_scenario();
+  j["detector"]["threshold"] = {
+      {"kind", "envelope"},
+      {"radius", kRadius},
+      {"center", {{"position", j["agents"]["position"]}, {"velocity", j["agents"]["velocity"]}}}};
+  if (!attacks) j.erase("attacks");
+  return j;
+}
+
+rx::ReachResult reach_ball(const json& scenario, events::Time sample_dt = 0) {
+  rx::ReachOptions o;
+  o.set.radius = kRadius;
+  o.sample_dt = sample_dt;
+  return rx::reach(experiments::resolve(parse(scenario)), o);
+}
+
+std::size_t detections(const experiments::ResolvedScenario& r) {
+  return experiments::run(r).detections.size();
+}
+
+// The scenario from another x(0) with a given (already resolved) detector.
+experiments::ResolvedScenario from(const experiments::ResolvedScenario& resolved, const json& j) {
+  experiments::ResolvedScenario r = resolved;
+  r.scenario = std::make_shared<const experiments::Scenario>(parse(j));
+  return r;
+}
+
+TEST(EnvelopeThreshold, NoInitialStateOfItsBallRaisesAFalseAlarmAttackFree) {
+  const json scenario = envelope_line(false);
+  const rx::ReachResult r = reach_ball(scenario);
+  ASSERT_FALSE(r.undecided);
+  EXPECT_EQ(r.flagged, 0);
+  const auto spec = parse(scenario).simulation;
+  std::mt19937_64 rng(31);
+  rx::InitialSet set;
+  set.radius = kRadius;
+  std::vector<json> points;
+  for (int k = 0; k < kPoints; ++k) points.push_back(random_point(*spec, set, rng));
+  for (const auto& p : r.pairs) points.push_back(rx::initial_state_json(*spec, p.max.x0));
+  for (const json& x : points) {
+    // rescue run resolves the threshold again: with its center given, the same table.
+    const auto resolved = experiments::resolve(parse(with_initial_state(scenario, x)));
+    ASSERT_EQ(detections(resolved), 0u) << x.dump();
+  }
+}
+
+TEST(EnvelopeThreshold, OnePercentLowerTheWorstInitialStateFlags) {
+  const json scenario = envelope_line(false);
+  const auto resolved = experiments::resolve(parse(scenario));
+  const rx::ReachResult r = reach_ball(scenario);
+  ASSERT_FALSE(r.pairs.empty());
+  const auto spec = parse(scenario).simulation;
+  const auto& own = resolved.detector.as<detectors::ObserverParameters>();
+  auto lowered_table = std::make_shared<detectors::EnvelopeTable>(*own.threshold.envelope);
+  for (auto& [pair, row] : lowered_table->by_pair)
+    for (double& e : row)
+      if (e >= 0) e *= 0.99;
+  auto lowered = std::make_shared<detectors::ObserverParameters>(own);
+  lowered->threshold.envelope = lowered_table;
+  experiments::ResolvedScenario low = resolved;
+  low.detector = detectors::DetectorSpec(*resolved.detector.kind, lowered);
+  int flagged = 0;
+  for (const auto& p : r.pairs) {
+    const json x = with_initial_state(scenario, rx::initial_state_json(*spec, p.max.x0));
+    EXPECT_EQ(detections(from(resolved, x)), 0u);
+    flagged += detections(from(low, x)) > 0;
+  }
+  EXPECT_EQ(flagged, static_cast<int>(r.pairs.size())) << "every pair's worst x(0) flags at 99%";
+}
+
+// (With the envelope itself the attacked line team is undecided at 0.55 s: the attack
+// pushes a cooperative residual past the tight attack-free envelope for some x(0). The
+// report is shown here with the scenario's constant threshold.)
+TEST(EnvelopeThreshold, ReachReportsWhenEveryInitialStateDetectsTheAttacker) {
+  const json scenario = line_scenario();
+  rx::ReachOptions o;
+  o.set.radius = kRadius;
+  const rx::ReachResult r = rx::reach(experiments::resolve(parse(scenario)), o);
+  const auto spec = parse(scenario).simulation;
+  const json out = rx::reach_json(r, *spec, o.set);
+  ASSERT_EQ(out["detections"].size(), 1u);
+  const json& d = out["detections"][0];
+  EXPECT_EQ(d["adversary"], 5);
+  ASSERT_FALSE(d["first_guaranteed"].is_null()) << out["decisions"].dump();
+  const double t = d["first_guaranteed"];
+  // Every x(0) of the ball detects agent 5 by then.
+  std::mt19937_64 rng(32);
+  for (int k = 0; k < 100; ++k) {
+    const auto summary = experiments::run(
+        experiments::resolve(parse(with_initial_state(scenario, random_point(*spec, o.set, rng)))));
+    double first = INFINITY;
+    for (const auto& det : summary.detections)
+      if (det.suspect == 5) first = std::min(first, events::to_seconds(det.time));
+    EXPECT_LE(first, t + 1e-12);
+  }
+}
+
+TEST(EnvelopeThreshold, ReachRefusesAnEnvelopeThatMovesWithX0) {
+  json scenario = envelope_line(false);
+  scenario["detector"]["threshold"].erase("center");
+  rx::ReachOptions o;
+  o.set.radius = kRadius;
+  try {
+    rx::reach(experiments::resolve(parse(scenario)), o);
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where(), "detector.threshold.center");
+  }
+}
+
+}  // namespace
+}  // namespace rescue::reach_test
