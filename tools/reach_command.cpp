@@ -19,7 +19,7 @@ namespace {
 struct ReachArgs {
   std::string scenario, box, tests, team, propagation = "auto";
   double ball = 0, sample_dt = 0;
-  bool positions_only = false, json = false;
+  bool positions_only = false, json = false, no_paper = false;
   int threads = 1;
 };
 
@@ -109,10 +109,11 @@ void run_reach(const ReachArgs& a, const CLI::App& cmd) {
     experiments::reach::write_team_envelopes(team->stream(), result);
     team->commit();
   }
-  const auto paper = experiments::reach::paper_json(experiments::reach::paper_checks(sc));
+  const auto paper = a.no_paper ? nlohmann::ordered_json()
+                                : experiments::reach::paper_json(experiments::reach::paper_checks(sc));
   if (a.json) {
     auto out = experiments::reach::reach_json(result, *sc.simulation, options.set);
-    out["paper"] = paper;
+    if (!a.no_paper) out["paper"] = paper;
     std::cout << out.dump() << "\n";
   } else {
     print_text(result);
@@ -144,6 +145,8 @@ void add_reach_command(CLI::App& app) {
                   "scenario's agents form");
   cmd->add_flag("--positions-only", args->positions_only,
                 "Only the positions vary (the velocities stay at the scenario's)");
+  cmd->add_flag("--no-paper", args->no_paper,
+                "Leave out the paper's bounds for every x(0) (their own attack-free run)");
   cmd->add_flag("--json", args->json, "Print the result as one JSON object (docs/reach.md)");
   cmd->add_option("--tests", args->tests,
                   "Write every residual test's range over the set to FILE.csv: "
