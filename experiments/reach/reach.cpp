@@ -58,7 +58,7 @@ class TeamLooks final : public events::Participant {
         spread_(spread),
         speed_(speed),
         spec_(spec) {}
-  void start(events::Context& c) override { look(c); }
+  void start(events::Context& c) override { tick(c); }
   void finish(events::Context& c) override {
     if (rows_.empty() || rows_.back().time < c.now()) look(c);
   }
@@ -80,15 +80,10 @@ class TeamLooks final : public events::Participant {
   std::vector<TeamEnvelope>& rows_;
   Maximum &spread_, &speed_;
   const events::SimulationSpec& spec_;
-  bool scheduled_ = false;
   std::vector<double> nominal_, linear_;
 };
 
 void TeamLooks::look(events::Context& c) {
-  if (!scheduled_) {
-    scheduled_ = true;
-    schedule_next(c);
-  }
   const int d = c.dimension(), cols = g_.columns();
   nominal_.resize(d);
   linear_.resize(cols);

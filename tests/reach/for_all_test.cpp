@@ -132,7 +132,8 @@ TEST(ForAll, ExampleOneWithGammaRaisedHoldsForEveryInitialState) {
   std::ofstream(file) << j.dump();
   const auto c = test_support::run_rescue("check " + file + " --for-all --json");
   ASSERT_EQ(c.status, 0) << c.err;
-  for (const auto& check : json::parse(c.out)["checks"]) {
+  const json report = json::parse(c.out);
+  for (const auto& check : report["checks"]) {
     if (check["label"] != "prop:convergence_PE_like" && check["label"] != "thm:detectability_local")
       continue;
     EXPECT_EQ(check["status"], "holds") << check.dump();

@@ -75,6 +75,14 @@ TEST(ReachCli, ABoxOfThePositionsAloneIsWrittenBackAsGiven) {
   EXPECT_EQ(out["columns"], 6);
 }
 
+TEST(ReachCli, TheSameBitsWithOneOrTwoThreads) {
+  const std::string example = ts::paper("example1.json");
+  const auto one = ts::run_rescue("reach " + example + " --ball 0.01 --json --threads 1");
+  const auto two = ts::run_rescue("reach " + example + " --ball 0.01 --json --threads 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+}
+
 // Each refusal: exit 2, one line naming the place, nothing on stdout.
 void expect_refused(const std::string& args, const std::string& where) {
   const ts::Command c = ts::run_rescue(args);
