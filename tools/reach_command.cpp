@@ -109,8 +109,9 @@ void run_reach(const ReachArgs& a, const CLI::App& cmd) {
     experiments::reach::write_team_envelopes(team->stream(), result);
     team->commit();
   }
-  const auto paper = a.no_paper ? nlohmann::ordered_json()
-                                : experiments::reach::paper_json(experiments::reach::paper_checks(sc));
+  const auto paper = a.no_paper
+                         ? nlohmann::ordered_json()
+                         : experiments::reach::paper_json(experiments::reach::paper_checks(sc));
   if (a.json) {
     auto out = experiments::reach::reach_json(result, *sc.simulation, options.set);
     if (!a.no_paper) out["paper"] = paper;
