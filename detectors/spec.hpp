@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/convergence_bounds.hpp"
+#include "core/initial_set.hpp"
 #include "events/time.hpp"
 
 namespace rescue::detectors {
@@ -27,7 +28,7 @@ struct Threshold {
     constant,     // value
     exponential,  // k exp(-rate (t - t0)) + floor
     theorem,      // eps^{i,j}_sigma of eq. res_threshold, per observer (observers.cpp)
-    envelope,     // the largest attack-free residual over a ball of x(0), per pair and test
+    envelope,     // the largest attack-free residual over a set of x(0), per pair and test
   };
   enum class Since { start, reset };  // t0 of the exponential: run start or last re-initialisation
   Kind kind = Kind::constant;
@@ -38,11 +39,11 @@ struct Threshold {
   // the state bound of prop:convergence_PE_like, set there before the run.
   double window = 0;
   core::StateBound state;
-  // envelope: the ball ||x(0) - center|| <= radius (velocities fixed with positions_only),
-  // center the scenario's x(0) unless given (p and v in the spec's layout), and the table
-  // the resolution stage fills (experiments/run/envelope_threshold.hpp).
-  double radius = 0;
-  bool positions_only = false;
+  // envelope: the set of x(0) around center, a ball ||x(0) - center|| <= radius or a box of
+  // half-widths (velocities fixed with positions_only), center the scenario's x(0) unless
+  // given (p and v in the spec's layout), and the table the resolution stage fills
+  // (experiments/run/envelope_threshold.hpp).
+  core::InitialSet set;
   std::vector<double> center_position, center_velocity;  // empty: the scenario's x(0)
   std::shared_ptr<const EnvelopeTable> envelope;
 

@@ -467,7 +467,13 @@ TEST(CampaignReport, CsvQuotesValuesAndLeavesFailedMetricsEmpty) {
                           std::nullopt,
                           std::nullopt,
                           "",
-                          ""};
+                          "",
+                          "",  // no initial_set: the reach_* metrics are empty
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt};
   ok.wall_time_s = 0.5;
   failed.run = failed.point = 1;
   failed.seed = 18446744073709551615ull;
@@ -556,7 +562,13 @@ TEST(ResultsStore, MetricsAreTypedColumnsThatReadBackAndEarlierFormatsAreRefused
                           std::nullopt,
                           std::nullopt,
                           "",
-                          ""};
+                          "",
+                          "",  // no initial_set: the reach_* metrics are empty
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt,
+                          std::nullopt};
   ok.metrics->checks =
       std::vector<CheckOutcome>{{"prop:graph_bounds", CheckStatus::consistency, "", {}}};
   failed.run = 1;
@@ -706,7 +718,13 @@ TEST(RunRecord, SerializesLosslessly) {
                          std::nullopt,
                          std::nullopt,
                          "",
-                         ""};
+                         "",
+                         "",
+                         std::nullopt,
+                         std::nullopt,
+                         std::nullopt,
+                         std::nullopt,
+                         std::nullopt};
   r.error = "";
   r.wall_time_s = 0.125;
   r.scenario = "{\"x\":1}";

@@ -37,16 +37,27 @@ const char* kReachHelp =
     "(max ||v_i||), each with its time and worst x(0); paper: prop:convergence_PE_like and\n"
     "thm:detectability_local for every x(0) (as rescue check --for-all): holds_for_all, a\n"
     "counterexample, and the ratio paper bound / exact maximum (min, median, max).\n"
+    "The set: --ball R, --box FILE, or the scenario's own key initial_set ({\"ball\": R} or\n"
+    "{\"box\": {...}}, with \"positions_only\"), which campaigns use too; a flag replaces it.\n"
     "docs/reach.md has the method.\n"
-    "Not certified yet (refused, exit 2): proximity networks, sampled or external control\n"
-    "laws, the theorem threshold (it scales with ||x(0)||).";
+    "A proximity network's links are decided for the set too (the distance's range over it\n"
+    "against the radius, at every instant). Not certified yet (refused, exit 2): sampled or\n"
+    "external control laws, the theorem threshold (it scales with ||x(0)||).";
 
 experiments::reach::InitialSet initial_set(const ReachArgs& a, const CLI::App& cmd,
                                            const experiments::Scenario& sc) {
   const bool ball = cmd.count("--ball") > 0, box = !a.box.empty();
+  if (!ball && !box && sc.initial_set) {  // the scenario's own set
+    if (a.positions_only)
+      throw core::InputError(core::kCommandLine, "--positions-only",
+                             "--ball R or --box FILE with it (the scenario's initial_set says "
+                             "positions_only itself)");
+    return *sc.initial_set;
+  }
   if (ball == box)
     throw core::InputError(core::kCommandLine, ball ? "--box" : "--ball",
-                           "exactly one of --ball R and --box FILE");
+                           ball ? "one of --ball R and --box FILE, not both"
+                                : "--ball R or --box FILE (the scenario has no initial_set)");
   if (box)
     return experiments::reach::read_box(a.box, sc.simulation->agents(), sc.simulation->dimension,
                                         a.positions_only);
@@ -59,9 +70,15 @@ experiments::reach::InitialSet initial_set(const ReachArgs& a, const CLI::App& c
 }
 
 void print_text(const experiments::reach::ReachResult& r) {
-  if (!r.undecided) {
+  if (r.certified()) {
     std::printf("decisions certified for the whole set: %lld tests, %lld flag for every x(0)\n",
                 static_cast<long long>(r.tests), static_cast<long long>(r.flagged));
+  } else if (r.undecided_link) {
+    const auto& u = *r.undecided_link;
+    std::printf(
+        "undecided at t = %.9g s: the link of agents %d and %d: distance in [%.9g, %.9g] over "
+        "the set, radius %.9g (stopped there; --json gives the two witnesses)\n",
+        events::to_seconds(u.time), u.i, u.j, u.min, u.max, u.radius);
   } else {
     const auto& u = *r.undecided;
     std::printf(

@@ -3,7 +3,7 @@
 # and MPI ranks (runner, run_pool, cluster, progress), the results store (results_store
 # on sqlite_db, checked whole before any use by store_check) and the tables and figures'
 # data (report, stats, record).
-# May use: checks/, run/, scenario/ and everything below experiments/.
+# May use: reach/, checks/, run/, scenario/ and everything below experiments/.
 add_library(rescue_campaign
   campaign.cpp
   checks.cpp
@@ -20,7 +20,7 @@ add_library(rescue_campaign
   cluster.cpp
   runner.cpp
 )
-target_link_libraries(rescue_campaign PUBLIC rescue_checks
+target_link_libraries(rescue_campaign PUBLIC rescue_reach rescue_checks
                       PRIVATE rescue_dep_sqlite Threads::Threads Boost::headers)  # stats: Student t
 # MPI campaigns: only the cluster transport needs MPI; everything compiles without it.
 # The transport is a module loaded at run time (cluster.hpp), so that only MPI jobs

@@ -31,6 +31,24 @@ std::optional<double> number_or_empty(const ordered_json& j) {
 
 }  // namespace
 
+void add_reach_metrics(RunMetrics& m, const reach::ReachResult& r, const Scenario& scenario) {
+  m.reach_decisions = r.certified() ? "certified" : "undecided";
+  m.reach_certified_until = events::to_seconds(r.end);
+  m.reach_disagreement_max = r.disagreement.value;
+  m.reach_speed_max = r.speed.value;
+  const auto start = attack_starts(scenario);
+  std::map<int, double> first;  // per adversary, its first guaranteed detection once attacking
+  for (const auto& d : r.detections) {
+    const auto it = start.find(d.neighbour);
+    const double t = events::to_seconds(d.time);
+    if (it != start.end() && t >= it->second) first.try_emplace(d.neighbour, t);
+  }
+  m.reach_guaranteed_adversaries = static_cast<double>(first.size());
+  for (const auto& [agent, t] : first)
+    if (!m.reach_first_guaranteed_detection || t < *m.reach_first_guaranteed_detection)
+      m.reach_first_guaranteed_detection = t;
+}
+
 RunMetrics run_metrics(const RunSummary& summary, const Scenario& scenario) {
   RunMetrics m;
   m.adversaries = summary.adversaries;

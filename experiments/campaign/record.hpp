@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/campaign/checks.hpp"
+#include "experiments/reach/reach.hpp"
 #include "experiments/run/summary.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -44,6 +45,14 @@ struct RunMetrics {
   // lists, generated ones included) and the windows of DoS on every link. Equal across the
   // values of a paired sweep (common_random_numbers) within a replicate.
   std::string graph_fingerprint, dos_fingerprint;
+  // With the scenario's initial_set, the run for every x(0) of the set (docs/reach.md):
+  // "certified" or "undecided" ("" and the rest empty without a set), the instant up to
+  // which every decision holds for the whole set (the horizon when certified), the largest
+  // disagreement max_ij ||p~_i - p~_j|| and speed over the set, how many adversaries
+  // every x(0) detects after their attack starts, and the first such guaranteed detection.
+  std::string reach_decisions;
+  std::optional<double> reach_certified_until, reach_disagreement_max, reach_speed_max,
+      reach_guaranteed_adversaries, reach_first_guaranteed_detection;
 
   // Every field above but the checks, once, with its name, in results.csv's order: the
   // results store's columns, results.csv, the records sent between ranks and Python's
@@ -79,6 +88,12 @@ struct RunMetrics {
     v("fingerprint", m.fingerprint);
     v("graph_fingerprint", m.graph_fingerprint);
     v("dos_fingerprint", m.dos_fingerprint);
+    v("reach_decisions", m.reach_decisions);
+    v("reach_certified_until", m.reach_certified_until);
+    v("reach_disagreement_max", m.reach_disagreement_max);
+    v("reach_speed_max", m.reach_speed_max);
+    v("reach_guaranteed_adversaries", m.reach_guaranteed_adversaries);
+    v("reach_first_guaranteed_detection", m.reach_first_guaranteed_detection);
   }
 };
 
@@ -86,8 +101,11 @@ struct RunMetrics {
 std::vector<std::string> metric_names();
 
 // The metrics of a run from its typed summary (experiments/run/summary.hpp) and its
-// scenario (without checks: the runner adds them).
+// scenario (without checks and reach: the runner adds them).
 RunMetrics run_metrics(const RunSummary& summary, const Scenario& scenario);
+
+// The reach_* metrics from the run for every x(0) of the scenario's initial_set.
+void add_reach_metrics(RunMetrics& m, const reach::ReachResult& result, const Scenario& scenario);
 
 struct RunRecord {
   std::size_t run = 0, point = 0;

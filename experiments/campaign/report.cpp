@@ -155,6 +155,39 @@ void add_check_rates(ordered_json& j, const std::vector<std::string>& labels,
   }
 }
 
+// Each metric's mean over the runs where it has a value.
+void add_means(ordered_json& j, const std::vector<std::pair<const char*, Getter>>& metrics,
+               const std::vector<const RunMetrics*>& runs) {
+  for (const auto& [name, get] : metrics) {
+    std::vector<double> samples;
+    for (const RunMetrics* m : runs)
+      if (auto x = get(*m)) samples.push_back(*x);
+    j[name] = mean(samples);
+  }
+}
+
+// With an initial_set: the rate of runs whose every decision is certified for the whole
+// set, and the means of the reach_* numbers (absent from points without a set).
+void add_reach_summary(ordered_json& j, const std::vector<const RunMetrics*>& runs) {
+  double reached = 0, certified = 0;
+  for (const RunMetrics* m : runs) {
+    reached += !m->reach_decisions.empty();
+    certified += m->reach_decisions == "certified";
+  }
+  if (reached == 0) return;
+  j["reach_certified_rate"] = rate(certified, reached);
+  const std::vector<std::pair<const char*, Getter>> numbers = {
+      {"reach_certified_until", [](const RunMetrics& m) { return m.reach_certified_until; }},
+      {"reach_disagreement_max", [](const RunMetrics& m) { return m.reach_disagreement_max; }},
+      {"reach_speed_max", [](const RunMetrics& m) { return m.reach_speed_max; }},
+      {"reach_guaranteed_adversaries",
+       [](const RunMetrics& m) { return m.reach_guaranteed_adversaries; }},
+      {"reach_first_guaranteed_detection",
+       [](const RunMetrics& m) { return m.reach_first_guaranteed_detection; }},
+  };
+  add_means(j, numbers, runs);
+}
+
 ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
                            const std::vector<std::string>& checks) {
   double detected = 0, early = 0, early_chances = 0, exposed = 0, alarms = 0, alarm_chances = 0,
@@ -184,13 +217,9 @@ ordered_json point_metrics(const std::vector<const RunMetrics*>& runs,
     for (const RunMetrics* m : runs) total += get(*m);
     j[name] = count(total, n);
   }
-  for (const auto& [name, get] : mean_metrics()) {
-    std::vector<double> samples;
-    for (const RunMetrics* m : runs)
-      if (auto x = get(*m)) samples.push_back(*x);
-    j[name] = mean(samples);
-  }
+  add_means(j, mean_metrics(), runs);
   add_check_rates(j, checks, runs);
+  add_reach_summary(j, runs);
   // A defence that tests for nothing (a sampled protocol, none) has no detection or alarm
   // rates: not 0, which would read as a detector that never fires.
   const bool detects =
@@ -303,8 +332,16 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
   std::vector<std::string> row = {"run", "point", "repetition", "seed"};
   if (paired) row.insert(row.end(), {"replicate", "pair_key"});
   row.insert(row.end(), info.sweep.begin(), info.sweep.end());
-  const std::vector<std::string> metrics = metric_names();
-  row.insert(row.end(), metrics.begin(), metrics.end());
+  // The reach_* columns only where some run had an initial_set, as check columns only
+  // with checks (the store keeps every column).
+  const bool reach = std::any_of(records.begin(), records.end(), [](const RunRecord& r) {
+    return r.metrics && !r.metrics->reach_decisions.empty();
+  });
+  const std::vector<std::string> names = metric_names();
+  std::vector<std::size_t> shown;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (reach || names[k].rfind("reach_", 0) != 0) shown.push_back(k);
+  for (std::size_t k : shown) row.push_back(names[k]);
   for (const auto& label : info.checks) row.push_back(check_column(label));
   row.insert(row.end(), {"error", "wall_time_s"});
   std::string out;
@@ -317,8 +354,8 @@ std::string results_csv(const CampaignInfo& info, const std::vector<RunRecord>& 
     for (const auto& path : info.sweep)
       row.push_back(r.values.contains(path) ? r.values[path].dump() : "");
     const auto fields = r.metrics ? metric_fields(*r.metrics)
-                                  : std::vector<std::string>(metrics.size(), std::string());
-    row.insert(row.end(), fields.begin(), fields.end());
+                                  : std::vector<std::string>(names.size(), std::string());
+    for (std::size_t k : shown) row.push_back(fields[k]);
     for (const auto& label : info.checks)
       row.push_back(r.metrics ? check_field(r.metrics->checks, label) : "");
     row.push_back(r.error);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "experiments/reach/reach.hpp"
 #include "experiments/run/resolution.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "graph/io.hpp"
@@ -174,8 +175,9 @@ std::vector<core::InputWarning> validate_campaign(Campaign& c) {
     const ResolvedRun r = resolve_run(c, point * static_cast<std::size_t>(c.repetitions));
     const Scenario scenario = parse_resolved(c, r);
     warnings.push_back(scenario.warnings);
-    try {  // the theorem threshold's premise, decided before any run
-      resolve(scenario);
+    try {  // the theorem threshold's premise and what reach refuses, before any run
+      const ResolvedScenario resolved = resolve(scenario);
+      if (scenario.initial_set) reach::refuse_undecidable(resolved);
     } catch (const core::InputError& e) {
       throw core::InputError(c.file, describe(r), e.what());
     }

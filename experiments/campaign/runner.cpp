@@ -193,6 +193,11 @@ RunRecord execute_run(const Campaign& c, std::size_t run, bool trace,
     const RunSummary summary = experiments::run(ready, options);
     RunMetrics metrics = run_metrics(summary, scenario);
     if (c.checks) metrics.checks = campaign_checks(ready, *c.checks);
+    if (scenario.initial_set) {  // one thread: the campaign's runs share the cores
+      reach::ReachOptions set;
+      set.set = *scenario.initial_set;
+      add_reach_metrics(metrics, reach::reach(ready, set), scenario);
+    }
     record.metrics = std::move(metrics);
     record.summary = summary_json(summary).dump();
     record.trace = trace_text.str();

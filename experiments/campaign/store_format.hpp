@@ -13,7 +13,8 @@ namespace rescue::experiments::store {
 // 2: early_detections, and detections before an attack's start no longer in detected_pairs.
 // 3: the metrics as typed columns (RunMetrics::visit), no longer one JSON text.
 // 4: per-run detects, detection_rate, false_alarm_rate_with_early, isolation_correct.
-inline constexpr const char* kFormat = "rescue-campaign-results 4";
+// 5: the reach_* metrics of a scenario with an initial_set.
+inline constexpr const char* kFormat = "rescue-campaign-results 5";
 
 // The meta keys: every one required but "checks" (campaigns without checks) and "inputs"
 // (stores of rescue-sim before it recorded them).

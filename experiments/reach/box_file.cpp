@@ -1,7 +1,7 @@
 #include <string>
 
 #include "experiments/reach/reach.hpp"
-#include "experiments/scenario/agents_form.hpp"
+#include "experiments/scenario/initial_set_json.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -13,22 +13,7 @@ InitialSet read_box(const std::string& path, int agents, int dimension, bool pos
 
 InitialSet read_box(const nlohmann::json& j, const std::string& source, int agents, int dimension,
                     bool positions_only) {
-  const JsonReader r(j, source);
-  r.expect_object();
-  InitialSet set;
-  set.kind = InitialSet::Kind::box;
-  set.positions_only = positions_only;
-  if (positions_only) {
-    r.allow_only({"position"});
-  } else {
-    r.allow_only({"position", "velocity"});
-  }
-  set.position_half_width =
-      read_agents_form(r.at("position"), agents, dimension, 0, core::kMaxMagnitude);
-  if (!positions_only)
-    set.velocity_half_width =
-        read_agents_form(r.at("velocity"), agents, dimension, 0, core::kMaxMagnitude);
-  return set;
+  return read_box_half_widths(JsonReader(j, source), agents, dimension, positions_only);
 }
 
 }  // namespace rescue::experiments::reach

@@ -7,21 +7,13 @@
 
 #include "core/input_error.hpp"
 #include "detectors/observer_parameters.hpp"
+#include "experiments/reach/proximity_set.hpp"
 #include "experiments/run/assembly.hpp"
 
 namespace rescue::experiments::reach {
 
-namespace {
-
-// The run's decisions the set cannot reach in this version, refused before the run.
 void refuse_undecidable(const ResolvedScenario& resolved) {
   const Scenario& scenario = resolved.source();
-  const events::SimulationSpec& spec = resolved.spec();
-  if (spec.topology.kind == events::TopologySpec::Kind::proximity)
-    throw core::InputError(scenario.file, "network.schedule",
-                           "a topology that does not depend on the state for reach: a proximity "
-                           "network's link changes are decisions on distances, which reach does "
-                           "not certify yet");
   const detectors::DetectorSpec& d = resolved.detector;
   if (d.name() != "none" && (!d.observers() || d.sampled_protocol()))
     throw core::InputError(scenario.file, "detector.kind",
@@ -43,7 +35,7 @@ void refuse_undecidable(const ResolvedScenario& resolved) {
                            "exponential): kind \"theorem\" scales with ||x(0)||");
 }
 
-class Undecidable : public std::exception {};  // unwinds the run at the undecided test
+namespace {
 
 // The team's envelopes at regular instants, each a look (it moves no event).
 class TeamLooks final : public events::Participant {
@@ -190,14 +182,27 @@ ReachResult reach(const ResolvedScenario& resolved, const ReachOptions& options)
           max,
           perturbed(spec, geometry, geometry.argmax(t.axes.data(), t.columns.data()).delta),
           perturbed(spec, geometry, geometry.argmin(t.axes.data(), t.columns.data()).delta)};
-      throw Undecidable();
+      throw DecisionUndecided();
     });
   }
+  std::optional<LinkStop> link;
+  std::optional<ProximitySetDecisions> links;
+  if (spec.topology.kind == events::TopologySpec::Kind::proximity)
+    a.add(links.emplace(geometry, link));
   try {
     a.run();
     result.end = spec.horizon;
-  } catch (const Undecidable&) {
-    result.end = result.undecided->time;
+  } catch (const DecisionUndecided&) {
+    if (link)
+      result.undecided_link = UndecidedLink{link->time,
+                                            link->pair.i,
+                                            link->pair.j,
+                                            link->radius,
+                                            link->min,
+                                            link->max,
+                                            perturbed(spec, geometry, link->nearest),
+                                            perturbed(spec, geometry, link->farthest)};
+    result.end = link ? link->time : result.undecided->time;
   }
   result.fingerprint = a.context().fingerprint();
   std::sort(result.pairs.begin(), result.pairs.end(), [](const auto& x, const auto& y) {

@@ -69,6 +69,14 @@ struct Undecided {
   InitialState flags, passes;              // |r| > threshold, and not
 };
 
+// A link of a proximity network that some x(0) of the set keep and others lose.
+struct UndecidedLink {
+  events::Time time = 0;
+  int i = 0, j = 0;                     // the pair, i < j
+  double radius = 0, min = 0, max = 0;  // the pair's distance over the set
+  InitialState linked, unlinked;        // distance < radius, and not
+};
+
 struct TestEnvelope {
   events::Time time = 0;
   int detector = 0, neighbour = 0;
@@ -88,11 +96,13 @@ struct GuaranteedDetection {
 };
 
 struct ReachResult {
-  std::optional<Undecided> undecided;  // empty: every decision certified
-  events::Time end = 0;                // the horizon, or the undecided test's instant
-  int columns = 0;                     // shadow columns propagated
-  std::string fingerprint;             // of the events applied: every x(0)'s while certified
-  std::vector<PairMaximum> pairs;      // every tested pair, by (detector, neighbour)
+  std::optional<Undecided> undecided;           // a residual test, or
+  std::optional<UndecidedLink> undecided_link;  // a link (neither: every decision certified)
+  bool certified() const { return !undecided && !undecided_link; }
+  events::Time end = 0;            // the horizon, or the undecided test's instant
+  int columns = 0;                 // shadow columns propagated
+  std::string fingerprint;         // of the events applied: every x(0)'s while certified
+  std::vector<PairMaximum> pairs;  // every tested pair, by (detector, neighbour)
   Maximum disagreement, speed;
   std::int64_t tests = 0, flagged = 0;          // residual tests decided, of which all flag
   std::vector<GuaranteedDetection> detections;  // the flagged ones, in time order
@@ -100,9 +110,12 @@ struct ReachResult {
   std::vector<TeamEnvelope> team;
 };
 
-// Throws core::InputError (exit status 2) before the run for a set or a scenario reach
-// cannot decide: a proximity topology (its link changes are decisions on distances), a
-// sampled or external control law, a threshold that depends on x(0) (kind theorem).
+// Throws core::InputError (exit status 2) for a scenario reach cannot decide: a sampled
+// or external control law, a threshold that depends on x(0) (kind theorem), an envelope
+// without its center.
+void refuse_undecidable(const ResolvedScenario& scenario);
+
+// Refuses as refuse_undecidable does, before the run.
 ReachResult reach(const ResolvedScenario& scenario, const ReachOptions& options);
 
 // x̄(0) + delta, delta per shadow column and axis (initial_set.hpp).

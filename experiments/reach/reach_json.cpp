@@ -49,13 +49,26 @@ nlohmann::ordered_json reach_json(const ReachResult& r, const events::Simulation
   out["columns"] = r.columns;
   out["end"] = events::to_seconds(r.end);
   out["fingerprint"] = r.fingerprint;
-  if (!r.undecided) {
+  if (r.certified()) {
     out["decisions"] = "certified";
+  } else if (r.undecided_link) {
+    const UndecidedLink& u = *r.undecided_link;
+    out["decisions"] = {
+        {"undecided",
+         {{"time", events::to_seconds(u.time)},
+          {"decision", "link"},
+          {"pair", {u.i, u.j}},
+          {"radius", u.radius},
+          {"min", u.min},
+          {"max", u.max},
+          {"witnesses",
+           {initial_state_json(spec, u.linked), initial_state_json(spec, u.unlinked)}}}}};
   } else {
     const Undecided& u = *r.undecided;
     out["decisions"] = {
         {"undecided",
          {{"time", events::to_seconds(u.time)},
+          {"decision", "residual_test"},
           {"detector", u.detector},
           {"neighbour", u.neighbour},
           {"threshold", u.threshold},

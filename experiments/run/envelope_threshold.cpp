@@ -12,7 +12,7 @@ detectors::DetectorSpec resolve_envelope_threshold(const ResolvedScenario& resol
   const Scenario& sc = resolved.source();
   const auto& own = resolved.detector.as<detectors::ObserverParameters>();
   const detectors::Threshold& th = own.threshold;
-  // The attack-free scenario from the ball's center, its observers testing against a
+  // The attack-free scenario from the set's center, its observers testing against a
   // threshold they never reach and never isolating: every test is recorded, none acts.
   auto spec = std::make_shared<events::SimulationSpec>(*sc.simulation);
   if (!th.center_position.empty()) {
@@ -29,10 +29,7 @@ detectors::DetectorSpec resolve_envelope_threshold(const ResolvedScenario& resol
   run.scenario = centred;
   run.detector = detectors::DetectorSpec(*resolved.detector.kind, quiet);
 
-  core::InitialSet set;
-  set.radius = th.radius;
-  set.positions_only = th.positions_only;
-  const core::SetGeometry ball(set, spec->agents(), spec->dimension);
+  const core::SetGeometry ball(th.set, spec->agents(), spec->dimension);
   AssemblyOptions options;
   options.attacks = false;
   options.shadows = ball.coordinates();

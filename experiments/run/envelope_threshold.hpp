@@ -1,10 +1,11 @@
 #pragma once
-// The detector threshold {"kind": "envelope", "radius": R} (docs/reach.md, "The tightest
-// guaranteed threshold"): eps*(t) of each (detector, neighbour) at each test instant is
-// the exact maximum of its attack-free residual over the ball ||x(0) - center|| <= R. It
+// The detector threshold {"kind": "envelope", "radius": R} or {"kind": "envelope", "box":
+// {...}} (docs/reach.md, "The tightest guaranteed threshold"): eps*(t) of each (detector,
+// neighbour) at each test instant is the exact maximum of its attack-free residual over
+// the ball ||x(0) - center|| <= R, or the box of half-widths around center. It
 // is computed here, before the run (the resolution stage, resolution.hpp), from one
 // attack-free run that carries the columns of the state-transition map, with observers
-// that do not isolate. No x(0) of the ball raises a false alarm in the attack-free
+// that do not isolate. No x(0) of the set raises a false alarm in the attack-free
 // scenario, and a threshold below eps*(t) at any test (beyond the rounding margin below)
 // would raise one.
 #include "detectors/spec.hpp"

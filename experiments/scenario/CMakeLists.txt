@@ -12,6 +12,7 @@
 add_library(rescue_scenario
   json_reader.cpp
   agents_form.cpp
+  initial_set_json.cpp
   closest_name.cpp
   json_path.cpp
   scenario.cpp

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/input_error.hpp"
+#include "experiments/scenario/initial_set_json.hpp"
 #include "experiments/scenario/parts.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -156,10 +157,17 @@ void Reader::threshold(const char* key, Threshold& value, const Rule& rule) {
   const std::string kind = r.at("kind").one_of({"constant", "exponential", "theorem", "envelope"});
   if (kind == "envelope") {
     // The table comes from an attack-free run (experiments/run/envelope_threshold.hpp).
-    r.allow_only({"kind", "radius", "positions_only", "center"});
+    r.allow_only({"kind", "radius", "box", "positions_only", "center"});
     t.kind = Threshold::Kind::envelope;
-    t.radius = r.at("radius").positive(kMaxMagnitude);
-    if (auto p = r.find("positions_only")) t.positions_only = p->boolean();
+    const bool positions_only = r.has("positions_only") && r.at("positions_only").boolean();
+    if (r.has("radius") == r.has("box"))
+      r.fail("expected exactly one of \"radius\" (a ball) and \"box\" (half-widths)");
+    if (auto b = r.find("box")) {
+      t.set = read_box_half_widths(*b, context_.agents, context_.dimension, positions_only);
+    } else {
+      t.set.radius = r.at("radius").positive(kMaxMagnitude);
+      t.set.positions_only = positions_only;
+    }
     if (auto c = r.find("center")) {
       c->allow_only({"position", "velocity"});
       t.center_position = read_agents_form(c->at("position"), context_.agents, context_.dimension);

@@ -13,6 +13,7 @@
 #include "core/random.hpp"
 #include "detectors/kinds.hpp"
 #include "experiments/scenario/defences_json.hpp"
+#include "experiments/scenario/initial_set_json.hpp"
 #include "experiments/scenario/parts.hpp"
 
 namespace rescue::experiments {
@@ -166,7 +167,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
   const InputFiles files{base_dir, pinned};
   const JsonReader r(j, file);
   r.allow_only({"name", "description", "horizon", "seed", "agents", "control", "network", "attacks",
-                "detector"});
+                "detector", "initial_set"});
   Scenario sc;
   sc.file = file;
   sc.source = j;
@@ -203,6 +204,7 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& file,
     spec->attacks = detail::read_attacks(*a, files, *spec, &zda, &segments);
   if (auto d = r.find("detector")) sc.detector = read_defence(*d, *spec);
   build_zda(zda, sc.detector.measured(), *spec);
+  if (auto set = r.find("initial_set")) sc.initial_set = read_initial_set(*set, n, d);
   sc.input_files = input_files_of(j, base_dir);
   if (!spec->attacks.empty()) {
     std::vector<char> attacked(n, 0);

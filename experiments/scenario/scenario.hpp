@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/initial_set.hpp"
 #include "core/input_error.hpp"
 #include "core/parameters.hpp"
 #include "detectors/spec.hpp"
@@ -37,6 +39,9 @@ struct Scenario {
   std::vector<std::string> input_files;
   // Valid but suspicious values (docs/scenario.md, "Warnings"), for the front end to show.
   std::vector<core::InputWarning> warnings;
+  // The key `initial_set`: the initial states `rescue reach` and a campaign's runs take
+  // at once (experiments/scenario/initial_set_json.hpp); `rescue run` runs x̄(0) alone.
+  std::optional<core::InitialSet> initial_set;
 
   std::vector<int> adversaries() const;  // ascending agent ids with an attack
 };

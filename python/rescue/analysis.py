@@ -106,7 +106,8 @@ def reach(scenario: ScenarioLike, *, ball: Optional[float] = None, box: Optional
     """The scenario run for every initial state of a set at once, as ``rescue reach SCENARIO
     --json`` gives it (docs/reach.md): ``ball`` a radius around the scenario's x(0) (positions
     and velocities), or ``box`` half-widths ``{"position": ..., "velocity": ...}`` in the
-    scenario's agents form; ``positions_only`` keeps the velocities. The dict has
+    scenario's agents form; ``positions_only`` keeps the velocities. With neither, the
+    scenario's own ``initial_set``. The dict has
     ``decisions`` ("certified" or {"undecided": ...} with two witnesses), ``pairs``,
     ``disagreement`` and ``speed``, each maximum with its time and ``worst_x0``."""
     w = "rescue.reach"

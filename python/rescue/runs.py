@@ -209,10 +209,13 @@ def metrics(result) -> dict:
     of a :class:`RunResult`, or of a row of a campaign's ``results`` (a dict or a pandas
     Series): one definition, computed by the same code as a campaign's. A metric that does
     not apply (the detection rate of a defence that tests for nothing) is None."""
-    names = _core.metric_names()
+    # The reach_* metrics belong to runs over a scenario's initial_set (docs/reach.md): a
+    # plain run has none, and a campaign's results have them only where some run had one.
+    names = [n for n in _core.metric_names() if not n.startswith("reach_")]
     if isinstance(result, RunResult):
-        return dict(result.metrics)
+        return {n: v for n, v in result.metrics.items() if not n.startswith("reach_")}
     if isinstance(result, (Mapping, pd.Series)):
+        names += [n for n in _core.metric_names() if n.startswith("reach_") and n in result]
         missing = [n for n in names if n not in result]
         if missing:
             raise input_error("rescue.metrics", "result", "expected a RunResult or a row of a campaign's results "

@@ -86,17 +86,26 @@ std::string check(const ScenarioPtr& sc, const experiments::CheckOptions& option
   });
 }
 
-// rescue.reach: the JSON of `rescue reach --json` for a ball of `radius` or a box of
-// half-widths (JSON text in the agents form).
+// rescue.reach: the JSON of `rescue reach --json` for a ball of `radius`, a box of
+// half-widths (JSON text in the agents form), or else the scenario's initial_set.
 std::string reach(const ScenarioPtr& sc, std::optional<double> radius,
                   std::optional<std::string> box, bool positions_only,
                   std::optional<double> sample_dt, int threads, const std::string& propagation) {
   const char* source = "rescue.reach";
   namespace rx = experiments::reach;
   rx::ReachOptions o;
-  if (radius.has_value() == box.has_value())
-    throw core::InputError(source, "ball", "exactly one of ball (a radius) and box (half-widths)");
-  if (radius) {
+  if (!radius && !box && sc->initial_set) {
+    if (positions_only)
+      throw core::InputError(
+          source, "positions_only",
+          "ball or box with it (the scenario's initial_set says positions_only)");
+    o.set = *sc->initial_set;
+  } else if (radius.has_value() == box.has_value()) {
+    throw core::InputError(source, "ball",
+                           radius ? "one of ball (a radius) and box (half-widths), not both"
+                                  : "ball (a radius) or box (half-widths): the scenario has no "
+                                    "initial_set");
+  } else if (radius) {
     if (!(*radius > 0) || !std::isfinite(*radius))
       throw core::InputError(source, "ball", "a radius > 0");
     o.set.radius = *radius;

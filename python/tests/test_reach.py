@@ -35,6 +35,15 @@ def test_a_box_and_the_positions_alone():
         assert a["max"] == pytest.approx(b["max"], rel=1e-12)
 
 
+def test_the_scenarios_initial_set_stands_for_ball():
+    path = os.path.join(PAPER, "example1.json")
+    scenario = json.load(open(path))
+    scenario["initial_set"] = {"ball": 0.01}
+    assert rescue.reach(scenario) == rescue.reach(path, ball=0.01)
+    with pytest.raises(rescue.InputError, match="positions_only"):
+        rescue.reach(scenario, positions_only=True)
+
+
 @pytest.mark.parametrize("kwargs, where", [
     ({}, "ball"),
     ({"ball": 0.1, "box": {"position": [0.1] * 8}}, "ball"),

@@ -1,5 +1,5 @@
-// The envelope threshold (detector.threshold kind "envelope"): no x(0) of its ball raises a
-// false alarm attack-free, 1% lower at the worst x(0)'s test it does; `rescue reach`
+// The envelope threshold (detector.threshold kind "envelope"): no x(0) of its ball or box
+// raises a false alarm attack-free, 1% lower at the worst x(0)'s test it does; `rescue reach`
 // reports when every x(0) of a ball detects the attacker.
 #include <gtest/gtest.h>
 
@@ -11,20 +11,37 @@ namespace {
 
 constexpr double kRadius = 0.05;
 
-json envelope_line(bool attacks) {
+// The ball of radius kRadius, or a box of half-widths that differ per agent.
+rx::InitialSet envelope_set(bool box) {
+  rx::InitialSet set;
+  if (!box) {
+    set.radius = kRadius;
+    return set;
+  }
+  set.kind = rx::InitialSet::Kind::box;
+  set.position_half_width = {0.02, 0.0, 0.05, 0.01, 0.03, 0.02};
+  set.velocity_half_width = {0.01, 0.02, 0.0, 0.0, 0.01, 0.03};
+  return set;
+}
+
+json envelope_line(bool attacks, bool box = false) {
   json j = line_scenario();
   j["detector"]["threshold"] = {
       {"kind", "envelope"},
-      {"radius", kRadius},
       {"center", {{"position", j["agents"]["position"]}, {"velocity", j["agents"]["velocity"]}}}};
+  const rx::InitialSet set = envelope_set(box);
+  if (box)
+    j["detector"]["threshold"]["box"] = {{"position", set.position_half_width},
+                                         {"velocity", set.velocity_half_width}};
+  else
+    j["detector"]["threshold"]["radius"] = kRadius;
   if (!attacks) j.erase("attacks");
   return j;
 }
 
-rx::ReachResult reach_ball(const json& scenario, events::Time sample_dt = 0) {
+rx::ReachResult reach_set(const json& scenario, const rx::InitialSet& set) {
   rx::ReachOptions o;
-  o.set.radius = kRadius;
-  o.sample_dt = sample_dt;
+  o.set = set;
   return rx::reach(experiments::resolve(parse(scenario)), o);
 }
 
@@ -39,17 +56,18 @@ experiments::ResolvedScenario from(const experiments::ResolvedScenario& resolved
   return r;
 }
 
-TEST(EnvelopeThreshold, NoInitialStateOfItsBallRaisesAFalseAlarmAttackFree) {
-  const json scenario = envelope_line(false);
-  const rx::ReachResult r = reach_ball(scenario);
-  ASSERT_FALSE(r.undecided);
+class EnvelopeThreshold : public ::testing::TestWithParam<bool> {};  // a box, or the ball
+
+TEST_P(EnvelopeThreshold, NoInitialStateOfItsSetRaisesAFalseAlarmAttackFree) {
+  const json scenario = envelope_line(false, GetParam());
+  const rx::InitialSet set = envelope_set(GetParam());
+  const rx::ReachResult r = reach_set(scenario, set);
+  ASSERT_TRUE(r.certified());
   EXPECT_EQ(r.flagged, 0);
   const auto spec = parse(scenario).simulation;
   std::mt19937_64 rng(31);
-  rx::InitialSet set;
-  set.radius = kRadius;
   std::vector<json> points;
-  for (int k = 0; k < kPoints; ++k) points.push_back(random_point(*spec, set, rng));
+  for (int k = 0; k < kPoints; ++k) points.push_back(random_point(*spec, set, rng, k % 2 == 1));
   for (const auto& p : r.pairs) points.push_back(rx::initial_state_json(*spec, p.max.x0));
   for (const json& x : points) {
     // rescue run resolves the threshold again: with its center given, the same table.
@@ -58,10 +76,10 @@ TEST(EnvelopeThreshold, NoInitialStateOfItsBallRaisesAFalseAlarmAttackFree) {
   }
 }
 
-TEST(EnvelopeThreshold, OnePercentLowerTheWorstInitialStateFlags) {
-  const json scenario = envelope_line(false);
+TEST_P(EnvelopeThreshold, OnePercentLowerTheWorstInitialStateFlags) {
+  const json scenario = envelope_line(false, GetParam());
   const auto resolved = experiments::resolve(parse(scenario));
-  const rx::ReachResult r = reach_ball(scenario);
+  const rx::ReachResult r = reach_set(scenario, envelope_set(GetParam()));
   ASSERT_FALSE(r.pairs.empty());
   const auto spec = parse(scenario).simulation;
   const auto& own = resolved.detector.as<detectors::ObserverParameters>();
@@ -82,10 +100,13 @@ TEST(EnvelopeThreshold, OnePercentLowerTheWorstInitialStateFlags) {
   EXPECT_EQ(flagged, static_cast<int>(r.pairs.size())) << "every pair's worst x(0) flags at 99%";
 }
 
+INSTANTIATE_TEST_SUITE_P(BallAndBox, EnvelopeThreshold, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "box" : "ball"; });
+
 // (With the envelope itself the attacked line team is undecided at 0.55 s: the attack
 // pushes a cooperative residual past the tight attack-free envelope for some x(0). The
 // report is shown here with the scenario's constant threshold.)
-TEST(EnvelopeThreshold, ReachReportsWhenEveryInitialStateDetectsTheAttacker) {
+TEST(EnvelopeThresholdReach, ReachReportsWhenEveryInitialStateDetectsTheAttacker) {
   const json scenario = line_scenario();
   rx::ReachOptions o;
   o.set.radius = kRadius;
@@ -109,7 +130,7 @@ TEST(EnvelopeThreshold, ReachReportsWhenEveryInitialStateDetectsTheAttacker) {
   }
 }
 
-TEST(EnvelopeThreshold, ReachRefusesAnEnvelopeThatMovesWithX0) {
+TEST(EnvelopeThresholdReach, ReachRefusesAnEnvelopeThatMovesWithX0) {
   json scenario = envelope_line(false);
   scenario["detector"]["threshold"].erase("center");
   rx::ReachOptions o;

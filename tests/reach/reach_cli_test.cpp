@@ -12,12 +12,6 @@ namespace {
 
 namespace ts = test_support;
 
-std::string write(const std::filesystem::path& dir, const std::string& name, const json& j) {
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << j.dump();
-  return path;
-}
-
 TEST(ReachCli, TheJsonHasTheContractsKeysAndEachWitnessReproducesItsSideWithRescueRun) {
   const auto dir = ts::scratch("reach_cli");
   const json scenario = line_scenario();
@@ -117,8 +111,6 @@ TEST(ReachCli, WhatReachCannotTakeIsRefusedInOneLineWithExitStatus2) {
                      write(dir, "pv.json", json{{"position", widths}, {"velocity", widths}}),
                  "velocity");
   expect_refused(reach + " --box " + (dir / "missing.json").string(), "missing.json");
-  expect_refused("reach " + ts::source_dir() + "/docs/examples/proximity.json --ball 0.1",
-                 "network.schedule");
   json theorem = line_scenario();
   theorem["detector"]["threshold"] = {{"kind", "theorem"}};
   theorem["control"]["gamma"] = 30.0;

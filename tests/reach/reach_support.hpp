@@ -3,8 +3,11 @@
 // the independent truth each reach result is compared with.
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
+#include <string>
 #include <tuple>
 
 #include "experiments/reach/reach_json.hpp"
@@ -90,6 +93,13 @@ inline json planar_per_axis_scenario() {
 
 inline experiments::Scenario parse(const json& j) {
   return experiments::parse_scenario(j, "<test>", ".");
+}
+
+// Writes j to dir/name; returns the path.
+inline std::string write(const std::filesystem::path& dir, const std::string& name, const json& j) {
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << j.dump();
+  return path;
 }
 
 // The scenario with agents' initial state x.
