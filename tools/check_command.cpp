@@ -1,8 +1,10 @@
 // `rescue check SCENARIO.json`: the paper's theorem checks on a scenario
 // (experiments/checks/checks.hpp). Parse, call experiments, print. Exit 0 whatever the verdicts.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "experiments/checks/checks.hpp"
 #include "tools/commands.hpp"
@@ -12,7 +14,7 @@ namespace rescue::tools {
 namespace {
 
 struct CheckArgs {
-  std::string scenario;
+  std::string scenario, for_all;
   experiments::CheckOptions options;
   double window = 0, beta = 0, lambda_x = 0;
   int F = 0;
@@ -70,6 +72,20 @@ void run_check(CheckArgs& a, const CLI::App& cmd) {
   if (cmd.count("--beta")) o.beta = a.beta;
   if (cmd.count("--lambda-x")) o.lambda_x = a.lambda_x;
   o.dynamics = !a.graph_only;
+  o.for_all = cmd.count("--for-all") > 0;
+  if (!a.for_all.empty()) {
+    std::size_t used = 0;
+    double r = 0;
+    try {
+      r = std::stod(a.for_all, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != a.for_all.size() || !(r > 0) || !std::isfinite(r))
+      throw core::InputError(core::kCommandLine, "--for-all",
+                             "a radius > 0 after --for-all (or none), got \"" + a.for_all + "\"");
+    o.for_all_radius = r;
+  }
   const auto report = experiments::run_checks(sc, o);
   if (a.json) {
     std::cout << experiments::checks_to_json(report).dump() << "\n";
@@ -125,9 +141,11 @@ void add_check_command(CLI::App& app) {
                   "beta of eq. PD_aux (> 0; default: the best pair, see below)");
   cmd->add_option("--lambda-x", args->lambda_x,
                   "lambda_x of eq. state_bounds (> 0; default: the best for beta)");
-  cmd->add_flag("--for-all", args->options.for_all,
-                "prop:convergence_PE_like and thm:detectability_local for every x(0) at once "
-                "(docs/checks.md, For every initial state)");
+  cmd->add_option("--for-all", args->for_all,
+                  "prop:convergence_PE_like and thm:detectability_local for every x(0) at once; "
+                  "with R (--for-all=R) also the attacked run's bound for every x(0) within R "
+                  "of the scenario's (docs/checks.md, For every initial state)")
+      ->expected(0, 1);
   cmd->add_flag("--graph-only", args->graph_only,
                 "Only the graph checks (no attack-free run; the two dynamic checks are left out)");
   cmd->add_flag("--json", args->json, "Print JSON: {scenario, window, delta, checks, violations}");

@@ -98,7 +98,11 @@ CheckReport run_checks(const ResolvedScenario& resolved, const CheckOptions& opt
   in.F = opt.F;
   in.beta = opt.beta;
   in.lambda_x = opt.lambda_x;
+  if (opt.for_all_radius &&
+      !(*opt.for_all_radius > 0 && std::isfinite(*opt.for_all_radius) && opt.for_all))
+    throw refuse("for-all", "expected a radius > 0 (the ball of x(0) around the scenario's)");
   in.for_all = opt.for_all;
+  in.for_all_radius = opt.for_all_radius;
   in.pieces = switching_signal(resolved, /*with_defence=*/false);
   graph::MetricsOptions metrics;
   metrics.time_limit = opt.time_limit;

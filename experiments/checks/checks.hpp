@@ -73,6 +73,9 @@ struct CheckOptions {
   // prop:convergence_PE_like and thm:detectability_local for every x(0) at once
   // (parts.hpp: for_all_run), each with its conservatism and any counterexample.
   bool for_all = false;
+  // With for_all: thm:detectability_local's attacked run (eq. detectability_local_st2) for
+  // every x(0) within this distance of the scenario's (parts.hpp: attacked_set_run).
+  std::optional<double> for_all_radius;
   // Only these labels, in report order (empty: all); a check listed without one it rests
   // on is an error.
   std::vector<std::string> only;

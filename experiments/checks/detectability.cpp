@@ -24,6 +24,30 @@
 
 namespace rescue::experiments::checks {
 
+std::vector<double> residual_bounds(const ResidualBoundInput& in) {
+  const core::StateBound state{in.kappa_x, in.lambda_x, in.x0};
+  std::map<int, std::optional<core::ResidualThreshold>> bounds;
+  std::map<int, std::size_t> next;
+  std::vector<double> out;
+  out.reserve(in.residuals.size());
+  for (const auto& s : in.residuals) {
+    auto& b = bounds[s.detector];
+    const auto& list = in.changes.at(s.detector);
+    auto& k = next[s.detector];
+    while (k < list.size() && list[k].t <= s.t) {
+      const auto& ch = list[k++];
+      const bool reset = ch.kind == ObserverChange::Kind::reset || !b;
+      // Under attack ||v(t_k)|| <= ||Y(t_k)|| also carries kappa_u sup ||u_a|| (eq. state_bounds).
+      const double w = reset ? state.at(ch.t) + in.kappa_u * in.sup_attack : b->at(ch.t);
+      b = core::residual_threshold(ch.t, w, {ch.kappa, ch.lambda_e}, in.alpha, state,
+                                   in.sup_attack);
+    }
+    if (!b) throw std::logic_error("a residual before its observer's first change");
+    out.push_back(b->at(s.t));
+  }
+  return out;
+}
+
 void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   auto& num = c.numbers;
   double min_lambda_e = INFINITY, max_kappa = 0;
@@ -43,28 +67,15 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
     c.fail_premise("an observer matrix A^I - H C is not Hurwitz (or not diagonalizable)");
     return;
   }
-  const core::StateBound state{in.kappa_x, in.lambda_x, in.x0};
-  std::map<int, std::optional<core::ResidualThreshold>> bounds;
-  std::map<int, std::size_t> next;
+  const std::vector<double> bound = residual_bounds(in);
   double worst = 0;
   ResidualSample at_worst;
   double bound_at_worst = 0;
   long long over = 0;
   std::vector<double> ratios;  // eps / |r|, for_all
-  for (const auto& s : in.residuals) {
-    auto& b = bounds[s.detector];
-    const auto& list = in.changes.at(s.detector);
-    auto& k = next[s.detector];
-    while (k < list.size() && list[k].t <= s.t) {
-      const auto& ch = list[k++];
-      const bool reset = ch.kind == ObserverChange::Kind::reset || !b;
-      // Under attack ||v(t_k)|| <= ||Y(t_k)|| also carries kappa_u sup ||u_a|| (eq. state_bounds).
-      const double w = reset ? state.at(ch.t) + in.kappa_u * in.sup_attack : b->at(ch.t);
-      b = core::residual_threshold(ch.t, w, {ch.kappa, ch.lambda_e}, in.alpha, state,
-                                   in.sup_attack);
-    }
-    if (!b) throw std::logic_error("a residual before its observer's first change");
-    const double eps = b->at(s.t);
+  for (std::size_t q = 0; q < in.residuals.size(); ++q) {
+    const ResidualSample& s = in.residuals[q];
+    const double eps = bound[q];
     const double allowed = eps * (1 + 1e-9) + 1e-12 * in.x0;  // round-off slack
     const double ratio = allowed > 0 ? s.r / allowed : (s.r > 0 ? INFINITY : 0.0);
     if (ratio > worst) worst = ratio, at_worst = s, bound_at_worst = eps;
@@ -86,6 +97,46 @@ void residual_bound_of(const ResidualBoundInput& in, CheckResult& c) {
   }
   c.conclusion = over == 0 ? Conclusion::holds : Conclusion::violated;
   if (over) c.reason = "a residual exceeds eps^{i,j}_sigma of eq. res_threshold";
+}
+
+void residual_bound_over_set(const ResidualBoundInput& in, double x0_min, CheckResult& c) {
+  // At the smallest ||x(0)|| of the ball the bound is smallest: every maximum within it
+  // holds for every x(0) of the ball.
+  ResidualBoundInput low = in;
+  low.x0 = x0_min;
+  residual_bound_of(low, c);
+  auto& num = c.numbers;
+  num["x0_min"] = x0_min;
+  num["holds_for_all"] = c.conclusion == Conclusion::holds;
+  num["counterexample_at"] = nullptr;
+  if (!c.premise_met || in.residuals.empty() || c.conclusion == Conclusion::holds) return;
+  // The bound is affine in ||x(0)|| (every term of eq. detectability_local_st2 and w_I is
+  // linear in ||x(0)|| and sup ||u_a||): its value at each maximiser's own norm.
+  ResidualBoundInput one_more = low;
+  one_more.x0 = x0_min + 1;
+  const std::vector<double> at_min = residual_bounds(low), slope_base = residual_bounds(one_more);
+  double worst = 1;
+  for (std::size_t q = 0; q < in.residuals.size(); ++q) {
+    const ResidualSample& s = in.residuals[q];
+    const double eps = at_min[q] + (slope_base[q] - at_min[q]) * (s.x0 - x0_min);
+    const double allowed = eps * (1 + 1e-9) + 1e-12 * s.x0;  // round-off slack, as above
+    if (!(s.r > allowed) || s.r / allowed <= worst) continue;
+    worst = s.r / allowed;
+    num["counterexample_at"] = {
+        {"t", s.t},     {"detector", s.detector}, {"neighbour", s.neighbour},
+        {"value", s.r}, {"bound", eps},           {"x0_norm", s.x0}};
+  }
+  if (!num["counterexample_at"].is_null()) {
+    c.conclusion = Conclusion::violated;
+    c.reason =
+        "the residual of an x(0) of the ball exceeds eq. detectability_local_st2 at its "
+        "own ||x(0)||";
+    return;
+  }
+  c.conclusion = Conclusion::not_evaluated;
+  c.reason =
+      "a residual's maximum over the ball exceeds the bound at the ball's smallest "
+      "||x(0)|| but not at its own x(0)'s: neither holds for every x(0) nor refuted";
 }
 
 namespace {
@@ -163,13 +214,30 @@ CheckResult detectability_local(const Input& in, const RecordedRun& run,
   r.kappa_u = k.kappa_u;
   r.changes = attacked->changes;
   r.residuals = attacked->residuals;
-  residual_bound_of(r, st2);
+  r.for_all = false;
+  const bool over_set = attacked->set_radius > 0;
+  if (over_set)
+    residual_bound_over_set(r, attacked->x0_min, st2);
+  else
+    residual_bound_of(r, st2);
   num["attacked_run"] = {{"evaluated", "eq. detectability_local_st2"},
                          {"sup_attack_bound", *sup},
                          {"residuals_tested", st2.numbers["residuals_tested"]},
                          {"above_bound", st2.numbers["above_bound"]},
                          {"worst_ratio", st2.numbers["worst_ratio"]},
                          {"conclusion", conclusion_name(st2.conclusion)}};
+  if (over_set) {
+    auto& a = num["attacked_run"];
+    a["evaluated"] =
+        "eq. detectability_local_st2 for every x(0) with ||x(0) - x̄(0)|| <= radius: each "
+        "residual's maximum over the ball";
+    a["radius"] = attacked->set_radius;
+    a["x0_min"] = attacked->x0_min;
+    a["holds_for_all"] = st2.numbers["holds_for_all"];
+    a["counterexample_at"] = st2.numbers["counterexample_at"];
+    a["certified_until"] = attacked->undecided_at ? *attacked->undecided_at : in.horizon;
+    if (!st2.reason.empty()) a["reason"] = st2.reason;
+  }
   num["attacked_run_conclusion"] = conclusion_name(st2.conclusion);  // a scalar for campaigns
   if (st2.conclusion == Conclusion::violated) {
     res.conclusion = Conclusion::violated;

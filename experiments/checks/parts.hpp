@@ -30,6 +30,9 @@ struct Input {
   std::optional<double> beta, lambda_x;  // overrides of prop:convergence_PE_like's pair
   double mu_attack_free = 0;             // experiments/run/resolution.hpp attack_free_mu (dynamics)
   bool for_all = false;                  // the bounded checks for every x(0) (for_all_run)
+  // With for_all: the attacked run's bound for every x(0) within this distance of the
+  // scenario's (attacked_set_run).
+  std::optional<double> for_all_radius;
 };
 
 // The F-total / F-local part of a premise (thm:robustness-to-disconection,
@@ -80,7 +83,8 @@ struct ObserverChange {
 struct ResidualSample {
   double t = 0;
   int detector = 0, neighbour = 0;
-  double r = 0;  // |r^{i,j}(t)|
+  double r = 0;   // |r^{i,j}(t)|
+  double x0 = 0;  // attacked_set_run: ||x(0)|| of the x(0) of the set that attains r
 };
 
 // The cooperative agents' state at one sample.
@@ -105,6 +109,10 @@ struct RecordedRun {
   std::vector<detectors::Isolation> isolations;
   std::vector<graph::Piece> pieces;  // the applied network signal
   bool for_all = false;              // made by for_all_run: every value a max over x(0)
+  // Made by attacked_set_run: the ball's radius, the smallest ||x(0)|| in it, and the first
+  // test the ball does not decide (some x(0) flag, others not), where the run stopped.
+  double set_radius = 0, x0_min = 0;
+  std::optional<double> undecided_at;
 };
 RecordedRun recorded_run(const ResolvedScenario& scenario, double window, bool attacks);
 
@@ -124,6 +132,18 @@ struct Capture {
 RecordedRun for_all_run(const ResolvedScenario& scenario, double window);
 // The x(0) of norm 1, [p~(0); v(0)] on the first axis, that attains the captured value.
 Eigen::VectorXd worst_unit_x0(const ResolvedScenario& scenario, double window, const Capture& at);
+
+// The attacked run for every x(0) with ||x(0) - x̄(0)|| <= radius around the scenario's
+// x̄(0) (`rescue check --for-all R`, docs/checks.md). The run carries the 2N columns and its
+// detector acts as the scenario's; each test is decided for the whole ball (as `rescue
+// reach` decides it), and the run stops at the first that is not. Each residual recorded
+// is its maximum over the ball, with the ||x(0)|| of the x(0) that attains it; x0 is
+// ||x̄(0)|| and x0_min = max(0, ||x̄(0)|| - radius). `at` captures the x(0) (p, then v,
+// in the spec's layout) that attains one recorded residual.
+RecordedRun attacked_set_run(const ResolvedScenario& scenario, double window, double radius);
+std::pair<std::vector<double>, std::vector<double>> worst_set_x0(const ResolvedScenario& scenario,
+                                                                 double window, double radius,
+                                                                 const Capture& at);
 
 // ---- prop:convergence_PE_like ------------------------------------------------------------
 struct ConvergenceInput {
@@ -153,6 +173,14 @@ struct ResidualBoundInput {
 // replayed along each observer's changes; checks every residual against it. Adds the
 // Hurwitz part of the premise.
 void residual_bound_of(const ResidualBoundInput& in, CheckResult& c);
+// The bound of each residual sample, in order (the replay residual_bound_of checks against).
+std::vector<double> residual_bounds(const ResidualBoundInput& in);
+// eq. detectability_local_st2 for every x(0) of a ball (residuals from attacked_set_run,
+// each with the ||x(0)|| that attains it; the bound grows with ||x(0)||, affinely). It
+// holds for the whole ball when every maximum is within the bound at the ball's smallest
+// ||x(0)||, `x0_min`; a maximum above the bound at its own x(0)'s norm is a counterexample;
+// neither leaves it undecided. Fills c.numbers (holds_for_all, worst, counterexample_at).
+void residual_bound_over_set(const ResidualBoundInput& in, double x0_min, CheckResult& c);
 
 // ---- what the checks of one report share --------------------------------------------------
 // The scenario's two recorded runs, made when a check first asks (never for the graph
@@ -164,6 +192,8 @@ class Shared {
   const RecordedRun* attacked();  // null without adversaries
   const RecordedRun& attacked_or_free() { return attacked() ? *attacked() : attack_free(); }
   const RecordedRun& for_all();  // for_all_run
+  // attacked_set_run over in.for_all_radius (null without adversaries or a radius).
+  const RecordedRun* attacked_set();
   // for_all()'s premises and signal without its samples: what a check reports when its
   // constants say there is nothing to bound (so the run is not made).
   const RecordedRun& for_all_stub(const Input& in);
@@ -171,6 +201,8 @@ class Shared {
   // worst sample when the conclusion is violated (else null), in the scenario's agents
   // form with p = p* + p~(0).
   void add_counterexample(CheckResult& c, const Capture& worst);
+  // The same for the attacked run over the ball (numbers.attacked_run.counterexample).
+  void add_set_counterexample(CheckResult& c);
   core::ConvergenceConstants constants;
   // The result of an earlier check of this report (std::logic_error if it has not run).
   const CheckResult& result(const std::string& label) const;
@@ -179,7 +211,7 @@ class Shared {
  private:
   const ResolvedScenario& scenario_;
   const Input& in_;
-  std::optional<RecordedRun> free_, attacked_, for_all_, stub_;
+  std::optional<RecordedRun> free_, attacked_, for_all_, stub_, attacked_set_;
 };
 
 // ---- the checks, in report order ---------------------------------------------------------

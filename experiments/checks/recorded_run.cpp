@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "core/convergence_bounds.hpp"
-
+#include "core/initial_set.hpp"
 #include "core/linalg.hpp"
 #include "experiments/checks/parts.hpp"
 #include "experiments/run/assembly.hpp"
@@ -32,6 +33,33 @@ class Recorder final : public events::Participant {
     if (captures(Capture::What::residual, t) && capture_->detector == test.detector &&
         capture_->neighbour == test.neighbour && r > 0)
       *worst_ = h / r;
+  }
+
+  // attacked_set_run's |r|: its maximum over the ball, decided for the whole ball.
+  void residual_over_set(const detectors::ResidualTest& test) {
+    const double t = events::to_seconds(test.time);
+    const core::Extreme top = set_->argmax(test.axes.data(), test.columns.data());
+    Eigen::MatrixXd x = centre_ + top.delta;  // shadows x axes: [p~; v] of the x(0) attaining it
+    out_.residuals.push_back({t, test.detector, test.neighbour, top.value, x.norm()});
+    if (captures(Capture::What::residual, t) && capture_->detector == test.detector &&
+        capture_->neighbour == test.neighbour)
+      *worst_ = Eigen::Map<const Eigen::VectorXd>(top.delta.data(), top.delta.size());
+    const auto key = std::make_pair(test.detector, test.neighbour);
+    if (detected_.count(key)) return;  // as rescue reach: a detected pair decides nothing more
+    if (set_->min(test.axes.data(), test.columns.data()) > test.threshold) {
+      detected_.insert(key);
+      return;
+    }
+    if (top.value > test.threshold) {
+      out_.undecided_at = t;
+      throw SetUndecided();
+    }
+  }
+  struct SetUndecided {};
+  // The ball of attacked_set_run around x̄(0), and x̄(0) as [p~; v] per shadow and axis.
+  void over_set(const core::SetGeometry* set, Eigen::MatrixXd centre) {
+    set_ = set;
+    centre_ = std::move(centre);
   }
 
   void start(events::Context& c) override {
@@ -157,6 +185,9 @@ class Recorder final : public events::Participant {
   const Capture* capture_;
   Eigen::VectorXd* worst_;
   Eigen::MatrixXd p_, v_, gram_;  // sample_for_all's scratch
+  const core::SetGeometry* set_ = nullptr;
+  Eigen::MatrixXd centre_;
+  std::set<std::pair<int, int>> detected_;
   events::Time piece_start_ = 0;
   core::EdgeList edges_;
   std::map<int, detectors::LocalModel> models_;
@@ -172,12 +203,15 @@ class Recorder final : public events::Participant {
 
 namespace {
 
-// The scenario's run, or (for_all) its attack-free run for every x(0), observed.
+// The scenario's run, or (for_all) its attack-free run for every x(0), or (set_radius > 0)
+// its attacked run for every x(0) of that ball around x̄(0), observed.
 RecordedRun record(const ResolvedScenario& given, double window, bool attacks, bool for_all,
-                   const Capture* capture, Eigen::VectorXd* worst) {
+                   const Capture* capture, Eigen::VectorXd* worst, double set_radius = 0) {
   ResolvedScenario resolved = given;
   AssemblyOptions options;
   options.attacks = attacks;
+  if (set_radius > 0)
+    for (int k = 0; k < 2 * resolved.spec().agents(); ++k) options.shadows.push_back(k);
   if (for_all) {
     if (resolved.detector.observers()) {
       auto quiet = std::make_shared<detectors::ObserverParameters>(
@@ -203,14 +237,35 @@ RecordedRun record(const ResolvedScenario& given, double window, bool attacks, b
       parameters ? parameters->sample_period : std::max<events::Time>(1, spec.horizon / 1000);
   Recorder recorder(out, observers, parameters ? parameters->hv : 0.0, dt, capture, worst);
   a.add(recorder);  // after the defence: sees each observer's new model and reset time
-  if (observers && for_all)
+  core::InitialSet ball;
+  ball.radius = set_radius;
+  const core::SetGeometry set(ball, spec.agents(), spec.dimension);
+  if (set_radius > 0) {
+    Eigen::MatrixXd centre(set.columns(), spec.dimension);
+    for (int k = 0; k < set.columns(); ++k)
+      for (int a = 0; a < spec.dimension; ++a) {
+        const int i = k % spec.agents(), at = spec.coordinate(i, a);
+        centre(k, a) =
+            k < spec.agents() ? spec.position[at] - spec.formation[at] : spec.velocity[at];
+      }
+    recorder.over_set(&set, std::move(centre));
+    out.set_radius = set_radius;
+    out.x0_min = std::max(0.0, out.x0 - set_radius);
+  }
+  if (observers && set_radius > 0)
+    observers->set_residual_test_sink(
+        [&recorder](const detectors::ResidualTest& t) { recorder.residual_over_set(t); });
+  else if (observers && for_all)
     observers->set_residual_test_sink(
         [&recorder](const detectors::ResidualTest& t) { recorder.residual_for_all(t); });
   else if (observers)
     observers->set_residual_sink([&out](events::Time t, int i, int j, double r, double) {
       out.residuals.push_back({events::to_seconds(t), i, j, std::abs(r)});
     });
-  a.run();
+  try {
+    a.run();
+  } catch (const Recorder::SetUndecided&) {  // out.undecided_at: the run's events end there
+  }
   if (a.defence()) {
     out.detections = a.defence()->detections();
     out.isolations = a.defence()->isolations();
@@ -228,6 +283,26 @@ RecordedRun recorded_run(const ResolvedScenario& resolved, double window, bool a
 
 RecordedRun for_all_run(const ResolvedScenario& resolved, double window) {
   return record(resolved, window, /*attacks=*/false, true, nullptr, nullptr);
+}
+
+RecordedRun attacked_set_run(const ResolvedScenario& resolved, double window, double radius) {
+  return record(resolved, window, /*attacks=*/true, false, nullptr, nullptr, radius);
+}
+
+std::pair<std::vector<double>, std::vector<double>> worst_set_x0(const ResolvedScenario& resolved,
+                                                                 double window, double radius,
+                                                                 const Capture& at) {
+  const auto& spec = resolved.spec();
+  const int n = spec.agents();
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(2 * n * spec.dimension);
+  record(resolved, window, /*attacks=*/true, false, &at, &delta, radius);
+  std::pair<std::vector<double>, std::vector<double>> x{spec.position, spec.velocity};
+  for (int k = 0; k < 2 * n; ++k)  // delta is shadows x axes, column-major
+    for (int a = 0; a < spec.dimension; ++a) {
+      const double d = delta[a * 2 * n + k];
+      (k < n ? x.first : x.second)[spec.coordinate(k % n, a)] += d;
+    }
+  return x;
 }
 
 Eigen::VectorXd worst_unit_x0(const ResolvedScenario& resolved, double window, const Capture& at) {

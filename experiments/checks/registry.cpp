@@ -51,17 +51,25 @@ const std::vector<CheckKind>& check_kinds() {
          if (!in.for_all)
            return checks::detectability_local(in, s.attack_free(), s.attacked(),
                                               s.result("prop:convergence_PE_like"), s.constants);
-         // For every x(0) the attack-free theorem alone (the attacked run's bound is
-         // evaluated on the scenario's x(0) only).
+         // For every x(0): attack-free over the unit ball, and with --for-all R the attacked
+         // run's bound over the ball of radius R around the scenario's x(0).
          const bool bounded = s.constants.feasible && s.constants.lambda_x > 0;
-         CheckResult c =
-             checks::detectability_local(in, bounded ? s.for_all() : s.for_all_stub(in), nullptr,
-                                         s.result("prop:convergence_PE_like"), s.constants);
-         if (c.numbers.contains("worst_at") && c.numbers.contains("residuals_tested")) {
-           const auto& w = c.numbers["worst_at"];
-           s.add_counterexample(c, {w["t"].get<double>(), checks::Capture::What::residual,
-                                    w["detector"].get<int>(), w["neighbour"].get<int>()});
+         CheckResult c = checks::detectability_local(
+             in, bounded ? s.for_all() : s.for_all_stub(in), bounded ? s.attacked_set() : nullptr,
+             s.result("prop:convergence_PE_like"), s.constants);
+         const auto worst = c.numbers.value("worst_at", nlohmann::ordered_json());
+         const auto st2 = c.numbers.value("attacked_run", nlohmann::ordered_json());
+         if (c.numbers.contains("residuals_tested")) {
+           // The attack-free part's own conclusion (a violation under attack has its own).
+           CheckResult free = c;
+           free.conclusion = c.numbers["above_bound"].get<long long>() > 0 ? Conclusion::violated
+                                                                           : Conclusion::holds;
+           s.add_counterexample(free,
+                                {worst["t"].get<double>(), checks::Capture::What::residual,
+                                 worst["detector"].get<int>(), worst["neighbour"].get<int>()});
+           c.numbers["counterexample"] = free.numbers["counterexample"];
          }
+         if (st2.is_object() && st2.contains("counterexample_at")) s.add_set_counterexample(c);
          return c;
        }},
       {"alg:rescue",
@@ -103,6 +111,30 @@ const RecordedRun* Shared::attacked() {
 const RecordedRun& Shared::for_all() {
   if (!for_all_) for_all_ = for_all_run(scenario_, in_.window);
   return *for_all_;
+}
+
+const RecordedRun* Shared::attacked_set() {
+  if (in_.adversaries.empty() || !in_.for_all_radius) return nullptr;
+  if (!attacked_set_) attacked_set_ = attacked_set_run(scenario_, in_.window, *in_.for_all_radius);
+  return &*attacked_set_;
+}
+
+void Shared::add_set_counterexample(CheckResult& c) {
+  auto& a = c.numbers["attacked_run"];
+  const auto at = a["counterexample_at"];
+  if (at.is_null()) {
+    a["counterexample"] = nullptr;
+    return;
+  }
+  const Capture capture{at["t"].get<double>(), Capture::What::residual, at["detector"].get<int>(),
+                        at["neighbour"].get<int>()};
+  const auto [position, velocity] =
+      worst_set_x0(scenario_, in_.window, *in_.for_all_radius, capture);
+  a["counterexample"] = {{"x0", initial_state_json(scenario_.spec(), position, velocity)},
+                         {"time", capture.t},
+                         {"bound", at["bound"]},
+                         {"value", at["value"]},
+                         {"reproduce", "the scenario with these agents, as given"}};
 }
 
 const RecordedRun& Shared::for_all_stub(const Input& in) {

@@ -80,7 +80,7 @@ def pe(scenario: ScenarioLike, window: float, delta: float = 1e-9, *, grid: int 
 
 def check(scenario: ScenarioLike, *, window: Optional[float] = None, delta: float = 1e-9, F: Optional[int] = None,
           time_limit: float = 60.0, beta: Optional[float] = None, lambda_x: Optional[float] = None,
-          graph_only: bool = False) -> dict:
+          graph_only: bool = False, for_all: Union[bool, float] = False) -> dict:
     """The paper's theorem checks on a scenario, as ``rescue check SCENARIO --json``:
     ``{"scenario", "window", "delta", "checks": [...], "violations"}``, each check with its
     LaTeX label, status (holds, violated, not_applicable, consistency), premise,
@@ -89,12 +89,19 @@ def check(scenario: ScenarioLike, *, window: Optional[float] = None, delta: floa
     the PE threshold (edges whose average weight over every window is >= delta), ``F``
     of F-total/F-local (default |A|), ``time_limit`` seconds per exact r-robustness
     search (then certified bounds), ``beta``/``lambda_x`` overriding
-    prop:convergence_PE_like's pair, ``graph_only`` for the graph checks alone."""
+    prop:convergence_PE_like's pair, ``graph_only`` for the graph checks alone, ``for_all``
+    True for the two bounded checks for every x(0) (``--for-all``), or a radius R for that
+    and the attacked run's bound for every x(0) within R of the scenario's
+    (``--for-all=R``)."""
     w = "rescue.check"
+    radius = None
+    if not isinstance(for_all, bool):
+        radius = number(for_all, w, "for_all")
     args = (None if window is None else number(window, w, "window"), number(delta, w, "delta"),
             None if F is None else integer(F, w, "F"), number(time_limit, w, "time_limit"),
             None if beta is None else number(beta, w, "beta"),
-            None if lambda_x is None else number(lambda_x, w, "lambda_x"), not flag(graph_only, w, "graph_only"))
+            None if lambda_x is None else number(lambda_x, w, "lambda_x"), not flag(graph_only, w, "graph_only"),
+            radius is not None or for_all is True, radius)
     sc = as_scenario(scenario)
     text = _core.check(sc._loaded, *args)
     return json.loads(text)

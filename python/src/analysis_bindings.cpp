@@ -177,14 +177,16 @@ void bind_analysis(py::module_& m) {
       "check",
       [](const ScenarioPtr& sc, std::optional<double> window, double delta, std::optional<int> F,
          double time_limit, std::optional<double> beta, std::optional<double> lambda_x,
-         bool dynamics) {
+         bool dynamics, bool for_all, std::optional<double> for_all_radius) {
         experiments::CheckOptions o;
         o.window = window, o.delta = delta, o.F = F, o.time_limit = time_limit, o.beta = beta;
         o.lambda_x = lambda_x, o.dynamics = dynamics, o.names = {"rescue.check", /*keywords=*/true};
+        o.for_all = for_all, o.for_all_radius = for_all_radius;
         return check(sc, o);
       },
       py::arg("scenario"), py::arg("window"), py::arg("delta"), py::arg("F"), py::arg("time_limit"),
-      py::arg("beta"), py::arg("lambda_x"), py::arg("dynamics"));
+      py::arg("beta"), py::arg("lambda_x"), py::arg("dynamics"), py::arg("for_all"),
+      py::arg("for_all_radius"));
 }
 
 }  // namespace rescue::python

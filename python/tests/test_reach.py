@@ -56,3 +56,16 @@ def test_bad_arguments_are_input_errors(kwargs, where):
     with pytest.raises(rescue.InputError) as e:
         rescue.reach(os.path.join(PAPER, "example1.json"), **kwargs)
     assert where in str(e.value)
+
+
+def test_check_for_all_with_a_radius_equals_the_command_line(tmp_path):
+    scenario = json.load(open(os.path.join(PAPER, "example1_additive.json")))
+    scenario["control"]["gamma"] = 25.0
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(scenario))
+    got = rescue.check(str(path), for_all=0.01, time_limit=1)
+    assert got == cli_json("check", str(path), "--for-all=0.01", "--time-limit", 1, "--json")
+    part = [c for c in got["checks"] if c["label"] == "thm:detectability_local"][0]["attacked_run"]
+    assert part["holds_for_all"] is True and part["radius"] == 0.01
+    with pytest.raises(rescue.InputError, match="for-all|for_all"):
+        rescue.check(str(path), for_all=-1.0)
