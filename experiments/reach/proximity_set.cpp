@@ -69,7 +69,7 @@ class SetLinkSearch final : public events::CrossingWitness {
                   "the proximity links of the set cannot be certified from t = %.9g s: over one "
                   "nanosecond the positions' Taylor remainder bound is %.3g, above %.3g; the "
                   "dynamics are too fast for the 1 ns grid, or the set too wide",
-                  events::to_seconds(at), remainder * widest_, target_);
+                  events::to_seconds(at), remainder * widest_, target_ * widest_);
     return msg;
   }
   std::optional<std::int64_t> first_zero(const std::vector<core::LinearTaylor>& taylor,

@@ -6,9 +6,10 @@
 // x̄(t) + Phi(t) (x(0) - x̄(0)). The run propagates the columns of Phi as shadow copies of
 // the state (events::SimulationSpec::shadows), through every reset and attack, and at
 // each residual test decides the test for the whole set: all flag, none flags, or
-// undecided. While every test is decided the run's events are those of every x(0) in
-// the set, so its envelopes are exact; at the first undecided test it stops, with two
-// initial states of the set that decide it differently.
+// undecided; a proximity network's links likewise at every instant (proximity_set.hpp).
+// While every decision is certified the run's events are those of every x(0) in the set,
+// so its envelopes are exact; at the first undecided one it stops, with two initial
+// states of the set that decide it differently.
 #include <nlohmann/json.hpp>
 
 #include <optional>
