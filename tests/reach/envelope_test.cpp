@@ -67,7 +67,10 @@ TEST_P(EnvelopeThreshold, NoInitialStateOfItsSetRaisesAFalseAlarmAttackFree) {
   const auto spec = parse(scenario).simulation;
   std::mt19937_64 rng(31);
   std::vector<json> points;
-  for (int k = 0; k < kPoints; ++k) points.push_back(random_point(*spec, set, rng, k % 2 == 1));
+  // Each point resolves its envelope again (one attack-free run with the columns): the
+  // ball, the case, takes kPoints, the box a fifth (half of them vertices).
+  const int count = GetParam() ? kPoints / 5 : kPoints;
+  for (int k = 0; k < count; ++k) points.push_back(random_point(*spec, set, rng, k % 2 == 1));
   for (const auto& p : r.pairs) points.push_back(rx::initial_state_json(*spec, p.max.x0));
   for (const json& x : points) {
     // rescue run resolves the threshold again: with its center given, the same table.

@@ -121,7 +121,8 @@ TEST(ForAllAttacked, ARadiusIsRefusedUnlessPositiveOnTheCommandLine) {
   }
   const auto c = ts::run_rescue("check " + file + " --for-all=0.01 --json");
   ASSERT_EQ(c.status, 0) << c.err;
-  for (const auto& k : json::parse(c.out)["checks"])
+  const json report = json::parse(c.out);  // kept: a range-for over a temporary's member dangles
+  for (const auto& k : report["checks"])
     if (k["label"] == "thm:detectability_local")
       EXPECT_TRUE(k["attacked_run"]["holds_for_all"].get<bool>());
 }
